@@ -13,13 +13,23 @@ endif()
 option(GREENPACK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GREENPACK_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
-# Warnings everywhere; no -march=native so that a binary gives the same bits on every x86-64
-# machine (determinism is a product promise, see docs/ARCHITECTURE.md).
 add_compile_options(-Wall -Wextra -Wpedantic)
-# x86-64-v2 (SSE4.2, 2009 on) lets std::floor in the minimum image compile to one instruction
-# instead of a libm call; it has no FMA, so results do not depend on contraction choices.
+# Same bits on every x86-64 machine (determinism is a product promise, docs/ARCHITECTURE.md):
+# a * b + c is never contracted into an FMA, so the instruction set changes the speed of the
+# vector kernels (kernels/lanes.hpp), never their results. x86-64-v2 (SSE4.2) is the floor
+# (std::floor in one instruction); GREENPACK_ISA picks wider vectors (docs/performance.md).
+add_compile_options(-ffp-contract=off)
+set(GREENPACK_ISA "auto" CACHE STRING
+    "x86-64 level: x86-64-v2 (SSE4.2), x86-64-v3 (AVX2), x86-64-v4 (AVX-512), or auto (v3 where this machine runs it, else v2)")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  add_compile_options(-march=x86-64-v2)
+  if(GREENPACK_ISA STREQUAL "auto")
+    include(cmake/DetectIsa.cmake)
+    greenpack_detect_isa(GREENPACK_ISA_USED)
+  else()
+    set(GREENPACK_ISA_USED ${GREENPACK_ISA})
+  endif()
+  message(STATUS "greenpack: -march=${GREENPACK_ISA_USED}")
+  add_compile_options(-march=${GREENPACK_ISA_USED})
 endif()
 
 find_package(TBB REQUIRED)

@@ -3,114 +3,143 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fast_image.hpp"
+#include "lanes.hpp"
 #include "parallel.hpp"
 
 namespace gp {
 namespace {
 
-// Minimum image as PeriodicBox::minimum_image, dx - L floor(dx / L + 0.5), but with the
-// division replaced by a multiplication by 1/L (a division per component was most of the
-// kernel's cost). The image index can differ from the box's only where dx / L + 0.5 lies
-// within an ulp of an integer, i.e. |dx| ~ L/2 > d_max (L > 2 (d_max + skin)): such a pair
-// is out of contact either way. For every pair in reach the result has the box's bits.
-struct Image {
-  double L, inv_L;
-  double operator()(double dx) const { return dx - L * std::floor(dx * inv_L + 0.5); }
-  Vec3 separation(const Vec3& ri, const Vec3& rj) const {
-    return {(*this)(rj.x - ri.x), (*this)(rj.y - ri.y), (*this)(rj.z - ri.z)};
-  }
-};
+static_assert(NeighbourList::pair_padding % lane_count == 0,
+              "the list's pair padding must hold whole vectors");
 
-// Pass 1, particle i: each pair (i, j) with j > i (the pairs i owns) is evaluated once. Its
-// force vector g = (f / r) r_ij (the force of i on j; -g acts on i) goes into the pair's
-// slot, and -sum g into F_i. With Full, also the pair's energy and virial, once per pair.
-// Out-of-contact pairs (the skin shell) get g = 0 without a branch (a branch is mispredicted
-// for a large fraction of pairs in disordered packings).
-template <bool Full>
-void owned_pairs(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact,
-                 const Image& image, std::size_t i, std::span<double> forces, double* g,
-                 ForceSummary& acc) {
+// (f / r) of one pair at squared distance r2 and contact distance dij: zero out of contact
+// (the skin shell) without a branch. One body for double and Lanes, so the vector and scalar
+// passes give the same bits (lanes.hpp).
+template <class T>
+T force_over_distance(const HookeanContact& contact, const T& r2, const T& dij) {
+  const T r = sqrt_each(r2);
+  return contact.k * positive_part(dij - r) / r;
+}
+
+// Pass 1, forces only: g = (f / r) r_ij (the force of i on j) for every pair id, a flat map
+// over the list's pairs in vectors of lane_count, into the workspace's x, y, z arrays.
+void pair_forces(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact,
+                 const FastImage& image, ForceWorkspace& work) {
+  const std::uint32_t* first = nlist.pair_first().data();
+  const std::uint32_t* second = nlist.pair_second().data();
+  const double* x = p.positions.data();
+  const double* d = p.diameters.data();
+  double* g = work.pair_forces.data();
+  const std::size_t vectors = nlist.pair_first().size() / lane_count;
+  for_each_particle(vectors, [&](std::size_t v) {  // "particle" v: the v-th vector of pairs
+    const std::size_t m = v * lane_count;
+    Lanes r[3], r2 = 0.0;
+    for (std::size_t c = 0; c < 3; ++c) {
+      r[c] = image(gather(x, second + m, 3, c) - gather(x, first + m, 3, c));
+      r2 += r[c] * r[c];
+    }
+    const Lanes dij = 0.5 * (gather(d, first + m, 1, 0) + gather(d, second + m, 1, 0));
+    const Lanes f_over_r = force_over_distance(contact, r2, dij);
+    const Lanes gx = f_over_r * r[0], gy = f_over_r * r[1], gz = f_over_r * r[2];
+    double* out = g + 3 * m;
+    for (std::size_t k = 0; k < lane_count; ++k, out += 3) {  // interleave: one slot per pair
+      out[0] = gx[k];
+      out[1] = gy[k];
+      out[2] = gz[k];
+    }
+  });
+}
+
+// Pass 1 with energy and virial: particle i's owned pairs (i, j > i), in row order, the
+// same g as pair_forces to the bit, plus each pair's energy and virial once.
+void owned_pairs_with_energy(const Packing& p, const NeighbourList& nlist,
+                             const HookeanContact& contact, const FastImage& image,
+                             std::size_t i, ForceWorkspace& work, ForceSummary& acc) {
   const Vec3 ri = p.position(i);
   const double di = p.diameters[i];
   const auto row = nlist.neighbours(i);
-  double* slot = g + 3 * nlist.owned_pairs_begin(i);
-  Vec3 fi;
   double energy = 0;
   SymTensor w{};
   std::size_t contacts = 0;
-  for (std::size_t m = nlist.upper_begin(i); m < row.size(); ++m, slot += 3) {
+  std::size_t id = nlist.owned_pairs_begin(i);
+  for (std::size_t m = nlist.upper_begin(i); m < row.size(); ++m, ++id) {
     const std::uint32_t j = row[m];
     const Vec3 rij = image.separation(ri, p.position(j));
     const double r2 = dot(rij, rij);
     const double dij = HookeanContact::contact_distance(di, p.diameters[j]);
-    const double r = std::sqrt(r2);
-    const double overlap = std::max(0.0, dij - r);
-    const double f_over_r = contact.force(overlap) / r;
-    const Vec3 gij = f_over_r * rij;
-    slot[0] = gij.x;
-    slot[1] = gij.y;
-    slot[2] = gij.z;
-    fi -= gij;  // repulsion pushes i away from j
-    if constexpr (Full) {
-      if (!(r2 < dij * dij)) continue;
-      energy += contact.energy(overlap);
-      add_outer(w, f_over_r, rij);
-      ++contacts;
-    }
+    const double f_over_r = force_over_distance(contact, r2, dij);
+    double* out = work.pair_forces.data() + 3 * id;
+    out[0] = f_over_r * rij.x;
+    out[1] = f_over_r * rij.y;
+    out[2] = f_over_r * rij.z;
+    if (!(r2 < dij * dij)) continue;
+    energy += contact.energy(dij - std::sqrt(r2));
+    add_outer(w, f_over_r, rij);
+    ++contacts;
   }
-  store3(forces, i, fi);
-  if constexpr (Full) {
-    acc.energy += energy;
-    for (int c = 0; c < 6; ++c) acc.virial[c] += w[c];
-    acc.contacts += contacts;
-  }
+  acc.energy += energy;
+  for (int c = 0; c < 6; ++c) acc.virial[c] += w[c];
+  acc.contacts += contacts;
 }
 
-// Pass 2, particle i: adds +g of the pairs (j, i), j < i, in row order to the partial F_i of
-// pass 1. The order of the sum is fixed by the list, so F_i does not depend on the threads.
-void lower_pairs(const NeighbourList& nlist, std::size_t i, std::span<double> forces,
-                 const double* g, double& max_f2) {
+// What pass 2 accumulates besides F: max |F_i|^2 always, FIRE's power sums on request.
+struct ParticleSums {
+  double max_f2 = 0, fv = 0, ff = 0, vv = 0;
+};
+
+// Pass 2, particle i: F_i = -sum of g over its owned pairs (row order), then + g over the
+// pairs (j < i, i) (row order). The order is fixed by the list, so F_i does not depend on the
+// threads; with velocities, also i's terms of F.v, |F|^2, |v|^2 (component order x, y, z).
+void sum_particle(const NeighbourList& nlist, const ForceWorkspace& work, std::size_t i,
+                  std::span<double> forces, const double* velocities, ParticleSums& acc) {
   const auto ids = nlist.entry_pairs(i);
   const std::size_t upper = nlist.upper_begin(i);
-  Vec3 fi = load3(forces, i);
+  Vec3 fi;
+  for (std::size_t m = upper; m < ids.size(); ++m) {
+    const std::size_t id = ids[m];
+    fi -= load3(work.pair_forces, id);
+  }
   for (std::size_t m = 0; m < upper; ++m) {
-    const double* s = g + 3 * static_cast<std::size_t>(ids[m]);
-    fi.x += s[0];
-    fi.y += s[1];
-    fi.z += s[2];
+    const std::size_t id = ids[m];
+    fi += load3(work.pair_forces, id);
   }
   store3(forces, i, fi);
-  max_f2 = std::max(max_f2, dot(fi, fi));
+  acc.max_f2 = std::max(acc.max_f2, dot(fi, fi));
+  if (velocities) {
+    const double f[3] = {fi.x, fi.y, fi.z};
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double v = velocities[3 * i + c];
+      acc.fv += f[c] * v;
+      acc.ff += f[c] * f[c];
+      acc.vv += v * v;
+    }
+  }
 }
 
-template <bool Full>
-ForceSummary forces_kernel(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact,
-                           std::span<double> forces, ForceWorkspace& work) {
-  const std::size_t n = p.size();
-  const Image image{p.box.L, 1.0 / p.box.L};
-  work.pair_forces.resize(3 * nlist.pairs());
-  double* g = work.pair_forces.data();
-  ForceSummary total;
-  if constexpr (Full) {
-    total = reduce_particles(
-        n, ForceSummary{},
-        [&](std::size_t i, ForceSummary& acc) { owned_pairs<true>(p, nlist, contact, image, i, forces, g, acc); },
-        [](ForceSummary& a, const ForceSummary& b) {
-          a.energy += b.energy;
-          for (int c = 0; c < 6; ++c) a.virial[c] += b.virial[c];
-          a.contacts += b.contacts;
-        });
-  } else {
-    for_each_particle(n, [&](std::size_t i) {
-      ForceSummary unused;
-      owned_pairs<false>(p, nlist, contact, image, i, forces, g, unused);
-    });
-  }
-  const double max_f2 = reduce_particles(
-      n, 0.0, [&](std::size_t i, double& m) { lower_pairs(nlist, i, forces, g, m); },
-      [](double& a, double b) { a = std::max(a, b); });
-  total.max_force = std::sqrt(max_f2);
-  return total;
+ParticleSums sum_forces(const Packing& p, const NeighbourList& nlist, const ForceWorkspace& work,
+                        std::span<double> forces, const double* velocities) {
+  return reduce_particles(
+      p.size(), ParticleSums{},
+      [&](std::size_t i, ParticleSums& acc) { sum_particle(nlist, work, i, forces, velocities, acc); },
+      [](ParticleSums& a, const ParticleSums& b) {
+        a.max_f2 = std::max(a.max_f2, b.max_f2);
+        a.fv += b.fv;
+        a.ff += b.ff;
+        a.vv += b.vv;
+      });
+}
+
+void size_workspace(const NeighbourList& nlist, ForceWorkspace& work) {
+  const std::size_t padded = nlist.pair_first().size();
+  work.pair_forces.resize(3 * padded);
+}
+
+ParticleSums forces_only(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact,
+                         std::span<double> forces, ForceWorkspace& work, const double* velocities) {
+  size_workspace(nlist, work);
+  pair_forces(p, nlist, contact, FastImage(p.box.L), work);
+  return sum_forces(p, nlist, work, forces, velocities);
 }
 
 }  // namespace
@@ -118,7 +147,18 @@ ForceSummary forces_kernel(const Packing& p, const NeighbourList& nlist, const H
 ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist,
                             const HookeanContact& contact, std::span<double> forces,
                             ForceWorkspace& work) {
-  return forces_kernel<true>(p, nlist, contact, forces, work);
+  size_workspace(nlist, work);
+  const FastImage image(p.box.L);
+  ForceSummary total = reduce_particles(
+      p.size(), ForceSummary{},
+      [&](std::size_t i, ForceSummary& acc) { owned_pairs_with_energy(p, nlist, contact, image, i, work, acc); },
+      [](ForceSummary& a, const ForceSummary& b) {
+        a.energy += b.energy;
+        for (int c = 0; c < 6; ++c) a.virial[c] += b.virial[c];
+        a.contacts += b.contacts;
+      });
+  total.max_force = std::sqrt(sum_forces(p, nlist, work, forces, nullptr).max_f2);
+  return total;
 }
 
 ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist,
@@ -130,13 +170,20 @@ ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist,
 double compute_forces_only(const Packing& p, const NeighbourList& nlist,
                            const HookeanContact& contact, std::span<double> forces,
                            ForceWorkspace& work) {
-  return forces_kernel<false>(p, nlist, contact, forces, work).max_force;
+  return std::sqrt(forces_only(p, nlist, contact, forces, work, nullptr).max_f2);
 }
 
 double compute_forces_only(const Packing& p, const NeighbourList& nlist,
                            const HookeanContact& contact, std::span<double> forces) {
   ForceWorkspace work;
   return compute_forces_only(p, nlist, contact, forces, work);
+}
+
+ForcePowers compute_forces_and_powers(const Packing& p, const NeighbourList& nlist,
+                                      const HookeanContact& contact, std::span<double> forces,
+                                      std::span<const double> velocities, ForceWorkspace& work) {
+  const ParticleSums s = forces_only(p, nlist, contact, forces, work, velocities.data());
+  return {std::sqrt(s.max_f2), s.fv, s.ff, s.vv};
 }
 
 }  // namespace gp

@@ -34,9 +34,9 @@ struct ForceSummary {
   std::size_t contacts = 0; // pairs with r < d_ij
 };
 
-// Scratch memory of the kernels: one force vector per list pair (3 x nlist.pairs()). Keep one
-// across calls (as the minimiser does) to avoid an allocation per evaluation; one workspace
-// must not be shared by concurrent calls.
+// Scratch memory of the kernels: one force vector per list pair (x, y, z of pair id m at 3 m),
+// padded like the list's pairs (NeighbourList::pair_first). Keep one across calls (as the minimiser does)
+// to avoid an allocation per evaluation; one workspace must not be shared by concurrent calls.
 struct ForceWorkspace {
   std::vector<double> pair_forces;
 };
@@ -45,10 +45,12 @@ struct ForceWorkspace {
 // (NeighbourList::update). Results are bit-identical for any thread count.
 //
 // Method: each pair is evaluated once, from the half-list view of `nlist` (one sqrt and one
-// division per pair), in two passes. Pass 1, parallel over particles i, computes the force
-// vectors of the pairs (i, j > i) into their own slots of the workspace, and sums -g into F_i;
-// pass 2, parallel over particles, adds the +g of the pairs (j < i, i) in row order. No
-// atomics, and each F_i is summed in an order fixed by the list alone.
+// division per pair), in two passes. Pass 1 computes the force vector g of every pair (i, j > i)
+// into the pair's own slot of the workspace: with energy and virial, parallel over particles i
+// (each sums its owned pairs' energy and virial in row order); without them, a flat vector
+// map over pair ids (lanes.hpp: the same bits at any SIMD width). Pass 2, parallel over
+// particles, sums F_i = -g over i's owned pairs plus g over the pairs (j < i, i), in row order.
+// No atomics, and each F_i is summed in an order fixed by the list alone.
 ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist,
                             const HookeanContact& contact, std::span<double> forces,
                             ForceWorkspace& work);
@@ -64,5 +66,19 @@ double compute_forces_only(const Packing& p, const NeighbourList& nlist,
                            ForceWorkspace& work);
 double compute_forces_only(const Packing& p, const NeighbourList& nlist,
                            const HookeanContact& contact, std::span<double> forces);
+
+// The minimiser's per-step sums, fused into the force kernel's last pass so that FIRE makes
+// one pass over the particles less per step. Sums over particles in the deterministic tree of
+// reduce_particles, each particle's terms in component order x, y, z.
+struct ForcePowers {
+  double max_force = 0;  // max_i |F_i|, units k d
+  double fv = 0;         // sum_i F_i . v_i
+  double ff = 0;         // sum_i |F_i|^2
+  double vv = 0;         // sum_i |v_i|^2
+};
+// compute_forces_only (the same forces to the bit) plus the sums with `velocities` (3N).
+ForcePowers compute_forces_and_powers(const Packing& p, const NeighbourList& nlist,
+                                      const HookeanContact& contact, std::span<double> forces,
+                                      std::span<const double> velocities, ForceWorkspace& work);
 
 }  // namespace gp

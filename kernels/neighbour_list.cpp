@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "fast_image.hpp"
 #include "parallel.hpp"
 
 namespace gp {
@@ -39,11 +40,24 @@ class CellGrid {
       for (std::size_t j = 0; j < n; ++j) visit(j);
       return;
     }
-    const int cx = coord(r.x), cy = coord(r.y), cz = coord(r.z);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const std::size_t c = flat(cx + dx, cy + dy, cz + dz);
+    // The periodic neighbours of the cell, wrapped without an integer division (27 cells x 3
+    // axes of `%` per particle were most of the build).
+    auto around = [this](int c, std::size_t (&out)[3]) {
+      for (int d = -1; d <= 1; ++d) {
+        int w = c + d;
+        w = w < 0 ? w + cells_ : (w >= cells_ ? w - cells_ : w);
+        out[d + 1] = static_cast<std::size_t>(w);
+      }
+    };
+    std::size_t xs[3], ys[3], zs[3];
+    around(coord(r.x), xs);
+    around(coord(r.y), ys);
+    around(coord(r.z), zs);
+    const std::size_t side = static_cast<std::size_t>(cells_);
+    for (std::size_t z : zs)
+      for (std::size_t y : ys)
+        for (std::size_t x : xs) {
+          const std::size_t c = (z * side + y) * side + x;
           for (std::size_t m = start_[c]; m < start_[c + 1]; ++m) visit(members_[m]);
         }
   }
@@ -52,9 +66,10 @@ class CellGrid {
   int coord(double x) const {
     return std::min(cells_ - 1, static_cast<int>(box_.wrap(x) / box_.L * cells_));
   }
-  std::size_t flat(int x, int y, int z) const {
-    auto w = [this](int c) { return static_cast<std::size_t>((c + cells_) % cells_); };
-    return (w(z) * cells_ + w(y)) * cells_ + w(x);
+  std::size_t flat(int x, int y, int z) const {  // coordinates in [0, cells)
+    const auto side = static_cast<std::size_t>(cells_);
+    return (static_cast<std::size_t>(z) * side + static_cast<std::size_t>(y)) * side +
+           static_cast<std::size_t>(x);
   }
   std::size_t cell_index(const Vec3& r) const { return flat(coord(r.x), coord(r.y), coord(r.z)); }
 
@@ -62,17 +77,6 @@ class CellGrid {
   int cells_ = 0;
   std::vector<std::size_t> start_;
   std::vector<std::uint32_t> members_;
-};
-
-// Minimum image as PeriodicBox::minimum_image with the division by L replaced by a
-// multiplication by 1/L (the divisions dominated the build). The image index can only differ
-// from the box's where |dx| ~ L/2 > cutoff, so the pairs within the cut-off, and their
-// distances, are the same to the bit.
-struct FastImage {
-  double L, inv_L;
-  explicit FastImage(double side) : L(side), inv_L(1.0 / side) {}
-  double operator()(double dx) const { return dx - L * std::floor(dx * inv_L + 0.5); }
-  Vec3 operator()(const Vec3& d) const { return {(*this)(d.x), (*this)(d.y), (*this)(d.z)}; }
 };
 
 double max_diameter(const Packing& p) {
@@ -113,22 +117,31 @@ void NeighbourList::build(const Packing& p) {
     });
   };
 
+  // One sweep over the candidates: each block of particle_grain particles collects its rows
+  // in a scratch vector of its own; the rows are then copied into place once the offsets are
+  // known. Blocks are fixed by n alone, so the list does not depend on the threads.
+  const std::size_t blocks = (n + particle_grain - 1) / particle_grain;
+  block_rows_.resize(blocks);
   offsets_.assign(n + 1, 0);
-  for_each_particle(n, [&](std::size_t i) {
-    std::uint32_t count = 0;
-    for_partners(i, [&](std::size_t) { ++count; });
-    offsets_[i + 1] = count;
+  for_each_block(blocks, [&](std::size_t b) {
+    std::vector<std::uint32_t>& rows = block_rows_[b];
+    rows.clear();
+    for (std::size_t i = b * particle_grain; i < std::min(n, (b + 1) * particle_grain); ++i) {
+      const std::size_t begin = rows.size();
+      for_partners(i, [&](std::size_t j) { rows.push_back(static_cast<std::uint32_t>(j)); });
+      std::sort(rows.begin() + static_cast<std::ptrdiff_t>(begin), rows.end());
+      offsets_[i + 1] = static_cast<std::uint32_t>(rows.size() - begin);
+    }
   });
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   indices_.resize(offsets_[n]);
-  for_each_particle(n, [&](std::size_t i) {
-    std::uint32_t* row = indices_.data() + offsets_[i];
-    std::size_t k = 0;
-    for_partners(i, [&](std::size_t j) { row[k++] = static_cast<std::uint32_t>(j); });
-    std::sort(row, row + k);
+  for_each_block(blocks, [&](std::size_t b) {
+    const std::vector<std::uint32_t>& rows = block_rows_[b];
+    std::copy(rows.begin(), rows.end(), indices_.begin() + offsets_[b * particle_grain]);
   });
   build_half_view();
   reference_ = p.positions;
+  image_ = FastImage(p.box.L);
   ++builds_;
 }
 
@@ -147,6 +160,9 @@ void NeighbourList::build_half_view() {
   if (2 * static_cast<std::size_t>(pair_offsets_[n]) != indices_.size())
     throw std::logic_error("neighbour list: rows are not symmetric");
   entry_pair_.resize(indices_.size());
+  const std::size_t padded = (pair_offsets_[n] + pair_padding - 1) / pair_padding * pair_padding;
+  pair_first_.resize(padded);
+  pair_second_.resize(padded);
   for_each_particle(n, [&](std::size_t i) {
     const auto row = neighbours(i);
     const std::size_t upper = upper_begin(i);
@@ -158,25 +174,36 @@ void NeighbourList::build_half_view() {
       if (it == rj.end() || *it != i) throw std::logic_error("neighbour list: rows are not symmetric");
       out[m] = static_cast<std::uint32_t>(pair_offsets_[j] + (static_cast<std::size_t>(it - rj.begin()) - upper_begin(j)));
     }
-    for (std::size_t m = upper; m < row.size(); ++m)
-      out[m] = static_cast<std::uint32_t>(pair_offsets_[i] + (m - upper));
+    for (std::size_t m = upper; m < row.size(); ++m) {
+      const std::size_t id = pair_offsets_[i] + (m - upper);
+      out[m] = static_cast<std::uint32_t>(id);
+      pair_first_[id] = static_cast<std::uint32_t>(i);
+      pair_second_[id] = row[m];
+    }
   });
+  const std::size_t pairs = pair_offsets_[n];
+  for (std::size_t id = pairs; id < pair_first_.size(); ++id) {
+    pair_first_[id] = pairs ? pair_first_[pairs - 1] : 0;
+    pair_second_[id] = pairs ? pair_second_[pairs - 1] : 0;
+  }
 }
 
 double NeighbourList::max_displacement_squared(const Packing& p) const {
-  const FastImage image(p.box.L);
   return reduce_particles(
       p.size(), 0.0,
-      [&](std::size_t i, double& m) {
-        const Vec3 d = image(p.position(i) - load3(reference_, i));
-        m = std::max(m, dot(d, d));
-      },
+      [&](std::size_t i, double& m) { m = std::max(m, displacement_squared(i, p.position(i))); },
       [](double& a, double b) { a = std::max(a, b); });
 }
 
 bool NeighbourList::update(const Packing& p) {
-  const bool stale = reference_.size() != p.positions.size() || max_diameter(p) != built_dmax_ ||
-                     max_displacement_squared(p) > 0.25 * skin_ * skin_;
+  const bool same_shape = reference_.size() == p.positions.size() && p.box.L == image_.L;
+  return update(p, same_shape ? max_displacement_squared(p) : 0.0);
+}
+
+bool NeighbourList::update(const Packing& p, double max_displacement_squared) {
+  const bool stale = reference_.size() != p.positions.size() || p.box.L != image_.L ||
+                     max_diameter(p) != built_dmax_ ||
+                     !(max_displacement_squared <= 0.25 * skin_ * skin_);
   if (stale) build(p);
   return stale;
 }

@@ -17,6 +17,7 @@
 #include <span>
 #include <vector>
 
+#include "fast_image.hpp"
 #include "packing.hpp"
 
 namespace gp {
@@ -33,6 +34,14 @@ class NeighbourList {
   // Rebuilds only if some particle moved more than skin/2 since the last build, the particle
   // count changed or the largest diameter changed. Returns whether it rebuilt.
   bool update(const Packing& p);
+  // For callers that move the particles in a pass of their own (the minimiser's update): the
+  // squared distance from particle i's position at the last build to r (minimum image), and
+  // update() given the largest such value, which skips update()'s pass over the particles.
+  double displacement_squared(std::size_t i, const Vec3& r) const {
+    const Vec3 d = image_(r - load3(reference_, i));
+    return dot(d, d);
+  }
+  bool update(const Packing& p, double max_displacement_squared);
 
   std::span<const std::uint32_t> neighbours(std::size_t i) const {
     return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};
@@ -46,6 +55,13 @@ class NeighbourList {
     return {entry_pair_.data() + offsets_[i], entry_pair_.data() + offsets_[i + 1]};
   }
   std::size_t owned_pairs_begin(std::size_t i) const { return pair_offsets_[i]; }
+  // The two particles (i < j) of every pair id, for kernels that run over pairs rather than
+  // particles. Both spans are padded to a multiple of pair_padding with copies of the last
+  // pair (empty if there are none), so a vector kernel needs no remainder loop; entries
+  // from pairs() on are padding.
+  static constexpr std::size_t pair_padding = 8;
+  std::span<const std::uint32_t> pair_first() const { return pair_first_; }
+  std::span<const std::uint32_t> pair_second() const { return pair_second_; }
   // Position within row i of its first entry with j > i (= row length if none).
   std::size_t upper_begin(std::size_t i) const {
     return (offsets_[i + 1] - offsets_[i]) - (pair_offsets_[i + 1] - pair_offsets_[i]);
@@ -66,7 +82,10 @@ class NeighbourList {
   std::vector<std::uint32_t> indices_;
   std::vector<std::uint32_t> pair_offsets_;  // N + 1: first pair id owned by each particle
   std::vector<std::uint32_t> entry_pair_;    // per full-list entry: its pair id
+  std::vector<std::uint32_t> pair_first_, pair_second_;  // per pair id (padded): i < j
   std::vector<double> reference_;  // positions at the last build
+  std::vector<std::vector<std::uint32_t>> block_rows_;  // build scratch, kept for its capacity
+  FastImage image_{1.0};           // the box at the last build
 };
 
 }  // namespace gp

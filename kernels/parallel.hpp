@@ -26,6 +26,16 @@ void for_each_particle(std::size_t n, const Body& body) {
                     });
 }
 
+// For coarse items that each outweigh a task (blocks of particle_grain particles, say):
+// body(b) for b in [0, blocks), split down to single items.
+template <class Body>  // body(std::size_t b)
+void for_each_block(std::size_t blocks, const Body& body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t b = r.begin(); b != r.end(); ++b) body(b);
+                    });
+}
+
 // Accumulates acc(i, T&) over i in fixed-order chunks, then joins chunks with join(T&, const T&)
 // in a fixed tree. T must be copyable; `identity` is the neutral element.
 template <class T, class Accumulate, class Join>

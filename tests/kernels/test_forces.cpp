@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "kernels/forces.hpp"
 #include "test_support.hpp"
 
@@ -103,6 +105,37 @@ TEST(Forces, FastVariantGivesTheSameForces) {
   const Evaluated e = evaluate(p);
   EXPECT_EQ(fast, e.f);
   EXPECT_EQ(max_force, e.s.max_force);
+}
+
+TEST(Forces, FusedPowersAreTheSumsOverParticles) {
+  const Packing p = test_packing();
+  NeighbourList nlist(0.3);
+  nlist.build(p);
+  Rng rng(17);
+  std::vector<double> v(p.positions.size());
+  for (double& x : v) x = uniform_unit(rng) - 0.5;
+  std::vector<double> f(p.positions.size()), plain(p.positions.size());
+  ForceWorkspace work;
+  const ForcePowers pw = test::with_threads(
+      1, [&] { return compute_forces_and_powers(p, nlist, HookeanContact{1.0}, f, v, work); });
+  EXPECT_EQ(pw.max_force, compute_forces_only(p, nlist, HookeanContact{1.0}, plain));
+  EXPECT_EQ(f, plain);
+  double fv = 0, ff = 0, vv = 0;  // serial sums: another order, so equal to round-off only
+  for (std::size_t c = 0; c < f.size(); ++c) {
+    fv += f[c] * v[c];
+    ff += f[c] * f[c];
+    vv += v[c] * v[c];
+  }
+  EXPECT_NEAR(pw.fv, fv, 1e-12 * (std::abs(fv) + 1));
+  EXPECT_NEAR(pw.ff, ff, 1e-12 * ff);
+  EXPECT_NEAR(pw.vv, vv, 1e-12 * vv);
+  const ForcePowers two = test::with_threads(2, [&] {
+    std::vector<double> f2(f.size());
+    return compute_forces_and_powers(p, nlist, HookeanContact{1.0}, f2, v, work);
+  });
+  EXPECT_EQ(two.fv, pw.fv);
+  EXPECT_EQ(two.ff, pw.ff);
+  EXPECT_EQ(two.vv, pw.vv);
 }
 
 TEST(Forces, AReusedWorkspaceGivesTheSameResults) {
