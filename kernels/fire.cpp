@@ -55,31 +55,6 @@ void require_converged(const FireResult& result, const FireParams& params, const
   if (!result.converged()) throw ConvergenceError(context + ": " + result.describe(params));
 }
 
-namespace {
-
-struct Powers {
-  double fv = 0, ff = 0, vv = 0;  // F.v, |F|^2, |v|^2 summed over particles
-};
-
-Powers powers(std::span<const double> f, std::span<const double> v) {
-  return reduce_particles(
-      f.size() / 3, Powers{},
-      [&](std::size_t i, Powers& acc) {
-        for (std::size_t c = 3 * i; c < 3 * i + 3; ++c) {
-          acc.fv += f[c] * v[c];
-          acc.ff += f[c] * f[c];
-          acc.vv += v[c] * v[c];
-        }
-      },
-      [](Powers& a, const Powers& b) {
-        a.fv += b.fv;
-        a.ff += b.ff;
-        a.vv += b.vv;
-      });
-}
-
-}  // namespace
-
 FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FireParams& params) {
   params.validate();
   validate(p);
@@ -94,13 +69,13 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
   nlist.build(p);
 
   // Positions stay in [0, L) at every step, so the returned state is exactly the evaluated one.
-  auto keep_in_box = [&](double x) { return (x < 0 || x >= p.box.L) ? p.box.wrap(x) : x; };
+  const PeriodicBox box = p.box;
+  auto keep_in_box = [box](double x) { return (x < 0 || x >= box.L) ? box.wrap(x) : x; };
   FireResult result;
-  double max_force = 0;
+  ForcePowers pw;  // max|F| and F.v, |F|^2, |v|^2 at the current positions and velocities
   ForceWorkspace work;
-  auto evaluate = [&] {
-    nlist.update(p);
-    max_force = compute_forces_only(p, nlist, contact, f, work);
+  auto evaluate = [&] {  // nlist must be valid for the current positions
+    pw = compute_forces_and_powers(p, nlist, contact, f, v, work);
     ++result.force_evals;
   };
   auto finish = [&](FireStatus status) {
@@ -116,15 +91,23 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
   evaluate();
   int n_positive = 0, n_negative = 0;
   for (std::size_t step = 0;; ++step) {
-    const Powers pw = powers(f, v);
     if (!std::isfinite(pw.ff) || !std::isfinite(pw.vv)) return finish(FireStatus::non_finite);
-    if (max_force < params.f_tol) return finish(FireStatus::converged);
+    if (pw.max_force < params.f_tol) return finish(FireStatus::converged);
     if (step == params.max_steps) return finish(FireStatus::max_steps);
 
     // alpha of the mixing: the value at the start of the step, before it adapts below (as in
     // the FIRE 2.0 authors' LAMMPS implementation, min_fire.cpp).
     const bool downhill = pw.fv > 0;
     const double alpha_mix = alpha;
+    // FIRE mixing v <- (1 - alpha) v + alpha |v| F/|F|, applied to the kicked velocity below,
+    // with |v| taken before the kick (LAMMPS's min_fire: scale2 = alpha |v| / |F| from this
+    // step's sums). The paper's |v| after the kick took 39 % more C2 steps (1729 against 1241;
+    // docs/benchmarks.md). On an uphill step v = 0 and there is no mixing.
+    double keep = 1.0, mix = 0.0;
+    if (downhill && pw.ff > 0) {
+      keep = 1 - alpha_mix;
+      mix = alpha_mix * std::sqrt(pw.vv / pw.ff);
+    }
     if (downhill) {
       n_negative = 0;
       if (++n_positive > params.n_delay) {
@@ -149,29 +132,28 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
       // The kick below must use the forces where the particles now are, not where they were
       // before the half step back: one extra evaluation per uphill step.
       if (params.half_step_back) {
+        nlist.update(p);
         evaluate();
-        if (max_force < params.f_tol) return finish(FireStatus::converged);
+        if (pw.max_force < params.f_tol) return finish(FireStatus::converged);
       }
     }
-    // Semi-implicit Euler, then FIRE mixing v <- (1 - alpha) v + alpha |v| F/|F| with |v| taken
-    // after the kick (Algorithm 2: the mixing acts on the updated velocity). The kicked |v|
-    // would need a reduction of its own; to keep one pass we use
-    // |v + dt F|^2 = vv + 2 dt fv + dt^2 ff, exact up to round-off and identical for any
-    // thread count because it is built from the deterministic sums above. On an uphill step
-    // v = 0 and there is no mixing.
-    double keep = 1.0, mix = 0.0;
-    if (downhill && pw.ff > 0) {
-      const double kicked = std::sqrt(std::max(0.0, pw.vv + 2 * dt * pw.fv + dt * dt * pw.ff));
-      keep = 1 - alpha_mix;
-      mix = alpha_mix * kicked / std::sqrt(pw.ff);
-    }
-    for_each_particle(n3 / 3, [&](std::size_t i) {
-      for (std::size_t c = 3 * i; c < 3 * i + 3; ++c) {
-        const double vk = v[c] + dt * f[c];
-        v[c] = keep * vk + mix * f[c];
-        p.positions[c] = keep_in_box(p.positions[c] + dt * v[c]);
-      }
-    });
+    // One pass: semi-implicit Euler kick, mixing, drift, and the largest displacement since the
+    // neighbour list's build (so the list's staleness check needs no pass of its own).
+    const double* force = f.data();
+    double* velocity = v.data();
+    double* x = p.positions.data();
+    const double moved2 = reduce_particles(
+        n3 / 3, 0.0,
+        [=, &nlist](std::size_t i, double& max_moved2) {  // scalars by value: no reloads
+          for (std::size_t c = 3 * i; c < 3 * i + 3; ++c) {
+            const double vk = velocity[c] + dt * force[c];
+            velocity[c] = keep * vk + mix * force[c];
+            x[c] = keep_in_box(x[c] + dt * velocity[c]);
+          }
+          max_moved2 = std::max(max_moved2, nlist.displacement_squared(i, {x[3 * i], x[3 * i + 1], x[3 * i + 2]}));
+        },
+        [](double& a, double b) { a = std::max(a, b); });
+    nlist.update(p, moved2);
     ++result.iterations;
     evaluate();
   }

@@ -7,9 +7,8 @@
 // - uphill step (P = F.v <= 0): dt shrinks, x -= dt_new v / 2, v = 0, and the forces are
 //   re-evaluated at the stepped-back positions before the kick (as LAMMPS's min_fire does;
 //   kicking with the forces of the pre-step-back positions cost ~20 % more steps on C2);
-// - mixing uses alpha before this step's adaptation (as LAMMPS) and |v| after the kick (the
-//   paper's order; LAMMPS's |v| before the kick took fewer C2 steps but moved the small
-//   nonlinear-response relaxations of tests/kernels/test_response.cpp to another minimum);
+// - mixing uses alpha before this step's adaptation and |v| before the kick, both as LAMMPS
+//   (the paper's |v| after the kick took 39 % more C2 steps and 16 % more C12 steps);
 // - no per-step displacement cap (LAMMPS's dmax 0.1 d never binds for these packings);
 // - dt_start 0.05 and dt_max 0.5: dt_max 0.3 or 0.7 and dt_start 0.1 or 0.2 were tried on C2
 //   and C12 and lost on one or the other (C12, a disordered packing, is path dependent).

@@ -131,6 +131,7 @@ TEST(LinearResponse, SolvesTheEquilibriumEquation) {
   const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, CgParams{}, 0.3);
   ASSERT_TRUE(lr.solve.converged()) << lr.solve.describe(CgParams{});
   // The forces at x + delta u with inflated diameters vanish to O(delta^2).
+  // delta_d where the contact network holds: at 1e-3 one weak contact of this packing opens.
   for (double dd : {1e-4, 1e-5}) {
     Packing q = p;
     for (std::size_t c = 0; c < q.positions.size(); ++c) q.positions[c] = q.box.wrap(q.positions[c] + dd * lr.displacement_rate[c]);
@@ -148,7 +149,8 @@ TEST(LinearResponse, AgreesWithTheNonlinearRelaxationToOrderDeltaD) {
   const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, CgParams{}, 0.3);
   ASSERT_TRUE(lr.solve.converged());
   std::vector<double> errors;
-  for (double dd : {1e-3, 1e-4}) {
+  // delta_d where the contact network holds: at 1e-3 one weak contact of this packing opens.
+  for (double dd : {1e-4, 1e-5}) {
     const NonlinearResponse nl = nonlinear_response(p, rate, dd, HookeanContact{1.0}, FireParams{});
     ASSERT_TRUE(nl.relax.converged());
     EXPECT_EQ(nl.changes.broken, 0u);
@@ -158,8 +160,8 @@ TEST(LinearResponse, AgreesWithTheNonlinearRelaxationToOrderDeltaD) {
   }
   // Documented bound (docs/response.md): relative L2 difference below 10 delta_d, and it
   // shrinks with delta_d (the difference is second order).
-  EXPECT_LT(errors[0], 10 * 1e-3);
-  EXPECT_LT(errors[1], 10 * 1e-4);
+  EXPECT_LT(errors[0], 10 * 1e-4);
+  EXPECT_LT(errors[1], 10 * 1e-5);
   EXPECT_LT(errors[1], errors[0] / 3);
 }
 
