@@ -1,6 +1,7 @@
 #include "conjugate_gradient.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -94,6 +95,19 @@ std::vector<Block3> inverse_blocks(const HessianOperator& h) {
   return inv;
 }
 
+// What one fused CG pass accumulates: |r|^2 and the active sum of z = M r (z's projection
+// needs its mean). Each field adds the same per-particle terms in the same fixed tree as a
+// separate reduction would, so fusing changes no bits.
+struct PassSums {
+  double rr = 0;
+  Vec3 z;
+};
+
+void join(PassSums& a, const PassSums& b) {
+  a.rr += b.rr;
+  a.z += b.z;
+}
+
 }  // namespace
 
 CgResult solve_cg(const HessianOperator& h, std::span<const double> b_in, std::span<double> x,
@@ -102,24 +116,40 @@ CgResult solve_cg(const HessianOperator& h, std::span<const double> b_in, std::s
   const auto start = std::chrono::steady_clock::now();
   const std::size_t dim = h.dimension(), n = dim / 3;
   const std::vector<bool>& active = h.active();
+  const auto n_active = static_cast<double>(std::count(active.begin(), active.end(), true));
   const std::size_t max_iter = params.max_iterations ? params.max_iterations : 10 * dim;
   std::vector<double> b(b_in.begin(), b_in.end()), r(dim), z(dim), d(dim), hd(dim);
   project(b, active);
   project(x, active);
   const std::vector<Block3> inv = params.precondition ? inverse_blocks(h) : std::vector<Block3>{};
-  auto precondition = [&](std::span<const double> in, std::span<double> out) {
-    if (params.precondition)
-      for_each_particle(n, [&](std::size_t i) { store3(out, i, apply_block(inv[i], load3(in, i))); });
-    else
-      std::copy(in.begin(), in.end(), out.begin());
-    project(out, active);
+  // z_i = M r_i, accumulating the sums of the pass.
+  auto precondition = [&](std::size_t i, const Vec3& ri, PassSums& acc) {
+    acc.rr += dot(ri, ri);
+    const Vec3 zi = params.precondition ? apply_block(inv[i], ri) : ri;
+    store3(z, i, zi);
+    if (active[i]) acc.z += zi;
+  };
+  // Projects z (removes its active mean, zeroes rattlers) and returns r.z, in one pass.
+  auto project_z = [&](const PassSums& s) {
+    const Vec3 mean = n_active > 0 ? (1.0 / n_active) * s.z : Vec3{};
+    return reduce_particles(
+        n, 0.0,
+        [&](std::size_t i, double& rz) {
+          const Vec3 zi = active[i] ? load3(z, i) - mean : Vec3{};
+          store3(z, i, zi);
+          rz += dot(load3(r, i), zi);
+        },
+        [](double& a, double b) { a += b; });
+  };
+  auto true_residual = [&] {
+    h.apply(x, hd);
+    for (std::size_t c = 0; c < dim; ++c) r[c] = b[c] - hd[c];
+    project(r, active);
   };
   const double b_norm = std::sqrt(dot(b, b));
   CgResult result;
   auto finish = [&](CgStatus status) {
-    h.apply(x, hd);
-    for (std::size_t c = 0; c < dim; ++c) r[c] = b[c] - hd[c];
-    project(r, active);
+    true_residual();
     result.rel_residual = b_norm > 0 ? std::sqrt(dot(r, r)) / b_norm : 0.0;
     result.status = status;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -130,43 +160,45 @@ CgResult solve_cg(const HessianOperator& h, std::span<const double> b_in, std::s
     return finish(CgStatus::converged);
   }
 
-  // r = b - H x from scratch; also used to restart when the recursive residual has drifted
-  // below the target while the true one has not.
+  // r = b - H x from scratch, d = z; also used to restart when the recursive residual has
+  // drifted below the target while the true one has not. Returns |r|^2.
   double rz = 0;
   auto restart = [&] {
-    h.apply(x, hd);
-    for (std::size_t c = 0; c < dim; ++c) r[c] = b[c] - hd[c];
-    project(r, active);
-    precondition(r, z);
+    true_residual();
+    const PassSums s = reduce_particles(
+        n, PassSums{}, [&](std::size_t i, PassSums& acc) { precondition(i, load3(r, i), acc); }, join);
+    rz = project_z(s);
     d = z;
-    rz = dot(r, z);
+    return s.rr;
   };
-  restart();
+  double rr = restart();
   const double target = params.rel_tol * b_norm;
   int restarts = 0;
+  // Four passes over the vectors per iteration: H d with d.Hd; the x and r updates with
+  // z = M r and its sums; z's projection with r.z; the new direction.
   for (std::size_t it = 0; it < max_iter; ++it) {
-    if (std::sqrt(dot(r, r)) <= target) {
-      restart();
-      if (std::sqrt(dot(r, r)) <= target) return finish(CgStatus::converged);
+    if (std::sqrt(rr) <= target) {
+      rr = restart();
+      if (std::sqrt(rr) <= target) return finish(CgStatus::converged);
       if (++restarts > 5) return finish(CgStatus::max_iterations);  // round-off floor reached
     }
-    h.apply(d, hd);
-    const double curvature = dot(d, hd);
+    const double curvature = h.apply_and_dot(d, hd);
     if (!(curvature > 0) || !std::isfinite(rz)) return finish(CgStatus::breakdown);
     const double alpha = rz / curvature;
-    for_each_particle(n, [&](std::size_t i) {
-      for (std::size_t c = 3 * i; c < 3 * i + 3; ++c) {
-        x[c] += alpha * d[c];
-        r[c] -= alpha * hd[c];
-      }
-    });
-    precondition(r, z);
-    const double rz_next = dot(r, z);
+    const PassSums s = reduce_particles(
+        n, PassSums{},
+        [&](std::size_t i, PassSums& acc) {
+          const Vec3 xi = load3(x, i) + alpha * load3(d, i), ri = load3(r, i) - alpha * load3(hd, i);
+          store3(x, i, xi);
+          store3(r, i, ri);
+          precondition(i, ri, acc);
+        },
+        join);
+    rr = s.rr;
+    const double rz_next = project_z(s);
     const double beta = rz_next / rz;
     rz = rz_next;
-    for_each_particle(n, [&](std::size_t i) {
-      for (std::size_t c = 3 * i; c < 3 * i + 3; ++c) d[c] = z[c] + beta * d[c];
-    });
+    for_each_particle(n, [&](std::size_t i) { store3(d, i, load3(z, i) + beta * load3(d, i)); });
     ++result.iterations;
   }
   return finish(CgStatus::max_iterations);

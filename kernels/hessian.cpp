@@ -50,14 +50,27 @@ HessianOperator::HessianOperator(const Packing& p, const NeighbourList& nlist,
   });
 }
 
+Vec3 HessianOperator::row_product(std::span<const double> u, std::size_t i) const {
+  const Vec3 ui = load3(u, i);
+  Vec3 acc;
+  for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e)
+    acc += apply_block(block_[e], ui - load3(u, partner_[e]));
+  return acc;
+}
+
 void HessianOperator::apply(std::span<const double> u, std::span<double> out) const {
-  for_each_particle(offsets_.size() - 1, [&](std::size_t i) {
-    const Vec3 ui = load3(u, i);
-    Vec3 acc;
-    for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e)
-      acc += apply_block(block_[e], ui - load3(u, partner_[e]));
-    store3(out, i, acc);
-  });
+  for_each_particle(offsets_.size() - 1, [&](std::size_t i) { store3(out, i, row_product(u, i)); });
+}
+
+double HessianOperator::apply_and_dot(std::span<const double> u, std::span<double> out) const {
+  return reduce_particles(
+      offsets_.size() - 1, 0.0,
+      [&](std::size_t i, double& s) {
+        const Vec3 hu = row_product(u, i);
+        store3(out, i, hu);
+        s += dot(load3(u, i), hu);
+      },
+      [](double& s, double t) { s += t; });
 }
 
 }  // namespace gp

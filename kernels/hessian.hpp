@@ -28,6 +28,9 @@ class HessianOperator {
 
   // out = H u (both 3N). Deterministic for any thread count.
   void apply(std::span<const double> u, std::span<double> out) const;
+  // out = H u, and returns u . H u from the same pass (CG's curvature). The sum runs over
+  // reduce_particles' fixed tree, so it has the bits of a separate particle-wise dot product.
+  double apply_and_dot(std::span<const double> u, std::span<double> out) const;
   // The 3x3 diagonal block of particle i, sum_j K_ij (for block-Jacobi preconditioning).
   const Block3& diagonal_block(std::size_t i) const { return diagonal_[i]; }
   std::size_t dimension() const { return 3 * (offsets_.size() - 1); }
@@ -35,6 +38,8 @@ class HessianOperator {
   const std::vector<bool>& active() const { return active_; }
 
  private:
+  Vec3 row_product(std::span<const double> u, std::size_t i) const;  // (H u)_i
+
   std::vector<bool> active_;
   std::vector<std::size_t> offsets_;   // CSR rows over active contacts
   std::vector<std::uint32_t> partner_;

@@ -85,6 +85,22 @@ TEST(Hessian, IsSymmetric) {
   EXPECT_NEAR(bha, ahb, 1e-12 * std::abs(bha));
 }
 
+TEST(Hessian, FusedCurvatureMatchesTheSeparateProduct) {
+  const Packing p = test::jittered_fcc(5, 0.76, 0.05, 8);  // 500 particles: two reduce chunks
+  NeighbourList nlist(0.3);
+  nlist.build(p);
+  const HessianOperator h(p, nlist, HookeanContact{1.0}, std::vector<bool>(p.size(), true));
+  Rng rng(9);
+  std::vector<double> u(p.positions.size()), hu(u.size()), fused(u.size());
+  for (double& x : u) x = uniform_unit(rng) - 0.5;
+  h.apply(u, hu);
+  const double curvature = h.apply_and_dot(u, fused);
+  EXPECT_EQ(fused, hu);
+  double serial = 0;  // another summation order: equal to round-off
+  for (std::size_t c = 0; c < u.size(); ++c) serial += u[c] * hu[c];
+  EXPECT_NEAR(curvature, serial, 1e-13 * std::abs(serial));
+}
+
 TEST(Stress, ParticleStressesAddUpToTheVirial) {
   const Packing& p = relaxed_defected();
   NeighbourList nlist(0.3);
@@ -161,6 +177,24 @@ TEST(LinearResponse, AgreesWithTheNonlinearRelaxationToOrderDeltaD) {
   EXPECT_LT(errors[0], 10 * 1e-3);
   EXPECT_LT(errors[1], 10 * 1e-4);
   EXPECT_LT(errors[1], errors[0] / 3);
+}
+
+TEST(LinearResponse, BitIdenticalForOneAndTwoThreads) {
+  // 1900 particles: eight chunks for the fused CG reductions to split between threads.
+  Packing p = remove_sites(make_fcc({8, 0.742}), 148, 5, 0.742);
+  ASSERT_TRUE(minimise_fire(p, HookeanContact{1.0}, FireParams{}).converged());
+  const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
+  for (bool precondition : {true, false}) {
+    CgParams cg;
+    cg.precondition = precondition;
+    auto solve = [&] { return linear_response(p, rate, HookeanContact{1.0}, cg, 0.3); };
+    const LinearResponse one = test::with_threads(1, solve), two = test::with_threads(2, solve);
+    ASSERT_TRUE(one.solve.converged());
+    EXPECT_EQ(one.solve.iterations, two.solve.iterations);
+    EXPECT_EQ(one.solve.rel_residual, two.solve.rel_residual);
+    EXPECT_EQ(one.displacement_rate, two.displacement_rate);
+    EXPECT_EQ(flatten(one.stress_rate), flatten(two.stress_rate));
+  }
 }
 
 TEST(LinearResponse, PerfectCrystalRespectsCubicSymmetry) {
