@@ -5,15 +5,12 @@
 // LAMMPS atom type 2), so that both sides inflate the same particle.
 #include <cstddef>
 
-#include "kernels/contacts.hpp"
 #include "kernels/perturbation.hpp"
 
 namespace gp::bench {
 
 inline std::size_t response_source(const Packing& relaxed, double skin) {
-  NeighbourList nlist(skin);
-  nlist.build(relaxed);
-  return central_particle(relaxed, contact_network(relaxed, nlist).rattler);
+  return central_particle(relaxed, response_state(relaxed, skin).network.rattler);
 }
 
 }  // namespace gp::bench

@@ -14,6 +14,7 @@ add_library(greenpack_kernels STATIC
   stress.cpp
   perturbation.cpp
   linear_response.cpp
+  response_state.cpp
   generation.cpp
 )
 target_include_directories(greenpack_kernels PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,18 +6,6 @@
 #include "parallel.hpp"
 
 namespace gp {
-namespace {
-
-bool in_contact(const Packing& p, std::size_t i, std::size_t j, double* overlap = nullptr) {
-  const Vec3 rij = p.box.separation(p.position(i), p.position(j));
-  const double dij = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]);
-  const double r2 = dot(rij, rij);
-  if (r2 >= dij * dij) return false;
-  if (overlap) *overlap = dij - std::sqrt(r2);
-  return true;
-}
-
-}  // namespace
 
 ContactNetwork contact_network(const Packing& p, const NeighbourList& nlist) {
   const std::size_t n = p.size();

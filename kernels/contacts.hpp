@@ -4,6 +4,7 @@
 // Two particles are in contact when r_ij < d_ij. Rattlers are found iteratively: a particle
 // with fewer than 4 contacts (the minimum for a frictionless sphere to be stable in 3D) is
 // removed together with its contacts, and the count is repeated until no particle changes.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -13,6 +14,17 @@
 #include "packing.hpp"
 
 namespace gp {
+
+// Whether i and j touch (r_ij < d_ij, minimum image); if so and `overlap` is given, stores
+// d_ij - r_ij there.
+inline bool in_contact(const Packing& p, std::size_t i, std::size_t j, double* overlap = nullptr) {
+  const Vec3 rij = p.box.separation(p.position(i), p.position(j));
+  const double dij = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]);
+  const double r2 = dot(rij, rij);
+  if (r2 >= dij * dij) return false;
+  if (overlap) *overlap = dij - std::sqrt(r2);
+  return true;
+}
 
 struct ContactStats {
   std::size_t particles = 0;

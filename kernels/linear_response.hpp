@@ -9,6 +9,7 @@
 #include "conjugate_gradient.hpp"
 #include "contacts.hpp"
 #include "perturbation.hpp"
+#include "response_state.hpp"
 
 namespace gp {
 
@@ -19,8 +20,12 @@ struct LinearResponse {
   std::size_t rattlers = 0;
 };
 
-// Throws std::invalid_argument if a source is a rattler (it carries no load to perturb).
-// Does not throw on solver failure: check solve.status (require_converged).
+// At `relaxed`, whose neighbour list and contact network `state` holds. Throws
+// std::invalid_argument if a source is a rattler (it carries no load to perturb). Does not
+// throw on solver failure: check solve.status (require_converged).
+LinearResponse linear_response(const Packing& relaxed, const ResponseState& state, std::span<const double> rate,
+                               const HookeanContact& contact, const CgParams& cg);
+// The same, building the state with neighbour-list skin `skin`.
 LinearResponse linear_response(const Packing& relaxed, std::span<const double> rate,
                                const HookeanContact& contact, const CgParams& cg, double skin);
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <utility>
 
 #include "parallel.hpp"
 
@@ -68,46 +67,35 @@ std::vector<double> source_force(const Packing& p, const NeighbourList& nlist,
 
 namespace {
 
-std::vector<std::pair<std::uint32_t, std::uint32_t>> contact_pairs(const Packing& p, double skin) {
-  NeighbourList nlist(skin);
-  nlist.build(p);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::uint32_t j : nlist.neighbours(i)) {
-      if (j <= i) continue;
-      const Vec3 rij = p.box.separation(p.position(i), p.position(j));
-      const double dij = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]);
-      if (dot(rij, rij) < dij * dij) pairs.emplace_back(static_cast<std::uint32_t>(i), j);
-    }
-  return pairs;  // sorted: i ascending, rows sorted
+// Pairs in contact in `a` (found through a's neighbour list) that are not in contact in `b`,
+// the same particles in another state.
+std::size_t contacts_lost(const Packing& a, const NeighbourList& a_nlist, const Packing& b) {
+  return reduce_particles(
+      a.size(), std::size_t{0},
+      [&](std::size_t i, std::size_t& lost) {
+        for (std::uint32_t j : a_nlist.neighbours(i)) lost += j > i && in_contact(a, i, j) && !in_contact(b, i, j);
+      },
+      [](std::size_t& x, std::size_t y) { x += y; });
 }
 
 }  // namespace
 
-ContactChanges contact_changes(const Packing& before, const Packing& after, double skin) {
-  const auto a = contact_pairs(before, skin), b = contact_pairs(after, skin);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> only;
-  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(only));
-  ContactChanges c;
-  c.broken = only.size();
-  only.clear();
-  std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(only));
-  c.made = only.size();
-  return c;
+ContactChanges contact_changes(const Packing& before, const NeighbourList& before_nlist, const Packing& after,
+                               const NeighbourList& after_nlist) {
+  return {contacts_lost(before, before_nlist, after), contacts_lost(after, after_nlist, before)};
 }
 
-NonlinearResponse nonlinear_response(const Packing& relaxed, std::span<const double> rate, double delta_d,
-                                     const HookeanContact& contact, const FireParams& fire) {
+NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState& state, std::span<const double> rate,
+                                     double delta_d, const HookeanContact& contact, const FireParams& fire) {
   if (!(delta_d > 0 && std::isfinite(delta_d))) throw std::invalid_argument("delta_d must be positive");
   NonlinearResponse out;
   out.final = relaxed;
   for (std::size_t i = 0; i < relaxed.size(); ++i) out.final.diameters[i] += delta_d * rate[i];
   out.relax = minimise_fire(out.final, contact, fire);
   const double volume = volume_per_particle(relaxed);
-  NeighbourList before(fire.skin), after(fire.skin);
-  before.build(relaxed);
+  NeighbourList after(fire.skin);
   after.build(out.final);
-  const auto s0 = per_particle_stress(relaxed, before, contact, volume);
+  const auto s0 = per_particle_stress(relaxed, state.nlist, contact, volume);
   const auto s1 = per_particle_stress(out.final, after, contact, volume);
   out.stress_change.resize(relaxed.size());
   out.displacement.resize(3 * relaxed.size());
@@ -117,8 +105,13 @@ NonlinearResponse nonlinear_response(const Packing& relaxed, std::span<const dou
     store3(out.displacement, i, d);
     out.max_displacement = std::max(out.max_displacement, norm(d));
   }
-  out.changes = contact_changes(relaxed, out.final, fire.skin);
+  out.changes = contact_changes(relaxed, state.nlist, out.final, after);
   return out;
+}
+
+NonlinearResponse nonlinear_response(const Packing& relaxed, std::span<const double> rate, double delta_d,
+                                     const HookeanContact& contact, const FireParams& fire) {
+  return nonlinear_response(relaxed, response_state(relaxed, fire.skin), rate, delta_d, contact, fire);
 }
 
 }  // namespace gp

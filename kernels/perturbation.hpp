@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fire.hpp"
+#include "response_state.hpp"
 #include "stress.hpp"
 
 namespace gp {
@@ -31,8 +32,10 @@ struct ContactChanges {
   std::size_t broken = 0;  // in contact before, not after
   std::size_t made = 0;    // not in contact before, in contact after
 };
-// Compares the contact sets of two states of the same particles.
-ContactChanges contact_changes(const Packing& before, const Packing& after, double skin);
+// Compares the contact sets of two states of the same particles, each with a neighbour list
+// built for it.
+ContactChanges contact_changes(const Packing& before, const NeighbourList& before_nlist, const Packing& after,
+                               const NeighbourList& after_nlist);
 
 struct NonlinearResponse {
   Packing final;                       // relaxed with the inflated diameters
@@ -43,8 +46,12 @@ struct NonlinearResponse {
   double max_displacement = 0;         // d
 };
 
-// Inflates the sources by delta_d * rate and relaxes with FIRE from `relaxed` (same box).
-// Does not throw on non-convergence: check relax.status (require_converged).
+// Inflates the sources by delta_d * rate and relaxes with FIRE from `relaxed` (same box), whose
+// neighbour list `state` holds (for the initial stress and contact set). Does not throw on
+// non-convergence: check relax.status (require_converged).
+NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState& state, std::span<const double> rate,
+                                     double delta_d, const HookeanContact& contact, const FireParams& fire);
+// The same, building the state with the FIRE skin.
 NonlinearResponse nonlinear_response(const Packing& relaxed, std::span<const double> rate, double delta_d,
                                      const HookeanContact& contact, const FireParams& fire);
 

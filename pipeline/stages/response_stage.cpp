@@ -77,19 +77,18 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
     throw std::invalid_argument(s.str());
   }
   ResponseResult out;
+  // One neighbour list and contact network for the source choice and every run.
+  const ResponseState state = response_state(p, spec.fire.skin);
   // Rattlers are passed over as sources: they carry no load (docs/response.md).
-  NeighbourList nlist(spec.fire.skin);
-  nlist.build(p);
-  const std::vector<bool> rattler = contact_network(p, nlist).rattler;
-  out.centre = central_particle(p, rattler);
-  out.sources = source_particles(p, spec.radius, rattler);
+  out.centre = central_particle(p, state.network.rattler);
+  out.sources = source_particles(p, spec.radius, state.network.rattler);
   out.slab = slab_for(spec, rp);
   const std::vector<double> rate = inflation_rate(p.size(), out.sources);
   const HookeanContact contact{rp.spec.k};
   for (ResponseMethod method : spec.methods) {
     if (method == ResponseMethod::linear) {
       // One solve serves every delta_d: the response is linear in it.
-      const LinearResponse lr = linear_response(p, rate, contact, spec.cg, spec.fire.skin);
+      const LinearResponse lr = linear_response(p, state, rate, contact, spec.cg);
       require_converged(lr.solve, spec.cg, "perturb linear (" + context + ")");
       for (double dd : spec.delta_d) {
         ResponseRun run;
@@ -108,7 +107,7 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
       }
     } else {
       for (double dd : spec.delta_d) {
-        NonlinearResponse nl = nonlinear_response(p, rate, dd, contact, spec.fire);
+        NonlinearResponse nl = nonlinear_response(p, state, rate, dd, contact, spec.fire);
         std::ostringstream where;
         where << "perturb nonlinear (" << context << ", delta_d " << dd << ")";
         require_converged(nl.relax, spec.fire, where.str());

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iterator>
+
 #include "kernels/fire.hpp"
 #include "kernels/hessian.hpp"
 #include "kernels/linear_response.hpp"
@@ -245,6 +248,37 @@ TEST(NonlinearResponse, PerfectCrystalContactChangesAsDocumented) {
   EXPECT_EQ(broken(0.742, 1e-3), 0u);
   EXPECT_EQ(broken(0.742, 1e-2), 24u);
   EXPECT_EQ(broken(0.76, 1e-2), 0u);
+}
+
+TEST(NonlinearResponse, ContactChangesMatchABruteForceCount) {
+  // Two states of the same particles: the relaxed packing, and one jittered with grown
+  // diameters, so that contacts both open and close.
+  const Packing& before = relaxed_defected();
+  Packing after = before;
+  jitter_positions(after, 0.05, 17);
+  for (double& d : after.diameters) d *= 1.01;
+  auto contacts = [](const Packing& p) {  // all pairs, independent of neighbour lists
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        const Vec3 r = p.box.separation(p.position(i), p.position(j));
+        const double dij = 0.5 * (p.diameters[i] + p.diameters[j]);
+        if (norm(r) < dij) out.emplace_back(i, j);
+      }
+    return out;
+  };
+  const auto a = contacts(before), b = contacts(after);
+  std::vector<std::pair<std::size_t, std::size_t>> broken, made;
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(broken));
+  std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(made));
+  ASSERT_GT(broken.size(), 0u);
+  ASSERT_GT(made.size(), 0u);
+  NeighbourList nb(0.3), na(0.3);
+  nb.build(before);
+  na.build(after);
+  const ContactChanges c = contact_changes(before, nb, after, na);
+  EXPECT_EQ(c.broken, broken.size());
+  EXPECT_EQ(c.made, made.size());
 }
 
 TEST(Perturbation, SourceIsNearestTheCentreAndRadiusAddsNeighbours) {

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "io/response_file.hpp"
+#include "kernels/linear_response.hpp"
 #include "stages/response_stage.hpp"
 
 namespace gp {
@@ -62,6 +63,33 @@ TEST(ResponseStage, RescaledCutsCollapseOverDeltaD) {
     }
   }
   EXPECT_EQ(r.runs[3].contacts_broken, 0u);
+}
+
+TEST(ResponseStage, SharedStateGivesTheBitsOfSeparateCalls) {
+  // The stage builds one neighbour list and contact network for the source choice and all its
+  // runs; each kernel call building its own must give the same numbers.
+  ResponseSpec spec = small_spec();
+  spec.delta_d = {1e-4, 1e-3};
+  const ResponseResult r = perturb_packing(small_c(), spec, "test");
+  ASSERT_EQ(r.runs.size(), 4u);
+  const Packing& p = small_c().packing;
+  const HookeanContact contact{small_c().spec.k};
+  const auto rate = inflation_rate(p.size(), r.sources);
+  const LinearResponse lr = linear_response(p, rate, contact, spec.cg, spec.fire.skin);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double dd = spec.delta_d[k];
+    const ResponseRun& linear = r.runs[k];
+    for (std::size_t c = 0; c < lr.displacement_rate.size(); ++c)
+      ASSERT_EQ(linear.displacement[c], lr.displacement_rate[c] * dd) << c;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (int c = 0; c < 6; ++c) ASSERT_EQ(linear.stress[i][c], dd * lr.stress_rate[i][c]) << i;
+    const NonlinearResponse nl = nonlinear_response(p, rate, dd, contact, spec.fire);
+    const ResponseRun& nonlinear = r.runs[2 + k];
+    EXPECT_EQ(nonlinear.displacement, nl.displacement);
+    for (std::size_t i = 0; i < p.size(); ++i) ASSERT_EQ(nonlinear.stress[i], nl.stress_change[i]) << i;
+    EXPECT_EQ(nonlinear.contacts_broken, nl.changes.broken);
+    EXPECT_EQ(nonlinear.contacts_made, nl.changes.made);
+  }
 }
 
 TEST(ResponseStage, BadParametersAndUnrelaxedPackingsAreRejected) {
