@@ -16,9 +16,11 @@
 //
 // A documented harness rather than Google Benchmark: every case is run --reps times back to
 // back (default 3) on --threads threads (default 2) and the table gives the median, min and
-// max wall time of the whole call (linear_response: neighbour list, rattlers, Hessian set-up,
-// CG, stress rate; nonlinear_response: FIRE, both stress fields, contact changes) and, for
-// FIRE, the median of the relaxation alone.
+// max wall time of the whole call from the packing (linear_response: neighbour list, rattlers,
+// Hessian set-up, CG, stress rate; nonlinear_response: neighbour lists, FIRE, both stress
+// fields, contact changes), the median of the solver alone (CG or FIRE) and the median of the
+// rest (the set-up). A header line gives the median time of the shared state (neighbour list
+// and rattlers), which the response stage builds once for all its runs.
 //
 // --lammps-dump LABEL=FILE (repeatable) scores LAMMPS's final positions of the same
 // perturbation (bench/lammps/perturb.in writes them) with the same metric; --tsv FILE writes
@@ -113,7 +115,7 @@ struct Reference {
 
 struct Row {
   std::string method, setting;
-  std::vector<double> times, relax_times;
+  std::vector<double> times, relax_times, setup_times;
   std::size_t iterations = 0;
   double residual = NAN;
   bool converged = false;
@@ -212,9 +214,14 @@ int main(int argc, char** argv) {
     gp::ResponseSpec rs;  // slab 0: the response stage's automatic slab
     cx.grid = gp::MapGrid{rs.pixel, gp::slab_for(rs, rp), 0.0};
     const double volume = gp::volume_per_particle(p);
-    gp::NeighbourList nl0(rp.spec.fire.skin);
-    nl0.build(p);
-    const Stress s0 = gp::per_particle_stress(p, nl0, cx.contact, volume);
+    std::vector<double> state_times;
+    for (int k = 0; k < reps; ++k) {
+      const auto t0 = Clock::now();
+      const gp::ResponseState state = gp::response_state(p, rp.spec.fire.skin);
+      state_times.push_back(seconds_since(t0));
+    }
+    const gp::ResponseState state = gp::response_state(p, rp.spec.fire.skin);
+    const Stress s0 = gp::per_particle_stress(p, state.nlist, cx.contact, volume);
 
     std::printf("# bench_response: cells %d, removed %zu, seed %llu: N = %zu, L = %.6f, z = %.6f, rattlers %zu,"
                 " relaxed to max|F| = %.3g\n",
@@ -224,6 +231,8 @@ int main(int argc, char** argv) {
                 " map: six-face mean at h = %.4f, pixel %.2f, slab %.4f\n",
                 cx.source, cx.source + 1, delta_d, rp.spec.k * delta_d / 2, threads, reps, cx.depth, cx.grid.pixel,
                 cx.grid.slab);
+    std::printf("# shared state (neighbour list, rattlers; part of every call's set-up): median %.4f s\n",
+                median(state_times));
 
     // References.
     Reference lin, nl;
@@ -277,6 +286,7 @@ int main(int argc, char** argv) {
           r = run_linear(cx, tol, pre);
           row.times.push_back(seconds_since(t0));
           row.relax_times.push_back(r.solve.seconds);
+          row.setup_times.push_back(row.times.back() - r.solve.seconds);
         }
         row.iterations = r.solve.iterations;
         row.residual = r.solve.rel_residual;
@@ -295,6 +305,7 @@ int main(int argc, char** argv) {
         r = run_fire(cx, tol, 0);
         row.times.push_back(seconds_since(t0));
         row.relax_times.push_back(r.relax.seconds);
+        row.setup_times.push_back(row.times.back() - r.relax.seconds);
       }
       row.iterations = r.relax.iterations;
       row.residual = r.relax.final.max_force;
@@ -327,15 +338,16 @@ int main(int argc, char** argv) {
       rows.push_back(std::move(row));
     }
 
-    std::printf("\n| method | setting | wall time, median (s) | min..max (s) | solver time, median (s) | iterations |"
-                " final residual | error vs linear ref | error vs nonlinear ref | map error vs linear ref |"
-                " map error vs nonlinear ref |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("\n| method | setting | wall time, median (s) | min..max (s) | solver time, median (s) |"
+                " set-up, median (s) | iterations | final residual | error vs linear ref | error vs nonlinear ref |"
+                " map error vs linear ref | map error vs nonlinear ref |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Row& r : rows) {
       if (r.method == "lammps") continue;
       const auto [lo, hi] = std::minmax_element(r.times.begin(), r.times.end());
-      std::printf("| %s | %s%s | %.4f | %.4f..%.4f | %.4f | %zu | %.3g | %.3g | %.3g | %.3g | %.3g |\n", r.method.c_str(),
-                  r.setting.c_str(), r.converged ? "" : (" (" + r.status + ")").c_str(), median(r.times), *lo, *hi,
-                  median(r.relax_times), r.iterations, r.residual, r.err_lin, r.err_nl, r.map_lin, r.map_nl);
+      std::printf("| %s | %s%s | %.4f | %.4f..%.4f | %.4f | %.4f | %zu | %.3g | %.3g | %.3g | %.3g | %.3g |\n",
+                  r.method.c_str(), r.setting.c_str(), r.converged ? "" : (" (" + r.status + ")").c_str(),
+                  median(r.times), *lo, *hi, median(r.relax_times), median(r.setup_times), r.iterations, r.residual,
+                  r.err_lin, r.err_nl, r.map_lin, r.map_nl);
     }
     bool any_lammps = false;
     for (const Row& r : rows) {
@@ -350,12 +362,13 @@ int main(int argc, char** argv) {
     }
     if (!tsv.empty()) {
       std::ofstream out(tsv);
-      out << "method\tsetting\tmedian_s\tsolver_median_s\titerations\tresidual\tconverged\terr_lin\terr_nl\tmap_lin\tmap_nl\n";
+      out << "method\tsetting\tmedian_s\tsolver_median_s\titerations\tresidual\tconverged\terr_lin\terr_nl\tmap_lin\tmap_nl"
+             "\tsetup_median_s\n";
       char buf[512];
       for (const Row& r : rows) {
-        std::snprintf(buf, sizeof buf, "%s\t%s\t%.6g\t%.6g\t%zu\t%.6g\t%d\t%.6g\t%.6g\t%.6g\t%.6g\n", r.method.c_str(),
-                      r.setting.c_str(), median(r.times), median(r.relax_times), r.iterations, r.residual,
-                      r.converged ? 1 : 0, r.err_lin, r.err_nl, r.map_lin, r.map_nl);
+        std::snprintf(buf, sizeof buf, "%s\t%s\t%.6g\t%.6g\t%zu\t%.6g\t%d\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\n",
+                      r.method.c_str(), r.setting.c_str(), median(r.times), median(r.relax_times), r.iterations,
+                      r.residual, r.converged ? 1 : 0, r.err_lin, r.err_nl, r.map_lin, r.map_nl, median(r.setup_times));
         out << buf;
       }
       if (!out) throw std::runtime_error("cannot write " + tsv);
