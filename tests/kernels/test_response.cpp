@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iterator>
+
 #include "kernels/fire.hpp"
 #include "kernels/hessian.hpp"
 #include "kernels/linear_response.hpp"
@@ -85,6 +88,22 @@ TEST(Hessian, IsSymmetric) {
   EXPECT_NEAR(bha, ahb, 1e-12 * std::abs(bha));
 }
 
+TEST(Hessian, FusedCurvatureMatchesTheSeparateProduct) {
+  const Packing p = test::jittered_fcc(5, 0.76, 0.05, 8);  // 500 particles: two reduce chunks
+  NeighbourList nlist(0.3);
+  nlist.build(p);
+  const HessianOperator h(p, nlist, HookeanContact{1.0}, std::vector<bool>(p.size(), true));
+  Rng rng(9);
+  std::vector<double> u(p.positions.size()), hu(u.size()), fused(u.size());
+  for (double& x : u) x = uniform_unit(rng) - 0.5;
+  h.apply(u, hu);
+  const double curvature = h.apply_and_dot(u, fused);
+  EXPECT_EQ(fused, hu);
+  double serial = 0;  // another summation order: equal to round-off
+  for (std::size_t c = 0; c < u.size(); ++c) serial += u[c] * hu[c];
+  EXPECT_NEAR(curvature, serial, 1e-13 * std::abs(serial));
+}
+
 TEST(Stress, ParticleStressesAddUpToTheVirial) {
   const Packing& p = relaxed_defected();
   NeighbourList nlist(0.3);
@@ -165,6 +184,24 @@ TEST(LinearResponse, AgreesWithTheNonlinearRelaxationToOrderDeltaD) {
   EXPECT_LT(errors[1], errors[0] / 3);
 }
 
+TEST(LinearResponse, BitIdenticalForOneAndTwoThreads) {
+  // 1900 particles: eight chunks for the fused CG reductions to split between threads.
+  Packing p = remove_sites(make_fcc({8, 0.742}), 148, 5, 0.742);
+  ASSERT_TRUE(minimise_fire(p, HookeanContact{1.0}, FireParams{}).converged());
+  const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
+  for (bool precondition : {true, false}) {
+    CgParams cg;
+    cg.precondition = precondition;
+    auto solve = [&] { return linear_response(p, rate, HookeanContact{1.0}, cg, 0.3); };
+    const LinearResponse one = test::with_threads(1, solve), two = test::with_threads(2, solve);
+    ASSERT_TRUE(one.solve.converged());
+    EXPECT_EQ(one.solve.iterations, two.solve.iterations);
+    EXPECT_EQ(one.solve.rel_residual, two.solve.rel_residual);
+    EXPECT_EQ(one.displacement_rate, two.displacement_rate);
+    EXPECT_EQ(flatten(one.stress_rate), flatten(two.stress_rate));
+  }
+}
+
 TEST(LinearResponse, PerfectCrystalRespectsCubicSymmetry) {
   const Packing p = make_fcc({6, 0.742});
   const std::size_t s = central_particle(p);
@@ -213,6 +250,37 @@ TEST(NonlinearResponse, PerfectCrystalContactChangesAsDocumented) {
   EXPECT_EQ(broken(0.742, 1e-3), 0u);
   EXPECT_EQ(broken(0.742, 1e-2), 24u);
   EXPECT_EQ(broken(0.76, 1e-2), 0u);
+}
+
+TEST(NonlinearResponse, ContactChangesMatchABruteForceCount) {
+  // Two states of the same particles: the relaxed packing, and one jittered with grown
+  // diameters, so that contacts both open and close.
+  const Packing& before = relaxed_defected();
+  Packing after = before;
+  jitter_positions(after, 0.05, 17);
+  for (double& d : after.diameters) d *= 1.01;
+  auto contacts = [](const Packing& p) {  // all pairs, independent of neighbour lists
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        const Vec3 r = p.box.separation(p.position(i), p.position(j));
+        const double dij = 0.5 * (p.diameters[i] + p.diameters[j]);
+        if (norm(r) < dij) out.emplace_back(i, j);
+      }
+    return out;
+  };
+  const auto a = contacts(before), b = contacts(after);
+  std::vector<std::pair<std::size_t, std::size_t>> broken, made;
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(broken));
+  std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(made));
+  ASSERT_GT(broken.size(), 0u);
+  ASSERT_GT(made.size(), 0u);
+  NeighbourList nb(0.3), na(0.3);
+  nb.build(before);
+  na.build(after);
+  const ContactChanges c = contact_changes(before, nb, after, na);
+  EXPECT_EQ(c.broken, broken.size());
+  EXPECT_EQ(c.made, made.size());
 }
 
 TEST(Perturbation, SourceIsNearestTheCentreAndRadiusAddsNeighbours) {
