@@ -30,7 +30,6 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -43,23 +42,19 @@
 #include "kernels/linear_response.hpp"
 #include "kernels/stress_maps.hpp"
 #include "lammps/lammps_io.hpp"
+#include "relative_error.hpp"
 #include "response_source.hpp"
 #include "stages/packing_stages.hpp"
 #include "stages/response_stage.hpp"
+#include "wall_clock.hpp"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using gp::bench::Clock;
+using gp::bench::median;
+using gp::bench::rel_l2;
+using gp::bench::seconds_since;
 using Stress = std::vector<gp::SymTensor>;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double rel_l2(const Stress& a, const Stress& ref) {
   double num = 0, den = 0;
@@ -69,17 +64,6 @@ double rel_l2(const Stress& a, const Stress& ref) {
       num += d * d;
       den += ref[i][c] * ref[i][c];
     }
-  return std::sqrt(num / den);
-}
-
-double rel_l2(const gp::StressMap& a, const gp::StressMap& ref) {
-  double num = 0, den = 0;
-  for (std::size_t k = 0; k < ref.value.size(); ++k) {
-    if (!std::isfinite(ref.value[k]) || !std::isfinite(a.value[k])) continue;  // empty pixels
-    const double d = a.value[k] - ref.value[k];
-    num += d * d;
-    den += ref.value[k] * ref.value[k];
-  }
   return std::sqrt(num / den);
 }
 

@@ -11,21 +11,21 @@
 //
 // The f_tol of PROTOCOL.md is absolute (1e-13 k d at k = 1); every case here uses
 // f_tol = 1e-13 k, except the rows marked "unscaled", which keep 1e-13 to show what happens.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
-#include <map>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "kernels/box.hpp"
+#include "relative_error.hpp"
 #include "render/line_plot.hpp"
 #include "stages/packing_stages.hpp"
 #include "stages/response_stage.hpp"
+#include "wall_clock.hpp"
 
 namespace {
 
@@ -34,9 +34,7 @@ using gp::ResponseMethod;
 const double kPhiFcc = std::sqrt(2.0) * M_PI / 6.0;
 const double kDepth = 3.0 * std::sqrt(2.0);  // h = 3 sqrt2; L/2 = 5.5 for cells = 8
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using gp::bench::seconds_since;
 
 struct Config {
   int cells = 8;
@@ -59,7 +57,7 @@ struct Outcome {
 
 Outcome run_case(const gp::PackingSpec& spec, const std::vector<double>& delta_d, bool nonlinear) {
   Outcome o;
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = gp::bench::Clock::now();
   try {
     o.rp = gp::make_relaxed_packing(spec, "stability");
     o.relax = o.rp->relax;
@@ -94,30 +92,11 @@ const gp::ResponseRun* find_run(const Outcome& o, ResponseMethod m, double dd) {
   return nullptr;
 }
 
-// Relative L2 difference |a - b| / |b| over the points present and finite in both cuts,
-// matched by pixel index (centres are integer multiples of the pixel).
-double rel_l2(const gp::Profile1D& a, const gp::Profile1D& b, double pixel) {
-  std::map<long, double> ref;
-  for (std::size_t i = 0; i < b.x.size(); ++i)
-    if (b.weight[i] > 0 && std::isfinite(b.value[i])) ref[std::lround(b.x[i] / pixel)] = b.value[i];
-  double num = 0, den = 0;
-  std::size_t common = 0;
-  for (std::size_t i = 0; i < a.x.size(); ++i) {
-    if (!(a.weight[i] > 0 && std::isfinite(a.value[i]))) continue;
-    auto it = ref.find(std::lround(a.x[i] / pixel));
-    if (it == ref.end()) continue;
-    num += (a.value[i] - it->second) * (a.value[i] - it->second);
-    den += it->second * it->second;
-    ++common;
-  }
-  return common == 0 || den == 0 ? NAN : std::sqrt(num / den);
-}
-
 double cut_diff(const Outcome& a, ResponseMethod ma, double dda, const Outcome& b, ResponseMethod mb, double ddb) {
   const auto* ra = find_run(a, ma, dda);
   const auto* rb = find_run(b, mb, ddb);
   if (!ra || !rb) return NAN;
-  return rel_l2(ra->depths[0].cut, rb->depths[0].cut, 0.5);
+  return gp::bench::rel_l2(ra->depths[0].cut, rb->depths[0].cut, 0.5);
 }
 
 // Largest minimum-image coordinate difference between the relaxed positions of two packings
@@ -207,7 +186,7 @@ int main(int argc, char** argv) {
     else if (arg == "--plot") cfg.plot = next();
     else { std::fprintf(stderr, "unknown argument %s\n", arg.c_str()); return 2; }
   }
-  const auto t_start = std::chrono::steady_clock::now();
+  const auto t_start = gp::bench::Clock::now();
   const double dd0 = 1e-4;
   const std::vector<double> dd_sweep{1e-6, 1e-5, 1e-4, 1e-3, 1e-2};
 
