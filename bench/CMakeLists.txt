@@ -44,3 +44,10 @@ target_link_libraries(bench_scaling PRIVATE greenpack_kernels benchmark::benchma
 find_package(Threads REQUIRED)
 add_executable(machine_probe machine_probe.cpp)
 target_link_libraries(machine_probe PRIVATE Threads::Threads)
+
+# accuracy_study: wall time against error of the linear solve (CG tolerance, block Jacobi or
+# not), the FIRE re-relaxation (f_tol) and the neighbour-list skin for C2 and C12, against tight
+# references; the measurements behind the workflow's accuracy presets (issue 8,
+# docs/performance.md). Prints Markdown tables, optionally a CSV and the error-time plot.
+add_executable(accuracy_study accuracy_study.cpp)
+target_link_libraries(accuracy_study PRIVATE greenpack_pipeline greenpack_render)
