@@ -21,6 +21,7 @@ add_library(greenpack_pipeline STATIC
   cli/respond_command.cpp
   cli/run_command.cpp
   cli/inspect_command.cpp
+  workflow/accuracy.cpp
   workflow/workflow.cpp
   run/stage_keys.cpp
   run/progress.cpp

@@ -8,6 +8,7 @@
 #include "io/results_file.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_workflow.hpp"
+#include "workflow/accuracy.hpp"
 
 namespace gp::cli {
 namespace {
@@ -17,6 +18,7 @@ struct RunCommandOptions {
   std::string out;    // default results/<name>
   std::string cache;  // default <parent of out>/cache
   std::vector<std::string> overrides;
+  std::string accuracy;  // empty: the workflow's own (workflow/accuracy.hpp)
   bool quiet = false;
 };
 
@@ -24,7 +26,10 @@ extern "C" void on_signal(int) { request_interrupt(); }
 
 // Exit status: 0 all realisations done, 1 some failed, 130 interrupted (rerun to resume).
 int run(const RunCommandOptions& o) {
-  const Workflow w = parse_workflow_file(o.workflow, o.overrides);
+  // --accuracy replaces the file's preset; keys set explicitly still win over either.
+  std::vector<std::string> overrides = o.overrides;
+  if (!o.accuracy.empty()) overrides.push_back("accuracy=\"" + o.accuracy + "\"");
+  const Workflow w = parse_workflow_file(o.workflow, overrides);
   RunOptions ro;
   ro.out_dir = o.out.empty() ? std::filesystem::path("results") / w.name : std::filesystem::path(o.out);
   ro.cache_dir = o.cache.empty() ? ro.out_dir.parent_path() / "cache" : std::filesystem::path(o.cache);
@@ -83,6 +88,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--cache", o->cache, "Stage cache shared between workflows (default <out>/../cache)");
   cmd->add_option("--set", o->overrides, "Override a workflow value: section.key=value (repeatable)")
       ->take_all();
+  cmd->add_option("--accuracy", o->accuracy, "Solver preset, overriding the workflow's: fast, default, reference")
+      ->check(CLI::IsMember(accuracy_names()));
   cmd->add_flag("--quiet", o->quiet, "No progress output");
   cmd->callback([o] {
     const int status = run(*o);

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cstdint>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "kernels/format.hpp"
 #include "kernels/lattice.hpp"
+#include "workflow/accuracy.hpp"
 
 namespace gp {
 namespace {
@@ -136,9 +138,33 @@ class Reader {
   std::string source_;
 };
 
+// The FIRE re-relaxation tolerance: perturb.f_tol if set, else the preset's when the nonlinear
+// method runs; a linear-only run keeps the packing's f_tol, which the perturb stage then only
+// uses to check that the packing is relaxed. It may not be tighter than relax.f_tol, since the
+// re-relaxation starts from the packing and the stage refuses one whose residual is above it.
+void read_rerelax_tolerance(const Reader& r, Workflow& w, const AccuracyPreset& preset, const toml::table* relax,
+                           const toml::table* perturb) {
+  const ResponseSpec& rs = w.response;
+  const bool nonlinear = std::find(rs.methods.begin(), rs.methods.end(), ResponseMethod::nonlinear) != rs.methods.end();
+  const toml::node* explicit_tol = r.node(perturb, "f_tol");
+  double& f_tol = w.response.fire.f_tol;
+  if (explicit_tol)
+    f_tol = r.check_number(explicit_tol, "perturb.f_tol", 0.0, 1.0, true);
+  else if (w.respond && nonlinear)
+    f_tol = preset.f_tol;
+  const double relax_tol = w.packing.fire.f_tol;
+  if (f_tol >= relax_tol) return;
+  if (explicit_tol)
+    r.fail(explicit_tol, "perturb.f_tol", "= " + format_number(f_tol) + " must not be below relax.f_tol = " +
+                                              format_number(relax_tol) + " (the re-relaxation starts from the packing)");
+  r.fail(r.node(relax, "f_tol"), "relax.f_tol",
+         "= " + format_number(relax_tol) + " is looser than the re-relaxation f_tol " + format_number(f_tol) +
+             " of accuracy = \"" + w.accuracy + "\"; tighten relax.f_tol or set perturb.f_tol >= " + format_number(relax_tol));
+}
+
 Workflow read(const toml::table& root, const std::string& source, const std::string& text) {
   const Reader r(root, source);
-  r.only(root, "", {"name", "packing", "ensemble", "relax", "perturb", "stress", "output"});
+  r.only(root, "", {"name", "accuracy", "packing", "ensemble", "relax", "perturb", "stress", "output"});
   Workflow w;
   w.source = source;
   w.text = text;
@@ -147,6 +173,15 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   w.name = r.string(&root, "", "name", "");
   if (w.name.empty() || w.name.find_first_of("/\\ ") != std::string::npos)
     r.fail(name, "name", "must be a non-empty word without '/', '\\' or spaces (it names the output folder)");
+
+  // The preset first: it supplies the fallbacks of the solver keys read below.
+  std::string names;
+  for (const std::string& n : accuracy_names()) names += (names.empty() ? "\"" : ", \"") + n + "\"";
+  const toml::node* accuracy = root.get("accuracy");
+  if (accuracy && !accuracy->is_string()) r.fail(accuracy, "accuracy", "must be a string, one of " + names);
+  if (accuracy) w.accuracy = *accuracy->value_exact<std::string>();
+  const std::optional<AccuracyPreset> preset = accuracy_preset(w.accuracy);
+  if (!preset) r.fail(accuracy, "accuracy", "= \"" + w.accuracy + "\" must be one of " + names);
 
   const toml::table* packing = r.section("packing", true);
   r.only(*packing, "packing.", {"cells", "phi", "k", "configs"});
@@ -175,13 +210,13 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   if (relax) r.only(*relax, "relax.", {"f_tol", "max_steps", "skin"});
   ps.fire.f_tol = r.number(relax, "relax", "f_tol", 1e-13, 0.0, 1.0, true);
   ps.fire.max_steps = static_cast<std::size_t>(r.integer(relax, "relax", "max_steps", 1000000, 1, 1000000000));
-  ps.fire.skin = r.number(relax, "relax", "skin", 0.3, 0.0, 1.0, true);
+  ps.fire.skin = r.number(relax, "relax", "skin", preset->skin, 0.0, 1.0, true);
 
   ResponseSpec& rs = w.response;
   const toml::table* perturb = r.section("perturb");
   w.respond = perturb != nullptr;
   if (perturb) {
-    r.only(*perturb, "perturb.", {"delta_d", "method", "radius", "cg_tol", "precondition"});
+    r.only(*perturb, "perturb.", {"delta_d", "method", "radius", "cg_tol", "precondition", "f_tol"});
     rs.delta_d = r.numbers(perturb, "perturb", "delta_d", {1e-4}, 1e-6, 5e-2, false);
     const std::string method = r.string(perturb, "perturb", "method", "linear");
     if (method == "linear")
@@ -193,8 +228,8 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
     else
       r.fail(r.node(perturb, "method"), "perturb.method", "= \"" + method + "\" must be \"linear\", \"nonlinear\" or \"both\"");
     rs.radius = r.number(perturb, "perturb", "radius", 0.0, 0.0, 1e9, false);
-    rs.cg.rel_tol = r.number(perturb, "perturb", "cg_tol", 1e-10, 0.0, 0.1, true);
-    rs.cg.precondition = r.boolean(perturb, "perturb", "precondition", true);
+    rs.cg.rel_tol = r.number(perturb, "perturb", "cg_tol", preset->cg_tol, 0.0, 0.1, true);
+    rs.cg.precondition = r.boolean(perturb, "perturb", "precondition", preset->precondition);
   }
   const toml::table* stress = r.section("stress");
   if (stress) r.only(*stress, "stress.", {"depths", "pixel", "strip", "slab", "gaussian_width", "radial_bin"});
@@ -205,6 +240,7 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   rs.gaussian_width = r.number(stress, "stress", "gaussian_width", 0.0, 0.0, 1e9, false);
   rs.radial_bin = r.number(stress, "stress", "radial_bin", 0.5, 0.0, 1e9, true);
   rs.fire = ps.fire;
+  read_rerelax_tolerance(r, w, *preset, relax, perturb);
 
   // Checks that need the box: depths against L/2 of the smallest box (most sites removed).
   const std::size_t most_removed = w.configs.back().removed;

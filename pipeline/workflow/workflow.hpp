@@ -26,6 +26,7 @@ struct Workflow {
   std::string name;
   std::string source;            // file name (for messages)
   std::string text;              // the TOML as read
+  std::string accuracy = "default";  // the solver preset (workflow/accuracy.hpp)
   PackingSpec packing;           // cells, phi, k, fire; remove/seed set per realisation
   std::vector<ConfigSpec> configs;  // ascending M, then name
   std::size_t realisations = 1;

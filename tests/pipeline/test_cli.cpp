@@ -74,3 +74,10 @@ TEST(Cli, RunRejectsABadWorkflowNamingFileLineAndKey) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find(wf + ":4:7: packing.phi"), std::string::npos) << r.output;
 }
+
+TEST(Cli, RunRejectsAnUnknownAccuracyPreset) {
+  const CommandResult r = run("run " + std::string(GREENPACK_SOURCE_DIR) + "/workflows/quick.toml --accuracy exact --out " +
+                              ::testing::TempDir() + "/accuracy-out");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--accuracy"), std::string::npos) << r.output;
+}

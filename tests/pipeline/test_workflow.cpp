@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "workflow/accuracy.hpp"
 #include "workflow/workflow.hpp"
 
 namespace gp {
@@ -108,6 +109,74 @@ TEST(Workflow, OverridesReplaceValuesAndAreValidated) {
   EXPECT_NE(error("packing.colour=2").find("unknown key"), std::string::npos);
   EXPECT_NE(error("nonsense").find("expected section.key=value"), std::string::npos);
   EXPECT_NE(error("packing.cells=[").find("--set packing.cells"), std::string::npos);
+}
+
+TEST(Workflow, AccuracyPresetSuppliesTheSolverSettings) {
+  for (const std::string& name : accuracy_names()) {
+    const AccuracyPreset p = *accuracy_preset(name);
+    const Workflow w = parse_workflow_text("accuracy = \"" + name + "\"\n" + valid, "w.toml");
+    EXPECT_EQ(w.accuracy, name);
+    EXPECT_EQ(w.response.cg.rel_tol, p.cg_tol) << name;
+    EXPECT_EQ(w.response.cg.precondition, p.precondition) << name;
+    EXPECT_EQ(w.response.fire.f_tol, p.f_tol) << name;  // `valid` runs both methods
+    EXPECT_EQ(w.packing.fire.skin, p.skin) << name;
+    EXPECT_EQ(w.response.fire.skin, p.skin) << name;
+    EXPECT_EQ(w.packing.fire.f_tol, 1e-13) << name;  // the packing's tolerance is not the preset's
+  }
+  // No key: the default preset.
+  const Workflow w = parse_workflow_text(valid, "w.toml");
+  EXPECT_EQ(w.accuracy, "default");
+  EXPECT_EQ(w.response.cg.rel_tol, accuracy_preset("default")->cg_tol);
+  EXPECT_EQ(w.response.fire.f_tol, accuracy_preset("default")->f_tol);
+  // The presets are ordered: each is at least as tight as the one before.
+  const AccuracyPreset fast = *accuracy_preset("fast"), def = *accuracy_preset("default"), ref = *accuracy_preset("reference");
+  EXPECT_GE(fast.cg_tol, def.cg_tol);
+  EXPECT_GE(def.cg_tol, ref.cg_tol);
+  EXPECT_GE(fast.f_tol, def.f_tol);
+  EXPECT_GE(def.f_tol, ref.f_tol);
+  EXPECT_FALSE(accuracy_preset("quick"));
+}
+
+TEST(Workflow, ExplicitKeysWinOverTheAccuracyPreset) {
+  const std::string text = "accuracy = \"fast\"\n" + std::string(valid) +
+                           "[relax]\nskin = 0.45\n";
+  const Workflow w = parse_workflow_text(text, "w.toml",
+                                         {"perturb.cg_tol=3e-9", "perturb.precondition=false", "perturb.f_tol=2e-12"});
+  EXPECT_EQ(w.response.cg.rel_tol, 3e-9);
+  EXPECT_FALSE(w.response.cg.precondition);
+  EXPECT_EQ(w.response.fire.f_tol, 2e-12);
+  EXPECT_EQ(w.packing.fire.skin, 0.45);
+  EXPECT_EQ(w.response.fire.skin, 0.45);
+  // --accuracy on the command line is an override of the top-level key: it replaces the file's
+  // preset, and the explicit keys still win over it.
+  const Workflow o = parse_workflow_text(text, "w.toml", {"accuracy=\"reference\""});
+  EXPECT_EQ(o.accuracy, "reference");
+  EXPECT_EQ(o.response.cg.rel_tol, accuracy_preset("reference")->cg_tol);
+  EXPECT_EQ(o.packing.fire.skin, 0.45);
+}
+
+TEST(Workflow, LinearOnlyRunsKeepThePackingToleranceForTheStageCheck) {
+  std::string text = valid;
+  text.replace(text.find("method = \"both\""), 15, "method = \"linear\"");
+  const Workflow w = parse_workflow_text(text, "w.toml", {"relax.f_tol=1e-9"});
+  EXPECT_EQ(w.response.fire.f_tol, 1e-9);
+}
+
+TEST(Workflow, BadAccuracyValuesAndConflictsNameFileLineAndKey) {
+  const std::string bad = error_for("name = \"t\"", "name = \"t\"\naccuracy = \"quick\"");
+  EXPECT_EQ(bad.rfind("w.toml:2:12: accuracy: = \"quick\" must be one of \"fast\", \"default\", \"reference\"", 0), 0u)
+      << bad;
+  EXPECT_NE(error_for("name = \"t\"", "name = \"t\"\naccuracy = 3").find("w.toml:2:12: accuracy: must be a string"),
+            std::string::npos);
+  // A re-relaxation tolerance below the packing's: explicit, or from the preset.
+  const std::string tight = error_for("method = \"both\"", "method = \"both\"\nf_tol = 1e-14");
+  EXPECT_NE(tight.find("w.toml:12:9: perturb.f_tol: = 1e-14 must not be below relax.f_tol = 1e-13"), std::string::npos)
+      << tight;
+  const std::string loose = error_for("[stress]", "[relax]\nf_tol = 1e-6\n[stress]");
+  EXPECT_NE(loose.find("w.toml:13:9: relax.f_tol: = 1e-06 is looser than the re-relaxation f_tol"), std::string::npos)
+      << loose;
+  EXPECT_NE(error_for("method = \"both\"", "method = \"both\"\nf_tol = \"tight\"").find("perturb.f_tol: must be a number"),
+            std::string::npos);
 }
 
 TEST(Workflow, RealisationSeedsAreDistinctAndReproducible) {
