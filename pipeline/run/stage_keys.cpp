@@ -28,8 +28,9 @@ StageKey finish(const std::string& text) {
 
 StageKey packing_key(const PackingSpec& s) {
   std::ostringstream t;
-  // The major version: a change of kernels that alters results bumps it (docs/ARCHITECTURE.md).
-  t << "packing/1 cells=" << s.cells << " phi=" << hex(s.phi) << " k=" << hex(s.k) << " remove=" << s.remove
+  // The major version: a change of kernels that alters results bumps it (docs/ARCHITECTURE.md);
+  // 2: FIRE mixes with |v| before the kick.
+  t << "packing/2 cells=" << s.cells << " phi=" << hex(s.phi) << " k=" << hex(s.k) << " remove=" << s.remove
     << " seed=" << s.seed << " f_tol=" << hex(s.fire.f_tol) << " max_steps=" << s.fire.max_steps
     << " dt=" << hex(s.fire.dt_start) << "," << hex(s.fire.dt_max) << "," << hex(s.fire.dt_min)
     << " skin=" << hex(s.fire.skin);
@@ -38,7 +39,7 @@ StageKey packing_key(const PackingSpec& s) {
 
 StageKey response_key(const StageKey& packing, const ResponseSpec& s) {
   std::ostringstream t;
-  t << "response/1 [" << packing.text << "] delta_d=";
+  t << "response/2 [" << packing.text << "] delta_d=";
   for (double d : s.delta_d) t << hex(d) << ",";
   t << " methods=";
   for (ResponseMethod m : s.methods) t << to_string(m) << ",";

@@ -11,7 +11,7 @@
 namespace gp {
 
 struct StageKey {
-  std::string text;   // canonical parameters, e.g. "packing/1 cells=16 phi=0x1.7be76c8b43958p-1 ..."
+  std::string text;   // canonical parameters, e.g. "packing/2 cells=16 phi=0x1.7be76c8b43958p-1 ..."
   std::string hash;   // 16 hex digits of FNV-1a(text)
 };
 
