@@ -196,4 +196,11 @@ CwFit fit_convection_wave(const Profile& profile, double h, double force,
   return fit_convection_wave_global(std::span<const DepthProfile>(&depth, 1), force, options);
 }
 
+bool well_determined(const CwFit& fit) {
+  auto bounded = [](double value, double error) {
+    return error > 0 && error <= std::max(1.0, std::abs(value));  // false for NaN, too
+  };
+  return fit.converged && bounded(fit.c_prime, fit.c_prime_error) && bounded(fit.omega, fit.omega_error);
+}
+
 }  // namespace gp::analysis

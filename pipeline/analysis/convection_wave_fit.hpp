@@ -72,4 +72,10 @@ CwFit fit_convection_wave(const Profile& profile, double h, double force,
 CwFit fit_convection_wave_global(std::span<const DepthProfile> depths, double force,
                                  const CwFitOptions& options = {});
 
+// Whether the data determine the fit: converged, and both standard errors positive, finite and
+// no larger than max(1, |parameter|). A single-peaked cut drives c' -> 0 where omega is free
+// (errors of 1e5..1e10, or exactly 0 from a degenerate Jacobian, in the paper run): such a fit
+// converges but says nothing, and figures and tables show it as ill-conditioned, not as a value.
+bool well_determined(const CwFit& fit);
+
 }  // namespace gp::analysis

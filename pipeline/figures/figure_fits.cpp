@@ -112,7 +112,7 @@ Paths cw_figure(const EnsembleResults& results, const std::filesystem::path& out
             if (std::abs(d.depth - k.depth) < 1e-9) entries.push_back({c, &r, &d});
     std::vector<const Entry*> fitted;
     for (const Entry& e : entries)
-      if (e.depth->cw && e.depth->cw->converged) fitted.push_back(&e);
+      if (e.depth->cw && analysis::well_determined(*e.depth->cw)) fitted.push_back(&e);
     if (fitted.empty()) continue;
 
     const std::string where = depth_label(k.depth) + ", " + k.method + ", δd = " + delta_label(k.delta_d);
@@ -156,24 +156,22 @@ Paths cw_figure(const EnsembleResults& results, const std::filesystem::path& out
     render::Series om{"ω (" + depth_label(k.depth) + ")", {}, {}, {}, true, false, render::Marker::square, series_colour(1)};
     render::Series cpg{"c′ (all depths)", {}, {}, {}, true, true, render::Marker::cross, series_colour(0)};
     render::Series omg{"ω (all depths)", {}, {}, {}, true, true, render::Marker::cross, series_colour(1)};
-    std::string labels;
     for (const Entry* e : fitted) {
       const analysis::CwFit& f = *e->depth->cw;
       const double m = static_cast<double>(e->config->removed);
       cp.x.push_back(m);
       cp.y.push_back(f.c_prime);
-      cp.y_error.push_back(std::isfinite(f.c_prime_error) ? f.c_prime_error : 0.0);
+      cp.y_error.push_back(f.c_prime_error);
       om.x.push_back(m);
       om.y.push_back(f.omega);
-      om.y_error.push_back(std::isfinite(f.omega_error) ? f.omega_error : 0.0);
+      om.y_error.push_back(f.omega_error);
       const auto& g = e->response->cw_global;
-      if (g && g->converged) {
+      if (g && analysis::well_determined(*g)) {
         cpg.x.push_back(m);
         cpg.y.push_back(g->c_prime);
         omg.x.push_back(m);
         omg.y.push_back(g->omega);
       }
-      append_item(labels, e->config->name, ", ");
     }
     b.series = {cp, om};
     if (!cpg.x.empty()) {
@@ -186,7 +184,7 @@ Paths cw_figure(const EnsembleResults& results, const std::filesystem::path& out
     auto y = range_with_legend_room(b.series, b.series.size());
     y.first = 0.0;
     b.y_range = y;
-    b.title = where + ": CW parameters (" + labels + ")";
+    b.title = where + ": CW parameters";
     b.x_label = "sites removed M";
     b.y_label = "c′, ω";
     b.text = png_text(results, "cw", params);
@@ -194,7 +192,7 @@ Paths cw_figure(const EnsembleResults& results, const std::filesystem::path& out
     render::write_line_plot(path_b, b);
     out.push_back(path_b);
   }
-  if (out.empty()) throw NothingToDraw("figure 'cw': the results hold no converged convection-wave fit");
+  if (out.empty()) throw NothingToDraw("figure 'cw': the results hold no well-determined convection-wave fit");
   return out;
 }
 

@@ -20,7 +20,8 @@ nlohmann::json cw_json(const std::optional<analysis::CwFit>& f) {
   if (!f) return nullptr;
   return {{"c_prime", number(f->c_prime)}, {"c_prime_error", number(f->c_prime_error)},
           {"omega", number(f->omega)},     {"omega_error", number(f->omega_error)},
-          {"amplitude", number(f->amplitude)}, {"converged", f->converged}};
+          {"amplitude", number(f->amplitude)}, {"converged", f->converged},
+          {"well_determined", analysis::well_determined(*f)}};
 }
 
 nlohmann::json power_json(const std::optional<analysis::PowerLawFit>& f) {

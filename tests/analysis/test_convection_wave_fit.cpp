@@ -113,6 +113,26 @@ TEST(ConvectionWaveFit, NonConvergenceIsFlaggedNotHidden) {
   EXPECT_TRUE(std::isnan(fit.residual_norm));
 }
 
+TEST(ConvectionWaveFit, WellDeterminedNeedsConvergenceAndBoundedErrors) {
+  const double h = depths[0];
+  const CwFit good = fit_convection_wave(synthetic(h), h, F);
+  EXPECT_TRUE(well_determined(good));
+  CwFit loose = good;  // what a single-peaked cut gives: c' ~ 0 with an enormous error
+  loose.c_prime = 4e-5;
+  loose.c_prime_error = 4e10;
+  EXPECT_FALSE(well_determined(loose));
+  CwFit wide = good;
+  wide.omega_error = 2 * std::max(1.0, wide.omega);
+  EXPECT_FALSE(well_determined(wide));
+  CwFit unknown = good;
+  unknown.omega_error = std::nan("");
+  EXPECT_FALSE(well_determined(unknown));
+  CwFit degenerate = good;  // a rank-deficient Jacobian's zero error is no error bar
+  degenerate.c_prime_error = 0.0;
+  EXPECT_FALSE(well_determined(degenerate));
+  EXPECT_FALSE(well_determined(fit_convection_wave(synthetic(h), h, F, {.max_function_evaluations = 1})));
+}
+
 TEST(ConvectionWaveFit, UnfittableInputThrows) {
   const double h = depths[0];
   Profile zeros = synthetic(h);
