@@ -13,11 +13,13 @@ namespace {
 //   default    1e-3 of the signal;
 //   reference  the tightest the perturb stage accepts: CG to 1e-12, FIRE to the packing's
 //              PROTOCOL tolerance 1e-13 (below ~1.5e-14 the forces are round-off).
-// FIRE's 1e-9 fails even the fast threshold on C12 (3e-2), so fast and default share 1e-10.
-// Block Jacobi takes fewer iterations than plain CG at equal time; the skin changes only the
-// time (the same results at 0.1 .. 0.5), and 0.3 was fastest or tied where the noise allowed.
+// CG's 1e-4 (1.1e-2 on C12) and FIRE's 1e-9 (1.3e-2 on C12) fail even the fast threshold, so
+// fast and default are the same settings (rel_tol 1e-5, f_tol 1e-10) until a looser one passes.
+// Block Jacobi takes fewer iterations than plain CG and is faster on C12; the skin changes only
+// the time (the same results at 0.1 .. 0.5), and 0.3 is fastest for the relax stage on both
+// packings, which outweighs its effect on the response (under 0.1 s either way).
 const std::array<std::pair<const char*, AccuracyPreset>, 3> presets{{
-    {"fast", {1e-4, true, 1e-10, 0.3}},
+    {"fast", {1e-5, true, 1e-10, 0.3}},
     {"default", {1e-5, true, 1e-10, 0.3}},
     {"reference", {1e-12, true, 1e-13, 0.3}},
 }};
