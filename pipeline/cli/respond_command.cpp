@@ -1,5 +1,6 @@
 #include "cli/respond_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -9,6 +10,7 @@
 #include "io/packing_file.hpp"
 #include "io/response_file.hpp"
 #include "run/ensemble.hpp"
+#include "workflow/accuracy.hpp"
 
 namespace gp::cli {
 namespace {
@@ -17,8 +19,12 @@ struct RespondOptions {
   std::string packing;
   std::string out;
   std::string method = "linear";
-  double f_tol = 0;  // 0: the packing's own f_tol
+  double f_tol = 0;  // 0: the packing's own f_tol, or the preset's
   bool no_precondition = false;
+  std::string accuracy;  // empty: no preset (workflow/accuracy.hpp)
+  // Whether the solver flags were given: they win over a preset.
+  const CLI::Option* cg_tol_flag = nullptr;
+  const CLI::Option* precondition_flag = nullptr;
   bool json = false;
   ResponseSpec spec;
 };
@@ -68,8 +74,15 @@ void run(RespondOptions& o) {
   else
     spec.methods = {ResponseMethod::linear, ResponseMethod::nonlinear};
   spec.fire = rp.spec.fire;
-  if (o.f_tol > 0) spec.fire.f_tol = o.f_tol;
   spec.cg.precondition = !o.no_precondition;
+  if (!o.accuracy.empty()) {  // as in a workflow: the preset fills what the flags leave open
+    const AccuracyPreset preset = *accuracy_preset(o.accuracy);
+    if (o.cg_tol_flag->count() == 0) spec.cg.rel_tol = preset.cg_tol;
+    if (o.precondition_flag->count() == 0) spec.cg.precondition = preset.precondition;
+    spec.fire.f_tol = std::max(spec.fire.f_tol, preset.f_tol);  // never below the packing's own
+    spec.fire.skin = preset.skin;
+  }
+  if (o.f_tol > 0) spec.fire.f_tol = o.f_tol;
   const ResponseResult result = compute_response(rp, spec, o.packing);
   if (!o.out.empty()) io::write_response_file(o.out, result, spec, rp, o.packing);
   const nlohmann::json j = summary_json(result, o.out);
@@ -102,8 +115,11 @@ void add_respond_command(CLI::App& app) {
   cmd->add_option("--strip", o->spec.strip, "Central-cut strip width, d")->capture_default_str();
   cmd->add_option("--slab", o->spec.slab, "Slab thickness, d (0: a/2 for lattices, 1 otherwise)")->capture_default_str();
   cmd->add_option("--gaussian", o->spec.gaussian_width, "Gaussian coarse-graining width, d (0: none)")->capture_default_str();
-  cmd->add_option("--cg-tol", o->spec.cg.rel_tol, "Linear solve relative residual")->capture_default_str();
-  cmd->add_flag("--no-precondition", o->no_precondition, "Plain CG instead of block-Jacobi");
+  o->cg_tol_flag = cmd->add_option("--cg-tol", o->spec.cg.rel_tol, "Linear solve relative residual")->capture_default_str();
+  o->precondition_flag = cmd->add_flag("--no-precondition", o->no_precondition, "Plain CG instead of block-Jacobi");
+  cmd->add_option("--accuracy", o->accuracy,
+                  "Solver preset as in workflows (fast, default, reference); --cg-tol, --no-precondition, --f-tol win")
+      ->check(CLI::IsMember(accuracy_names()));
   cmd->add_option("--f-tol", o->f_tol, "Nonlinear FIRE tolerance (default: the packing's)");
   cmd->add_option("--out", o->out, "Response file to write (HDF5)");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");

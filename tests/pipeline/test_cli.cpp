@@ -75,6 +75,23 @@ TEST(Cli, RunRejectsABadWorkflowNamingFileLineAndKey) {
   EXPECT_NE(r.output.find(wf + ":4:7: packing.phi"), std::string::npos) << r.output;
 }
 
+TEST(Cli, RespondTakesAnAccuracyPresetAndExplicitFlagsWin) {
+  const std::string packing = ::testing::TempDir() + "/respond-accuracy.h5";
+  ASSERT_EQ(run("packing --cells 4 --remove 12 --seed 3 --out " + packing).status, 0);
+  auto iterations = [&](const std::string& flags) {
+    const CommandResult r = run("respond " + packing + " --depths 1.5 --json " + flags);
+    EXPECT_EQ(r.status, 0) << flags << "\n" << r.output;
+    return nlohmann::json::parse(r.output)["runs"][0]["iterations"].get<int>();
+  };
+  const int plain = iterations("");                  // --cg-tol 1e-10
+  const int preset = iterations("--accuracy fast");  // CG to the preset's looser residual
+  EXPECT_LT(preset, plain);
+  EXPECT_EQ(iterations("--accuracy fast --cg-tol 1e-10"), plain);
+  const CommandResult bad = run("respond " + packing + " --accuracy exact");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--accuracy"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, RunRejectsAnUnknownAccuracyPreset) {
   const CommandResult r = run("run " + std::string(GREENPACK_SOURCE_DIR) + "/workflows/quick.toml --accuracy exact --out " +
                               ::testing::TempDir() + "/accuracy-out");
