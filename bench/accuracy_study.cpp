@@ -106,7 +106,7 @@ std::string fmt(const char* f, double x) {
 // have made for the study's source.
 gp::ResponseRun mapped(const Study& s, gp::ResponseMethod method, std::vector<gp::SymTensor> stress) {
   gp::ResponseResult r;
-  r.centre = gp::bench::response_source(s.rp.packing, s.rp.spec.fire.skin);
+  r.centre = gp::bench::response_source(s.rp.packing);
   r.sources = {r.centre};
   r.slab = gp::slab_for(s.spec, s.rp);
   gp::ResponseRun run;
@@ -121,7 +121,7 @@ gp::ResponseRun mapped(const Study& s, gp::ResponseMethod method, std::vector<gp
 
 void make_references(Study& s, std::size_t max_steps) {
   const gp::Packing& p = s.rp.packing;
-  const std::size_t source = gp::bench::response_source(p, s.rp.spec.fire.skin);
+  const std::size_t source = gp::bench::response_source(p);
   const std::vector<double> rate = gp::inflation_rate(p.size(), {source});
   const gp::HookeanContact contact{s.rp.spec.k};
   bool have_linear = false, have_fire = false;
@@ -129,7 +129,7 @@ void make_references(Study& s, std::size_t max_steps) {
     gp::CgParams cg;
     cg.rel_tol = tol;
     cg.max_iterations = 20000;  // ~100x what a reachable tolerance needs: a stall ends soon
-    const gp::LinearResponse r = gp::linear_response(p, rate, contact, cg, s.rp.spec.fire.skin);
+    const gp::LinearResponse r = gp::linear_response(p, rate, contact, cg);
     std::printf("# %s linear reference attempt: rel_tol %.0e -> %s, %zu iterations, residual %.3g\n", s.name.c_str(),
                 tol, r.solve.converged() ? "converged" : r.solve.describe(cg).c_str(), r.solve.iterations,
                 r.solve.rel_residual);

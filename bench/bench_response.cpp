@@ -132,7 +132,7 @@ gp::CgParams cg_params(double tol, bool pre) {
 }
 
 gp::LinearResponse run_linear(const Context& cx, double tol, bool pre) {
-  return gp::linear_response(cx.rp->packing, cx.rate, cx.contact, cg_params(tol, pre), cx.rp->spec.fire.skin);
+  return gp::linear_response(cx.rp->packing, cx.rate, cx.contact, cg_params(tol, pre));
 }
 
 // The packing's FIRE parameters with another f_tol (and step limit, if max_steps > 0).
@@ -191,7 +191,7 @@ int main(int argc, char** argv) {
     const gp::Packing& p = rp.packing;
     Context cx;
     cx.rp = &rp;
-    cx.source = gp::bench::response_source(p, rp.spec.fire.skin);
+    cx.source = gp::bench::response_source(p);
     cx.rate = gp::inflation_rate(p.size(), {cx.source});
     cx.contact = gp::HookeanContact{rp.spec.k};
     cx.delta_d = delta_d;
@@ -201,10 +201,10 @@ int main(int argc, char** argv) {
     std::vector<double> state_times;
     for (int k = 0; k < reps; ++k) {
       const auto t0 = Clock::now();
-      const gp::ResponseState state = gp::response_state(p, rp.spec.fire.skin);
+      const gp::ResponseState state = gp::response_state(p);
       state_times.push_back(seconds_since(t0));
     }
-    const gp::ResponseState state = gp::response_state(p, rp.spec.fire.skin);
+    const gp::ResponseState state = gp::response_state(p);
     const Stress s0 = gp::per_particle_stress(p, state.nlist, cx.contact, volume);
 
     std::printf("# bench_response: cells %d, removed %zu, seed %llu: N = %zu, L = %.6f, z = %.6f, rattlers %zu,"

@@ -9,8 +9,8 @@
 
 namespace gp::bench {
 
-inline std::size_t response_source(const Packing& relaxed, double skin) {
-  return central_particle(relaxed, response_state(relaxed, skin).network.rattler);
+inline std::size_t response_source(const Packing& relaxed) {
+  return central_particle(relaxed, response_state(relaxed).network.rattler);
 }
 
 }  // namespace gp::bench

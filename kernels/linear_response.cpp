@@ -26,8 +26,8 @@ LinearResponse linear_response(const Packing& relaxed, const ResponseState& stat
 }
 
 LinearResponse linear_response(const Packing& relaxed, std::span<const double> rate, const HookeanContact& contact,
-                               const CgParams& cg, double skin) {
-  return linear_response(relaxed, response_state(relaxed, skin), rate, contact, cg);
+                               const CgParams& cg) {
+  return linear_response(relaxed, response_state(relaxed), rate, contact, cg);
 }
 
 }  // namespace gp

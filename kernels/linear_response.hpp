@@ -25,8 +25,8 @@ struct LinearResponse {
 // throw on solver failure: check solve.status (require_converged).
 LinearResponse linear_response(const Packing& relaxed, const ResponseState& state, std::span<const double> rate,
                                const HookeanContact& contact, const CgParams& cg);
-// The same, building the state with neighbour-list skin `skin`.
+// The same, building the state.
 LinearResponse linear_response(const Packing& relaxed, std::span<const double> rate,
-                               const HookeanContact& contact, const CgParams& cg, double skin);
+                               const HookeanContact& contact, const CgParams& cg);
 
 }  // namespace gp

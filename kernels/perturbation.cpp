@@ -93,7 +93,7 @@ NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState
   for (std::size_t i = 0; i < relaxed.size(); ++i) out.final.diameters[i] += delta_d * rate[i];
   out.relax = minimise_fire(out.final, contact, fire);
   const double volume = volume_per_particle(relaxed);
-  NeighbourList after(fire.skin);
+  NeighbourList after(contact_list_skin);  // contacts only, as the state's
   after.build(out.final);
   const auto s0 = per_particle_stress(relaxed, state.nlist, contact, volume);
   const auto s1 = per_particle_stress(out.final, after, contact, volume);
@@ -111,7 +111,7 @@ NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState
 
 NonlinearResponse nonlinear_response(const Packing& relaxed, std::span<const double> rate, double delta_d,
                                      const HookeanContact& contact, const FireParams& fire) {
-  return nonlinear_response(relaxed, response_state(relaxed, fire.skin), rate, delta_d, contact, fire);
+  return nonlinear_response(relaxed, response_state(relaxed), rate, delta_d, contact, fire);
 }
 
 }  // namespace gp

@@ -8,8 +8,8 @@ std::vector<bool> ResponseState::active() const {
   return out;
 }
 
-ResponseState response_state(const Packing& relaxed, double skin) {
-  ResponseState s{NeighbourList(skin), {}};
+ResponseState response_state(const Packing& relaxed) {
+  ResponseState s{NeighbourList(contact_list_skin), {}};
   s.nlist.build(relaxed);
   s.network = contact_network(relaxed, s.nlist);
   return s;

@@ -17,7 +17,10 @@ struct ResponseState {
   std::vector<bool> active() const;
 };
 
-// Throws as NeighbourList::build.
-ResponseState response_state(const Packing& relaxed, double skin);
+// The lists here serve contacts only (r < d_ij, a pair inside any skin), so they are built with
+// a small skin, contact_list_skin: half the cell candidates of the relax stage's 0.3, and the
+// same contacts in the same (sorted) order, so the same bits. Throws as NeighbourList::build.
+inline constexpr double contact_list_skin = 0.01;  // d
+ResponseState response_state(const Packing& relaxed);
 
 }  // namespace gp

@@ -78,7 +78,7 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
   }
   ResponseResult out;
   // One neighbour list and contact network for the source choice and every run.
-  const ResponseState state = response_state(p, spec.fire.skin);
+  const ResponseState state = response_state(p);
   // Rattlers are passed over as sources: they carry no load (docs/response.md).
   out.centre = central_particle(p, state.network.rattler);
   out.sources = source_particles(p, spec.radius, state.network.rattler);

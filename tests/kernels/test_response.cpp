@@ -147,7 +147,7 @@ TEST(Stress, RateIsTheDerivativeOfTheStress) {
 TEST(LinearResponse, SolvesTheEquilibriumEquation) {
   const Packing& p = relaxed_defected();
   const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
-  const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, CgParams{}, 0.3);
+  const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, CgParams{});
   ASSERT_TRUE(lr.solve.converged()) << lr.solve.describe(CgParams{});
   // The forces at x + delta u with inflated diameters vanish to O(delta^2).
   // delta_d where the contact network holds: at 1e-3 one weak contact of this packing opens.
@@ -165,7 +165,7 @@ TEST(LinearResponse, SolvesTheEquilibriumEquation) {
 TEST(LinearResponse, AgreesWithTheNonlinearRelaxationToOrderDeltaD) {
   const Packing& p = relaxed_defected();
   const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
-  const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, CgParams{}, 0.3);
+  const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, CgParams{});
   ASSERT_TRUE(lr.solve.converged());
   std::vector<double> errors;
   // delta_d where the contact network holds: at 1e-3 one weak contact of this packing opens.
@@ -192,7 +192,7 @@ TEST(LinearResponse, BitIdenticalForOneAndTwoThreads) {
   for (bool precondition : {true, false}) {
     CgParams cg;
     cg.precondition = precondition;
-    auto solve = [&] { return linear_response(p, rate, HookeanContact{1.0}, cg, 0.3); };
+    auto solve = [&] { return linear_response(p, rate, HookeanContact{1.0}, cg); };
     const LinearResponse one = test::with_threads(1, solve), two = test::with_threads(2, solve);
     ASSERT_TRUE(one.solve.converged());
     EXPECT_EQ(one.solve.iterations, two.solve.iterations);
@@ -206,7 +206,7 @@ TEST(LinearResponse, PerfectCrystalRespectsCubicSymmetry) {
   const Packing p = make_fcc({6, 0.742});
   const std::size_t s = central_particle(p);
   const auto rate = inflation_rate(p.size(), {s});
-  const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, CgParams{}, 0.3);
+  const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, CgParams{});
   ASSERT_TRUE(lr.solve.converged());
   // The displacement field is odd under inversion through the source, and the stress is the
   // same at sites related by the cubic point group: compare each site with its image under

@@ -75,7 +75,7 @@ TEST(ResponseStage, SharedStateGivesTheBitsOfSeparateCalls) {
   const Packing& p = small_c().packing;
   const HookeanContact contact{small_c().spec.k};
   const auto rate = inflation_rate(p.size(), r.sources);
-  const LinearResponse lr = linear_response(p, rate, contact, spec.cg, spec.fire.skin);
+  const LinearResponse lr = linear_response(p, rate, contact, spec.cg);
   for (std::size_t k = 0; k < 2; ++k) {
     const double dd = spec.delta_d[k];
     const ResponseRun& linear = r.runs[k];
