@@ -31,38 +31,54 @@ class CellGrid {
     members_.resize(n);
     std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) members_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+    // The members' positions in cell order, so that a cell's candidates are read contiguously
+    // rather than gathered from all over the packing.
+    sorted_.resize(3 * n);
+    for (std::size_t m = 0; m < n; ++m) store3(sorted_, m, p.position(members_[m]));
   }
 
-  // Calls visit(j) for every candidate partner j of a particle at r (j may equal i).
+  // An upper bound on the candidates of a particle at r: the particles of its 27 cells.
+  std::size_t candidate_count(const Vec3& r, std::size_t n) const {
+    if (cells_ < 3) return n;
+    std::size_t cells[27], count = 0;
+    around(r, cells);
+    for (std::size_t c : cells) count += start_[c + 1] - start_[c];
+    return count;
+  }
+
+  // Calls visit(j, r_j) for every candidate partner j of a particle at r (j may equal i).
   template <class Visit>
-  void for_candidates(const Vec3& r, std::size_t n, const Visit& visit) const {
+  void for_candidates(const Packing& p, const Vec3& r, const Visit& visit) const {
     if (cells_ < 3) {
-      for (std::size_t j = 0; j < n; ++j) visit(j);
+      for (std::size_t j = 0; j < p.size(); ++j) visit(j, p.position(j));
       return;
     }
-    // The periodic neighbours of the cell, wrapped without an integer division (27 cells x 3
-    // axes of `%` per particle were most of the build).
-    auto around = [this](int c, std::size_t (&out)[3]) {
-      for (int d = -1; d <= 1; ++d) {
-        int w = c + d;
-        w = w < 0 ? w + cells_ : (w >= cells_ ? w - cells_ : w);
-        out[d + 1] = static_cast<std::size_t>(w);
-      }
-    };
-    std::size_t xs[3], ys[3], zs[3];
-    around(coord(r.x), xs);
-    around(coord(r.y), ys);
-    around(coord(r.z), zs);
-    const std::size_t side = static_cast<std::size_t>(cells_);
-    for (std::size_t z : zs)
-      for (std::size_t y : ys)
-        for (std::size_t x : xs) {
-          const std::size_t c = (z * side + y) * side + x;
-          for (std::size_t m = start_[c]; m < start_[c + 1]; ++m) visit(members_[m]);
-        }
+    std::size_t cells[27];
+    around(r, cells);
+    for (std::size_t c : cells)
+      for (std::size_t m = start_[c]; m < start_[c + 1]; ++m) visit(members_[m], load3(sorted_, m));
   }
 
  private:
+  // The cell of r and its 26 periodic neighbours, wrapped without an integer division (27
+  // cells x 3 axes of `%` per particle were most of the build).
+  void around(const Vec3& r, std::size_t (&cells)[27]) const {
+    auto wrap3 = [this](int c, std::size_t (&out)[3]) {
+      for (int d = -1; d <= 1; ++d) {
+        const int w = c + d;
+        out[d + 1] = static_cast<std::size_t>(w < 0 ? w + cells_ : (w >= cells_ ? w - cells_ : w));
+      }
+    };
+    std::size_t xs[3], ys[3], zs[3];
+    wrap3(coord(r.x), xs);
+    wrap3(coord(r.y), ys);
+    wrap3(coord(r.z), zs);
+    const auto side = static_cast<std::size_t>(cells_);
+    std::size_t k = 0;
+    for (std::size_t z : zs)
+      for (std::size_t y : ys)
+        for (std::size_t x : xs) cells[k++] = (z * side + y) * side + x;
+  }
   int coord(double x) const {
     return std::min(cells_ - 1, static_cast<int>(box_.wrap(x) / box_.L * cells_));
   }
@@ -77,6 +93,7 @@ class CellGrid {
   int cells_ = 0;
   std::vector<std::size_t> start_;
   std::vector<std::uint32_t> members_;
+  std::vector<double> sorted_;  // members' positions, 3 per member
 };
 
 double max_diameter(const Packing& p) {
@@ -103,18 +120,28 @@ void NeighbourList::build(const Packing& p) {
   const CellGrid grid(p, cutoff_);
   const double rc2 = cutoff_ * cutoff_;
   const FastImage image(p.box.L);
-  auto for_partners = [&](std::size_t i, const auto& visit) {
+  // Appends the partners of i (r < cut-off, j != i) to rows. Every candidate is written and
+  // the count advances only for partners: no branch on the distance, which is unpredictable
+  // (a third of the candidates are partners) and was most of the build's cost.
+  auto append_partners = [&](std::size_t i, std::vector<std::uint32_t>& rows) {
     const Vec3 ri = p.position(i);
-    grid.for_candidates(ri, n, [&](std::size_t j) {
-      if (j == i) return;
-      const Vec3 d = image(p.position(j) - ri);
+    const std::size_t begin = rows.size();
+    rows.resize(begin + grid.candidate_count(ri, n));
+    std::uint32_t* out = rows.data() + begin;
+    std::size_t k = 0;
+    grid.for_candidates(p, ri, [&](std::size_t j, const Vec3& rj) {
+      const Vec3 d = image(rj - ri);
       const double r2 = dot(d, d);
       // Coincident centres have no line of centres: the force direction is undefined.
-      if (r2 == 0)
+      if (r2 == 0 && j != i)
         throw std::invalid_argument("particles " + std::to_string(std::min(i, j)) + " and " +
                                     std::to_string(std::max(i, j)) + " sit at the same position");
-      if (r2 < rc2) visit(j);
+      out[k] = static_cast<std::uint32_t>(j);
+      k += static_cast<std::size_t>((r2 < rc2) & (j != i));
     });
+    rows.resize(begin + k);
+    std::sort(rows.begin() + static_cast<std::ptrdiff_t>(begin), rows.end());
+    return k;
   };
 
   // One sweep over the candidates: each block of particle_grain particles collects its rows
@@ -126,12 +153,8 @@ void NeighbourList::build(const Packing& p) {
   for_each_block(blocks, [&](std::size_t b) {
     std::vector<std::uint32_t>& rows = block_rows_[b];
     rows.clear();
-    for (std::size_t i = b * particle_grain; i < std::min(n, (b + 1) * particle_grain); ++i) {
-      const std::size_t begin = rows.size();
-      for_partners(i, [&](std::size_t j) { rows.push_back(static_cast<std::uint32_t>(j)); });
-      std::sort(rows.begin() + static_cast<std::ptrdiff_t>(begin), rows.end());
-      offsets_[i + 1] = static_cast<std::uint32_t>(rows.size() - begin);
-    }
+    for (std::size_t i = b * particle_grain; i < std::min(n, (b + 1) * particle_grain); ++i)
+      offsets_[i + 1] = static_cast<std::uint32_t>(append_partners(i, rows));
   });
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   indices_.resize(offsets_[n]);
