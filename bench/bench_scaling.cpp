@@ -161,7 +161,9 @@ void memory_report(int cells) {
   auto per = [&](long kb) { return static_cast<double>(kb) * 1024.0 / n; };
   // Bytes the data structures hold by their declarations (kernels/*.hpp), for comparison.
   const double pack_model = 3 * 8 + 8;                                  // positions, diameters
-  const double nlist_model = 4 + 4 * entries + 4 + 4 * entries + 3 * 8; // offsets, indices, pair offsets, entry pair ids, reference positions
+  // offsets, indices, pair offsets, entry pair ids, the two particles of each pair (entries / 2
+  // pairs), reference positions, and the build's per-block rows kept for their capacity
+  const double nlist_model = 4 + 4 * entries + 4 + 4 * entries + 2 * 4 * (entries / 2) + 3 * 8 + 4 * entries;
   const double force_model = 3 * 8 + 3 * 8 * entries / 2;                // force vector, per-pair force workspace
   const double hess_model = 1.0 / 8 + 8 + bonds_per * (4 + 48) + 48;    // active bits, offsets, partner + block per entry, diagonal
   std::printf("## Memory at N = %zu sites (cells = %d), from VmRSS\n\n", p.size(), cells);
