@@ -19,11 +19,11 @@ static_assert(NeighbourList::pair_padding % lane_count == 0,
 template <class T>
 T force_over_distance(const HookeanContact& contact, const T& r2, const T& dij) {
   const T r = sqrt_each(r2);
-  return contact.k * positive_part(dij - r) / r;
+  return contact.force(positive_part(dij - r)) / r;
 }
 
 // Pass 1, forces only: g = (f / r) r_ij (the force of i on j) for every pair id, a flat map
-// over the list's pairs in vectors of lane_count, into the workspace's x, y, z arrays.
+// over the list's pairs in vectors of lane_count, into the workspace's slot of each pair.
 void pair_forces(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact,
                  const FastImage& image, ForceWorkspace& work) {
   const std::uint32_t* first = nlist.pair_first().data();
@@ -39,7 +39,7 @@ void pair_forces(const Packing& p, const NeighbourList& nlist, const HookeanCont
       r[c] = image(gather(x, second + m, 3, c) - gather(x, first + m, 3, c));
       r2 += r[c] * r[c];
     }
-    const Lanes dij = 0.5 * (gather(d, first + m, 1, 0) + gather(d, second + m, 1, 0));
+    const Lanes dij = HookeanContact::contact_distance(gather(d, first + m, 1, 0), gather(d, second + m, 1, 0));
     const Lanes f_over_r = force_over_distance(contact, r2, dij);
     const Lanes gx = f_over_r * r[0], gy = f_over_r * r[1], gz = f_over_r * r[2];
     double* out = g + 3 * m;

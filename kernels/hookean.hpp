@@ -13,8 +13,12 @@ namespace gp {
 struct HookeanContact {
   double k = 1.0;
 
-  static double contact_distance(double di, double dj) { return 0.5 * (di + dj); }
-  double force(double overlap) const { return k * overlap; }
+  // Templated on the number type so that the vector force kernel (kernels/lanes.hpp) evaluates
+  // the same expressions as the scalar kernels.
+  template <class T>
+  static T contact_distance(const T& di, const T& dj) { return 0.5 * (di + dj); }
+  template <class T>
+  T force(const T& overlap) const { return k * overlap; }
   double energy(double overlap) const { return 0.5 * k * overlap * overlap; }
   double normal_stiffness() const { return k; }
 };

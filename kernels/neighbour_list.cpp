@@ -37,25 +37,31 @@ class CellGrid {
     for (std::size_t m = 0; m < n; ++m) store3(sorted_, m, p.position(members_[m]));
   }
 
-  // An upper bound on the candidates of a particle at r: the particles of its 27 cells.
-  std::size_t candidate_count(const Vec3& r, std::size_t n) const {
-    if (cells_ < 3) return n;
-    std::size_t cells[27], count = 0;
-    around(r, cells);
-    for (std::size_t c : cells) count += start_[c + 1] - start_[c];
-    return count;
+  // The candidate partners of a particle: the members of its 27 cells, or every particle when
+  // the grid has fewer than 3 cells a side. `count` bounds the partners.
+  struct Neighbourhood {
+    std::size_t cells[27];
+    std::size_t count = 0;
+  };
+  Neighbourhood neighbourhood(const Vec3& r, std::size_t n) const {
+    Neighbourhood nb;
+    if (cells_ < 3) {
+      nb.count = n;
+      return nb;
+    }
+    around(r, nb.cells);
+    for (std::size_t c : nb.cells) nb.count += start_[c + 1] - start_[c];
+    return nb;
   }
 
-  // Calls visit(j, r_j) for every candidate partner j of a particle at r (j may equal i).
+  // Calls visit(j, r_j) for every candidate j of the neighbourhood (j may be the particle).
   template <class Visit>
-  void for_candidates(const Packing& p, const Vec3& r, const Visit& visit) const {
+  void for_candidates(const Packing& p, const Neighbourhood& nb, const Visit& visit) const {
     if (cells_ < 3) {
       for (std::size_t j = 0; j < p.size(); ++j) visit(j, p.position(j));
       return;
     }
-    std::size_t cells[27];
-    around(r, cells);
-    for (std::size_t c : cells)
+    for (std::size_t c : nb.cells)
       for (std::size_t m = start_[c]; m < start_[c + 1]; ++m) visit(members_[m], load3(sorted_, m));
   }
 
@@ -122,14 +128,15 @@ void NeighbourList::build(const Packing& p) {
   const FastImage image(p.box.L);
   // Appends the partners of i (r < cut-off, j != i) to rows. Every candidate is written and
   // the count advances only for partners: no branch on the distance, which is unpredictable
-  // (a third of the candidates are partners) and was most of the build's cost.
+  // (about a third of the candidates are partners).
   auto append_partners = [&](std::size_t i, std::vector<std::uint32_t>& rows) {
     const Vec3 ri = p.position(i);
+    const auto nb = grid.neighbourhood(ri, n);
     const std::size_t begin = rows.size();
-    rows.resize(begin + grid.candidate_count(ri, n));
+    rows.resize(begin + nb.count);
     std::uint32_t* out = rows.data() + begin;
     std::size_t k = 0;
-    grid.for_candidates(p, ri, [&](std::size_t j, const Vec3& rj) {
+    grid.for_candidates(p, nb, [&](std::size_t j, const Vec3& rj) {
       const Vec3 d = image(rj - ri);
       const double r2 = dot(d, d);
       // Coincident centres have no line of centres: the force direction is undefined.
