@@ -6,6 +6,7 @@ add_library(greenpack_kernels STATIC
   neighbour_list.cpp
   forces.cpp
   fire.cpp
+  newton_polish.cpp
   contacts.cpp
   stress_maps.cpp
   profiles.cpp

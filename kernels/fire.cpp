@@ -1,6 +1,7 @@
 #include "fire.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -20,6 +21,7 @@ void FireParams::validate() const {
   positive(dt_max, "dt_max");
   positive(dt_min, "dt_min");
   positive(skin, "skin");
+  newton.validate();
   if (max_steps == 0) throw std::invalid_argument("FIRE max_steps must be at least 1");
   if (!(dt_min <= dt_start && dt_start <= dt_max))
     throw std::invalid_argument("FIRE time steps must satisfy dt_min <= dt_start <= dt_max");
@@ -35,6 +37,7 @@ std::string FireResult::describe(const FireParams& params) const {
     case FireStatus::converged:
       s << "converged: max|F| = " << final.max_force << " < f_tol = " << params.f_tol << " in "
         << iterations << " steps";
+      if (newton.steps) s << " and " << newton.steps << " Newton steps";
       break;
     case FireStatus::max_steps:
       s << "did not converge: max|F| = " << final.max_force << " > f_tol = " << params.f_tol
@@ -90,9 +93,31 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
 
   evaluate();
   int n_positive = 0, n_negative = 0;
+  double newton_below = params.newton.start_below;
   for (std::size_t step = 0;; ++step) {
     if (!std::isfinite(pw.ff) || !std::isfinite(pw.vv)) return finish(FireStatus::non_finite);
     if (pw.max_force < params.f_tol) return finish(FireStatus::converged);
+    if (pw.max_force < newton_below) {
+      const NewtonResult nr = polish_newton(p, nlist, contact, params.f_tol, pw.max_force, params.newton);
+      NewtonTotals& t = result.newton;
+      ++t.handovers;
+      t.steps += nr.steps;
+      t.rejected += nr.rejected;
+      t.cg_iterations += nr.cg_iterations;
+      t.force_evals += 1 + nr.steps + 2 * nr.rejected;
+      result.force_evals += 1 + nr.steps + 2 * nr.rejected;
+      if (nr.converged) return finish(FireStatus::converged);
+      newton_below = 0.01 * nr.max_force;
+      if (nr.steps) {  // FIRE starts afresh from the Newton iterate
+        std::fill(v.begin(), v.end(), 0.0);
+        dt = params.dt_start * time_unit;
+        alpha = params.alpha_start;
+        n_positive = 0;
+        evaluate();
+        ++t.force_evals;
+        continue;
+      }
+    }
     if (step == params.max_steps) return finish(FireStatus::max_steps);
 
     // alpha of the mixing: the value at the start of the step, before it adapts below (as in

@@ -1,5 +1,5 @@
 #pragma once
-// FIRE 2.0 energy minimisation at fixed box (Guenole et al., Comput. Mater. Sci. 173, 109584
+// FIRE 2.0 energy minimisation at fixed box, with a Newton finish (Guenole et al., Comput. Mater. Sci. 173, 109584
 // (2020), Algorithm 2: semi-implicit Euler, mixing after the velocity update, half step back
 // and velocity reset on uphill steps, initial delay).
 //
@@ -20,6 +20,7 @@
 #include <string>
 
 #include "forces.hpp"
+#include "newton_polish.hpp"
 
 namespace gp {
 
@@ -38,6 +39,9 @@ struct FireParams {
   bool initial_delay = true;       // no dt shrink during the first n_delay steps
   bool half_step_back = true;      // x -= dt v / 2 on an uphill step
   double skin = 0.3;               // neighbour-list skin, d
+  // The finish: Newton steps once max|F| < newton.start_below (newton_polish.hpp). A step
+  // that does not pay is undone and FIRE goes on; it tries again after two more decades.
+  NewtonParams newton;
 
   // Throws std::invalid_argument naming the offending field.
   void validate() const;
@@ -45,12 +49,21 @@ struct FireParams {
 
 enum class FireStatus { converged, max_steps, stalled, non_finite };
 
+struct NewtonTotals {
+  std::size_t handovers = 0;       // times FIRE handed over to Newton
+  std::size_t steps = 0;           // Newton steps kept
+  std::size_t rejected = 0;        // Newton steps undone (FIRE went on)
+  std::size_t cg_iterations = 0;   // of all Newton steps
+  std::size_t force_evals = 0;     // force-kernel calls of the hand-overs, FIRE's restart included
+};
+
 struct FireResult {
   FireStatus status = FireStatus::max_steps;
   std::size_t iterations = 0;      // MD steps taken
-  std::size_t force_evals = 0;     // force-kernel calls: 1 + iterations + uphill_steps
+  std::size_t force_evals = 0;     // force-kernel calls: 1 + iterations + uphill_steps + newton.force_evals
   std::size_t uphill_steps = 0;    // steps with P = F.v <= 0 (each re-evaluates the forces)
   std::size_t neighbour_builds = 0;
+  NewtonTotals newton;             // the finish's share of the work
   ForceSummary final;              // energy, virial, residual max|F| at the returned state
   double seconds = 0;              // wall time
 

@@ -36,6 +36,8 @@ nlohmann::json packing_json(const RelaxedPacking& rp, const std::string& out) {
           {"energy", rp.relax.final.energy},
           {"iterations", rp.relax.iterations},
           {"force_evals", rp.relax.force_evals},
+          {"newton_steps", rp.relax.newton.steps},
+          {"cg_iterations", rp.relax.newton.cg_iterations},
           {"neighbour_builds", rp.relax.neighbour_builds},
           {"seconds", rp.relax.seconds},
           {"out", out}};
@@ -69,6 +71,8 @@ void add_packing_command(CLI::App& app) {
   cmd->add_option("--f-tol", s.fire.f_tol, "FIRE tolerance on max|F|, k d")->capture_default_str();
   cmd->add_option("--max-steps", s.fire.max_steps, "FIRE step limit")->capture_default_str();
   cmd->add_option("--skin", s.fire.skin, "Neighbour-list skin, d")->capture_default_str();
+  cmd->add_option("--newton-below", s.fire.newton.start_below,
+                  "Newton steps once max|F| is below this, k d (0: FIRE alone)")->capture_default_str();
   cmd->add_option("--out", opts->out, "Packing file to write (HDF5)");
   cmd->add_flag("--json", opts->json, "Print the statistics as one JSON object");
   cmd->callback([opts] { run(*opts); });

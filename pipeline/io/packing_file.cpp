@@ -20,6 +20,7 @@ void write_spec(H5::Group& g, const PackingSpec& s) {
   set_attr(g, "dt_max", s.fire.dt_max);
   set_attr(g, "dt_min", s.fire.dt_min);
   set_attr(g, "skin", s.fire.skin);
+  set_attr(g, "newton_below", s.fire.newton.start_below);
 }
 
 PackingSpec read_spec(const H5::Group& g) {
@@ -35,6 +36,8 @@ PackingSpec read_spec(const H5::Group& g) {
   s.fire.dt_max = get_double(g, "dt_max");
   s.fire.dt_min = get_double(g, "dt_min");
   s.fire.skin = get_double(g, "skin");
+  // Files written before the Newton finish were relaxed by FIRE alone.
+  s.fire.newton.start_below = has_attr(g, "newton_below") ? get_double(g, "newton_below") : 0.0;
   return s;
 }
 
@@ -55,6 +58,8 @@ void write_packing_file(const std::filesystem::path& path, const RelaxedPacking&
     set_attr(g, "energy", rp.relax.final.energy);
     set_attr(g, "iterations", static_cast<i64>(rp.relax.iterations));
     set_attr(g, "force_evals", static_cast<i64>(rp.relax.force_evals));
+    set_attr(g, "newton_steps", static_cast<i64>(rp.relax.newton.steps));
+    set_attr(g, "cg_iterations", static_cast<i64>(rp.relax.newton.cg_iterations));
     set_attr(g, "relax_seconds", rp.relax.seconds);
     set_attr(g, "contacts", static_cast<i64>(rp.stats.contacts));
     set_attr(g, "z", rp.stats.z);
@@ -90,6 +95,10 @@ RelaxedPacking read_packing_file(const std::filesystem::path& path) {
   rp.relax.final.energy = get_double(g, "energy");
   rp.relax.iterations = static_cast<std::size_t>(get_int(g, "iterations"));
   rp.relax.force_evals = static_cast<std::size_t>(get_int(g, "force_evals"));
+  if (has_attr(g, "newton_steps")) {
+    rp.relax.newton.steps = static_cast<std::size_t>(get_int(g, "newton_steps"));
+    rp.relax.newton.cg_iterations = static_cast<std::size_t>(get_int(g, "cg_iterations"));
+  }
   rp.relax.seconds = get_double(g, "relax_seconds");
   rp.stats.particles = rows;
   rp.stats.contacts = static_cast<std::size_t>(get_int(g, "contacts"));

@@ -29,17 +29,17 @@ StageKey finish(const std::string& text) {
 StageKey packing_key(const PackingSpec& s) {
   std::ostringstream t;
   // The major version: a change of kernels that alters results bumps it (docs/ARCHITECTURE.md);
-  // 2: FIRE mixes with |v| before the kick.
-  t << "packing/2 cells=" << s.cells << " phi=" << hex(s.phi) << " k=" << hex(s.k) << " remove=" << s.remove
+  // 2: FIRE mixes with |v| before the kick; 3: the Newton finish.
+  t << "packing/3 cells=" << s.cells << " phi=" << hex(s.phi) << " k=" << hex(s.k) << " remove=" << s.remove
     << " seed=" << s.seed << " f_tol=" << hex(s.fire.f_tol) << " max_steps=" << s.fire.max_steps
     << " dt=" << hex(s.fire.dt_start) << "," << hex(s.fire.dt_max) << "," << hex(s.fire.dt_min)
-    << " skin=" << hex(s.fire.skin);
+    << " skin=" << hex(s.fire.skin) << " newton_below=" << hex(s.fire.newton.start_below);
   return finish(t.str());
 }
 
 StageKey response_key(const StageKey& packing, const ResponseSpec& s) {
   std::ostringstream t;
-  t << "response/2 [" << packing.text << "] delta_d=";
+  t << "response/3 [" << packing.text << "] delta_d=";
   for (double d : s.delta_d) t << hex(d) << ",";
   t << " methods=";
   for (ResponseMethod m : s.methods) t << to_string(m) << ",";
@@ -48,7 +48,8 @@ StageKey response_key(const StageKey& packing, const ResponseSpec& s) {
   t << " pixel=" << hex(s.pixel) << " strip=" << hex(s.strip) << " slab=" << hex(s.slab)
     << " gaussian=" << hex(s.gaussian_width) << " radial_bin=" << hex(s.radial_bin)
     << " cg=" << hex(s.cg.rel_tol) << "," << s.cg.precondition << "," << s.cg.max_iterations
-    << " f_tol=" << hex(s.fire.f_tol) << " max_steps=" << s.fire.max_steps << " skin=" << hex(s.fire.skin);
+    << " f_tol=" << hex(s.fire.f_tol) << " max_steps=" << s.fire.max_steps << " skin=" << hex(s.fire.skin)
+    << " newton_below=" << hex(s.fire.newton.start_below);
   return finish(t.str());
 }
 

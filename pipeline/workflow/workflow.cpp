@@ -207,10 +207,11 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   w.seed = static_cast<std::uint64_t>(r.integer(ensemble, "ensemble", "seed", 1, 0, INT64_MAX));
 
   const toml::table* relax = r.section("relax");
-  if (relax) r.only(*relax, "relax.", {"f_tol", "max_steps", "skin"});
+  if (relax) r.only(*relax, "relax.", {"f_tol", "max_steps", "skin", "newton_below"});
   ps.fire.f_tol = r.number(relax, "relax", "f_tol", 1e-13, 0.0, 1.0, true);
   ps.fire.max_steps = static_cast<std::size_t>(r.integer(relax, "relax", "max_steps", 1000000, 1, 1000000000));
   ps.fire.skin = r.number(relax, "relax", "skin", preset->skin, 0.0, 1.0, true);
+  ps.fire.newton.start_below = r.number(relax, "relax", "newton_below", ps.fire.newton.start_below, 0.0, 1.0);
 
   ResponseSpec& rs = w.response;
   const toml::table* perturb = r.section("perturb");

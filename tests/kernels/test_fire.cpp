@@ -23,7 +23,8 @@ TEST_P(FireOnDefectedPackings, ReachesTheToleranceAtATrueMinimum) {
   const FireResult r = minimise_fire(p, HookeanContact{1.0}, params);
   ASSERT_TRUE(r.converged()) << r.describe(params);
   EXPECT_LT(r.final.max_force, 1e-13);
-  EXPECT_EQ(r.force_evals, r.iterations + 1 + r.uphill_steps);  // one re-evaluation per uphill step
+  // One re-evaluation per uphill step, and the Newton finish's own.
+  EXPECT_EQ(r.force_evals, r.iterations + 1 + r.uphill_steps + r.newton.force_evals);
   EXPECT_NO_THROW(validate(p));  // positions back in [0, L)
   // A minimum: every small random displacement raises the energy (to second order).
   const double u0 = test::brute_force_energy(p, 1.0);

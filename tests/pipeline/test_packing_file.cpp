@@ -37,6 +37,9 @@ TEST(PackingFile, RoundTripKeepsEveryBitAndParameter) {
   EXPECT_EQ(back.spec.fire.f_tol, rp.spec.fire.f_tol);
   EXPECT_EQ(back.relax.final.max_force, rp.relax.final.max_force);
   EXPECT_EQ(back.relax.iterations, rp.relax.iterations);
+  EXPECT_EQ(back.spec.fire.newton.start_below, rp.spec.fire.newton.start_below);
+  EXPECT_EQ(back.relax.newton.steps, rp.relax.newton.steps);
+  EXPECT_EQ(back.relax.newton.cg_iterations, rp.relax.newton.cg_iterations);
   EXPECT_EQ(back.stats.z, rp.stats.z);
   EXPECT_EQ(back.stats.rattlers, rp.stats.rattlers);
   // No temporary file is left beside it.

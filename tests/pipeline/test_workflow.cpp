@@ -179,6 +179,15 @@ TEST(Workflow, BadAccuracyValuesAndConflictsNameFileLineAndKey) {
             std::string::npos);
 }
 
+TEST(Workflow, NewtonHandOverIsAKeyOfTheRelaxation) {
+  const Workflow w = parse_workflow_text(std::string(valid) + "[relax]\nnewton_below = 0\n", "w.toml");
+  EXPECT_EQ(w.packing.fire.newton.start_below, 0.0);
+  EXPECT_EQ(w.response.fire.newton.start_below, 0.0);  // the re-relaxation follows the relaxation
+  EXPECT_EQ(parse_workflow_text(valid, "w.toml").packing.fire.newton.start_below, NewtonParams{}.start_below);
+  const std::string bad = error_for("[stress]", "[relax]\nnewton_below = -1\n[stress]");
+  EXPECT_NE(bad.find("w.toml:13:16: relax.newton_below: = -1 must lie in"), std::string::npos) << bad;
+}
+
 TEST(Workflow, RealisationSeedsAreDistinctAndReproducible) {
   EXPECT_EQ(realisation_seed(1, 1000, 3), realisation_seed(1, 1000, 3));
   EXPECT_NE(realisation_seed(1, 1000, 3), realisation_seed(1, 1000, 4));
