@@ -107,7 +107,7 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
       t.force_evals += 1 + nr.steps + 2 * nr.rejected;
       result.force_evals += 1 + nr.steps + 2 * nr.rejected;
       if (nr.converged) return finish(FireStatus::converged);
-      newton_below = 0.01 * nr.max_force;
+      newton_below = 0.1 * nr.max_force;
       if (nr.steps) {  // FIRE starts afresh from the Newton iterate
         std::fill(v.begin(), v.end(), 0.0);
         dt = params.dt_start * time_unit;

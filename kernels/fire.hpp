@@ -40,7 +40,7 @@ struct FireParams {
   bool half_step_back = true;      // x -= dt v / 2 on an uphill step
   double skin = 0.3;               // neighbour-list skin, d
   // The finish: Newton steps once max|F| < newton.start_below (newton_polish.hpp). A step
-  // that does not pay is undone and FIRE goes on; it tries again after two more decades.
+  // that does not pay is undone and FIRE goes on; it tries again a decade lower.
   NewtonParams newton;
 
   // Throws std::invalid_argument naming the offending field.

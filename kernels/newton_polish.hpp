@@ -3,11 +3,12 @@
 //
 // Near a minimum with a settled contact network, U is smooth and its Hessian H positive on the
 // non-rattlers (translations aside), so the step H dx = F converges quadratically: from
-// max|F| ~ 1e-5 to 1e-13 in three steps, where FIRE needs 600 (C2). Each step is one
-// conjugate-gradient solve with the response's Hessian operator (hessian.hpp), over the
-// contacts of the current positions, rattlers held still. A step is kept only if it cuts
-// max|F| by at least `min_decrease`; otherwise the positions are restored and the caller goes
-// back to FIRE (the contact network was still changing, or a rattler carries the residual).
+// max|F| ~ 1e-6 to 1e-13 in two steps, where FIRE needs 690 (C2). Each step is one
+// conjugate-gradient solve with the response's Hessian operator (hessian.hpp) over the
+// contacts among non-rattlers at the current positions; the rattlers, which at a minimum touch
+// nothing, are moved off their contacts. A step is kept only if it cuts max|F| by at least
+// `min_decrease`; otherwise the positions are restored and the caller goes back to FIRE (the
+// contact network was still changing).
 //
 // Units: forces k d, displacements d. Deterministic for any thread count (every kernel used is).
 #include <cstddef>
@@ -20,7 +21,7 @@
 namespace gp {
 
 struct NewtonParams {
-  double start_below = 1e-5;   // FIRE hands over once max|F| < start_below, k d (0: never)
+  double start_below = 1e-6;   // FIRE hands over once max|F| < start_below, k d (0: never)
   double min_cg_tol = 1e-4;    // CG relative tolerance of a step, at its tightest
   double min_decrease = 0.1;   // keep a step only if max|F| falls below this fraction of before
   std::size_t max_steps = 8;   // Newton steps per hand-over
