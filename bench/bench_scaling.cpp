@@ -15,6 +15,7 @@
 //
 //   bench_scaling --memory        memory table only (2^20 sites), then exit
 //   bench_scaling [gbench flags]  memory table, then the benchmarks
+//   bench_scaling --no-memory [gbench flags]   the benchmarks only
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
@@ -25,6 +26,8 @@
 #include <memory>
 #include <string>
 
+#include "kernels/contacts.hpp"
+#include "kernels/fire.hpp"
 #include "kernels/forces.hpp"
 #include "kernels/generation.hpp"
 #include "kernels/hessian.hpp"
@@ -58,6 +61,30 @@ State& state_for(int cells) {
                                                       std::vector<bool>(s.p.size(), true));
     s.cells = cells;
   }
+  return s;
+}
+
+// The C2 state of the response (n = 16, 1000 sites removed, seed 1, FIRE to 1e-13), its
+// contact list (skin 0.01) and the Hessian over the non-rattlers: rows of varying length and
+// empty rattler rows, unlike the jittered lattice's 12 per row.
+struct C2State {
+  gp::Packing p;
+  gp::NeighbourList nlist{0.01};
+  std::vector<bool> active;
+  std::unique_ptr<gp::HessianOperator> hessian;
+};
+const C2State& c2_state() {
+  static const C2State s = [] {
+    C2State c;
+    c.p = gp::remove_sites(gp::make_fcc({16, 0.742}), 1000, 1, 0.742);
+    gp::minimise_fire(c.p, gp::HookeanContact{1.0}, gp::FireParams{});
+    c.nlist.build(c.p);
+    const gp::ContactNetwork net = gp::contact_network(c.p, c.nlist);
+    c.active.resize(c.p.size());
+    for (std::size_t i = 0; i < c.p.size(); ++i) c.active[i] = !net.rattler[i];
+    c.hessian = std::make_unique<gp::HessianOperator>(c.p, c.nlist, gp::HookeanContact{1.0}, c.active);
+    return c;
+  }();
   return s;
 }
 
@@ -103,21 +130,69 @@ void BM_ForcesOnly(benchmark::State& state) {
   common_counters(state, s.p.size(), static_cast<double>(s.nlist->pair_entries()), process_cpu_seconds() - c0);
 }
 
-void BM_HessianApply(benchmark::State& state) {
-  const int cells = static_cast<int>(state.range(0));
-  tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
-  State& s = state_for(cells);
-  std::vector<double> u(s.p.positions.size()), out(u.size());
+// Products (apply, or CG's apply_and_dot) of h on a fixed random u until the state stops;
+// returns the process CPU seconds they took.
+double time_products(benchmark::State& state, const gp::HessianOperator& h, bool with_dot) {
+  std::vector<double> u(h.dimension()), out(u.size());
   gp::Rng rng(7);
   for (double& x : u) x = gp::uniform_unit(rng) - 0.5;
   const double c0 = process_cpu_seconds();
   for (auto _ : state) {
-    s.hessian->apply(u, out);
-    benchmark::DoNotOptimize(out.data());
+    if (with_dot) {
+      double curvature = h.apply_and_dot(u, out);
+      benchmark::DoNotOptimize(curvature);
+    } else {
+      h.apply(u, out);
+      benchmark::DoNotOptimize(out.data());
+    }
     benchmark::ClobberMemory();
   }
-  // Row entries = 2 x bonds.
-  common_counters(state, s.p.size(), 2.0 * static_cast<double>(s.hessian->bonds()), process_cpu_seconds() - c0);
+  return process_cpu_seconds() - c0;
+}
+
+// Constructions of the Hessian (contacts, blocks, diagonal: once per linear solve) until the
+// state stops; returns the process CPU seconds.
+double time_builds(benchmark::State& state, const gp::Packing& p, const gp::NeighbourList& nlist,
+                   const std::vector<bool>& active) {
+  const double c0 = process_cpu_seconds();
+  for (auto _ : state) {
+    gp::HessianOperator h(p, nlist, gp::HookeanContact{1.0}, active);
+    benchmark::DoNotOptimize(h);
+  }
+  return process_cpu_seconds() - c0;
+}
+
+// Row entries = 2 x bonds.
+double row_entries(const gp::HessianOperator& h) { return 2.0 * static_cast<double>(h.bonds()); }
+
+// Arguments (cells, threads); the lattice state of that size.
+void BM_HessianApply(benchmark::State& state) {
+  tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
+  State& s = state_for(static_cast<int>(state.range(0)));
+  common_counters(state, s.p.size(), row_entries(*s.hessian), time_products(state, *s.hessian, false));
+}
+void BM_HessianApplyAndDot(benchmark::State& state) {
+  tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
+  State& s = state_for(static_cast<int>(state.range(0)));
+  common_counters(state, s.p.size(), row_entries(*s.hessian), time_products(state, *s.hessian, true));
+}
+void BM_HessianBuild(benchmark::State& state) {
+  tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
+  State& s = state_for(static_cast<int>(state.range(0)));
+  const double cpu = time_builds(state, s.p, *s.nlist, std::vector<bool>(s.p.size(), true));
+  common_counters(state, s.p.size(), row_entries(*s.hessian), cpu);
+}
+
+// The same on the C2 state; arguments (16, threads).
+void BM_HessianApplyAndDotC2(benchmark::State& state) {
+  tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
+  const C2State& s = c2_state();
+  common_counters(state, s.p.size(), row_entries(*s.hessian), time_products(state, *s.hessian, true));
+}
+void BM_HessianBuildC2(benchmark::State& state) {
+  tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
+  const C2State& s = c2_state();
+  common_counters(state, s.p.size(), row_entries(*s.hessian), time_builds(state, s.p, s.nlist, s.active));
 }
 
 // Arguments: cells outer (so the cached state is built once per size), threads inner.
@@ -126,9 +201,17 @@ void scaling_args(benchmark::internal::Benchmark* b) {
     for (int threads : {1, 2}) b->Args({cells, threads});
   b->ArgNames({"cells", "threads"});
 }
+void c2_args(benchmark::internal::Benchmark* b) {
+  for (int threads : {1, 2}) b->Args({16, threads});
+  b->ArgNames({"cells", "threads"});
+}
 
 BENCHMARK(BM_ForcesOnly)->Apply(scaling_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_HessianApply)->Apply(scaling_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_HessianApplyAndDot)->Apply(scaling_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_HessianBuild)->Apply(scaling_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_HessianApplyAndDotC2)->Apply(c2_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_HessianBuildC2)->Apply(c2_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // ---- memory ----
 
@@ -183,10 +266,16 @@ void memory_report(int cells) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool memory_only = false;
-  for (int a = 1; a < argc; ++a)
-    if (std::string(argv[a]) == "--memory") memory_only = true;
-  memory_report(64);
+  bool memory_only = false, memory = true;
+  int kept = 1;  // argv without our flags, for Google Benchmark
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--memory") memory_only = true;
+    else if (arg == "--no-memory") memory = false;
+    else argv[kept++] = argv[a];
+  }
+  argc = kept;
+  if (memory || memory_only) memory_report(64);
   if (memory_only) return 0;
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
