@@ -31,6 +31,7 @@
 #include "kernels/forces.hpp"
 #include "kernels/generation.hpp"
 #include "kernels/hessian.hpp"
+#include "kernels/lanes.hpp"
 #include "kernels/lattice.hpp"
 #include "kernels/random.hpp"
 
@@ -188,6 +189,7 @@ void BM_HessianApplyAndDotC2(benchmark::State& state) {
   tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
   const C2State& s = c2_state();
   common_counters(state, s.p.size(), row_entries(*s.hessian), time_products(state, *s.hessian, true));
+  state.counters["stored_per_entry"] = static_cast<double>(s.hessian->stored_entries()) / row_entries(*s.hessian);
 }
 void BM_HessianBuildC2(benchmark::State& state) {
   tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
@@ -248,15 +250,18 @@ void memory_report(int cells) {
   // pairs), reference positions, and the build's per-block rows kept for their capacity
   const double nlist_model = 4 + 4 * entries + 4 + 4 * entries + 2 * 4 * (entries / 2) + 3 * 8 + 4 * entries;
   const double force_model = 3 * 8 + 3 * 8 * entries / 2;                // force vector, per-pair force workspace
-  const double hess_model = 1.0 / 8 + 8 + bonds_per * (4 + 48) + 48;    // active bits, offsets, partner + block per entry, diagonal
+  const double stored_per = static_cast<double>(h.stored_entries()) / n;  // row entries with the slices' padding
+  // active bits, row lengths, slice offsets, partner + block per stored entry, diagonal
+  const double hess_model = 1.0 / 8 + 4 + 8.0 / static_cast<double>(gp::lane_count) + stored_per * (4 + 48) + 48;
   std::printf("## Memory at N = %zu sites (cells = %d), from VmRSS\n\n", p.size(), cells);
-  std::printf("list entries / particle %.2f, Hessian row entries / particle %.2f\n\n", entries, bonds_per);
+  std::printf("list entries / particle %.2f, Hessian row entries / particle %.2f (stored, with the SELL padding: %.2f)\n\n",
+              entries, bonds_per, stored_per);
   std::printf("| structure | RSS increase (MiB) | bytes / particle (measured) | bytes / particle (from the declarations) |\n");
   std::printf("|---|---|---|---|\n");
   std::printf("| packing (positions, diameters) | %.1f | %.1f | %.1f |\n", rss1 / 1024.0 - rss0 / 1024.0, per(rss1 - rss0), pack_model);
   std::printf("| neighbour list (skin 0.3) | %.1f | %.1f | %.1f |\n", (rss2 - rss1) / 1024.0, per(rss2 - rss1), nlist_model);
   std::printf("| forces + ForceWorkspace (FIRE's scratch) | %.1f | %.1f | %.1f |\n", (rss25 - rss2) / 1024.0, per(rss25 - rss2), force_model);
-  std::printf("| Hessian (CSR blocks) | %.1f | %.1f | %.1f |\n", (rss3 - rss25) / 1024.0, per(rss3 - rss25), hess_model);
+  std::printf("| Hessian (SELL-C blocks) | %.1f | %.1f | %.1f |\n", (rss3 - rss25) / 1024.0, per(rss3 - rss25), hess_model);
   std::printf("| total | %.1f | %.1f | %.1f |\n", (rss3 - rss0) / 1024.0, per(rss3 - rss0), pack_model + nlist_model + force_model + hess_model);
   std::printf("\nprocess VmRSS before %.1f MiB, after %.1f MiB, peak VmHWM %.1f MiB (peak includes the "
               "cell list and the build temporaries)\n\n", rss0 / 1024.0, rss3 / 1024.0, hwm / 1024.0);

@@ -1,16 +1,28 @@
 #include "hessian.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
+#include "lanes.hpp"
 #include "parallel.hpp"
 
 namespace gp {
 
+namespace {
+
+constexpr std::size_t C = lane_count;  // rows per slice
+// apply() hands whole grain blocks of slices to the tasks.
+static_assert(particle_grain % C == 0, "a grain block must hold whole slices");
+
+}  // namespace
+
 HessianOperator::HessianOperator(const Packing& p, const NeighbourList& nlist,
                                  const HookeanContact& contact, const std::vector<bool>& active)
-    : active_(active) {
-  const std::size_t n = p.size();
+    : n_(p.size()), active_(active) {
+  const std::size_t n = n_;
   if (active.size() != n) throw std::invalid_argument("Hessian: active mask has the wrong size");
   // Row i keeps the contacts of an active i with active partners.
   auto bond = [&](std::size_t i, std::uint32_t j, Block3* out) {
@@ -29,48 +41,123 @@ HessianOperator::HessianOperator(const Packing& p, const NeighbourList& nlist,
     }
     return true;
   };
-  offsets_.assign(n + 1, 0);
+  const std::size_t slices = (n + C - 1) / C;
+  length_.assign(slices * C, 0);  // rows past the last particle stay empty
   for_each_particle(n, [&](std::size_t i) {
-    std::size_t count = 0;
+    std::uint32_t count = 0;
     for (std::uint32_t j : nlist.neighbours(i)) count += bond(i, j, nullptr);
-    offsets_[i + 1] = count;
+    length_[i] = count;
   });
-  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-  partner_.resize(offsets_[n]);
-  block_.resize(offsets_[n]);
+  column_.assign(slices + 1, 0);
+  for (std::size_t s = 0; s < slices; ++s) {
+    const auto first = length_.begin() + static_cast<std::ptrdiff_t>(C * s);
+    column_[s + 1] = column_[s] + *std::max_element(first, first + C);
+    for (std::size_t k = 0; k < C; ++k) entries_ += first[k];
+  }
+  // Every slot is written below, in parallel: the contacts, then the padding (zero block,
+  // partner = the row itself; for rows past the end, the last particle).
+  partner_.resize(C * column_[slices]);
+  value_.resize(6 * C * column_[slices]);
   diagonal_.assign(n, Block3{});
-  for_each_particle(n, [&](std::size_t i) {
-    std::size_t e = offsets_[i];
-    for (std::uint32_t j : nlist.neighbours(i)) {
-      if (!bond(i, j, &block_[e])) continue;
-      partner_[e] = j;
-      for (int c = 0; c < 6; ++c) diagonal_[i][c] += block_[e][c];
-      ++e;
+  for_each_particle(slices * C, [&](std::size_t i) {
+    const std::size_t s = i / C, k = i % C, width = column_[s + 1] - column_[s];
+    std::uint32_t* partner = &partner_[C * column_[s] + k];
+    double* value = &value_[6 * C * column_[s] + k];
+    std::size_t e = 0;
+    if (i < n)
+      for (std::uint32_t j : nlist.neighbours(i)) {
+        Block3 b;
+        if (!bond(i, j, &b)) continue;
+        partner[C * e] = j;
+        for (std::size_t c = 0; c < 6; ++c) {
+          value[6 * C * e + C * c] = b[c];
+          diagonal_[i][c] += b[c];
+        }
+        ++e;
+      }
+    for (; e < width; ++e) {
+      partner[C * e] = static_cast<std::uint32_t>(std::min(i, n - 1));
+      for (std::size_t c = 0; c < 6; ++c) value[6 * C * e + C * c] = 0.0;
     }
   });
 }
 
-Vec3 HessianOperator::row_product(std::span<const double> u, std::size_t i) const {
-  const Vec3 ui = load3(u, i);
-  Vec3 acc;
-  for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e)
-    acc += apply_block(block_[e], ui - load3(u, partner_[e]));
-  return acc;
+void HessianOperator::slice_product(const double* u, std::size_t s, double* hu) const {
+  const std::size_t first = C * s;
+  // u_i of the slice's rows (rows past the end read the last particle; they are all padding).
+  auto own = [&](std::size_t a) { return Lanes([&](auto k) { return u[3 * std::min(first + k, n_ - 1) + a]; }); };
+  const Lanes ux = own(0), uy = own(1), uz = own(2);
+  const std::uint32_t* length = &length_[first];
+  const Lanes lanes_length([&](auto k) { return static_cast<double>(length[k]); });
+  const std::size_t full = *std::min_element(length, length + C);  // columns without padding
+  const std::size_t width = column_[s + 1] - column_[s];
+  const std::uint32_t* partner = &partner_[C * column_[s]];
+  const double* value = &value_[6 * C * column_[s]];
+  Lanes ax = 0.0, ay = 0.0, az = 0.0;
+  // acc += apply_block(K, u_i - u_j), per lane, in the scalar expression's order.
+  auto column = [&](std::size_t e, auto add) {
+    const std::uint32_t* j = partner + C * e;
+    const double* kv = value + 6 * C * e;
+    const Lanes vx = ux - gather(u, j, 3, 0), vy = uy - gather(u, j, 3, 1), vz = uz - gather(u, j, 3, 2);
+    const Lanes k0(kv, stdx::element_aligned), k1(kv + C, stdx::element_aligned),
+        k2(kv + 2 * C, stdx::element_aligned), k3(kv + 3 * C, stdx::element_aligned),
+        k4(kv + 4 * C, stdx::element_aligned), k5(kv + 5 * C, stdx::element_aligned);
+    add(ax, k0 * vx + k3 * vy + k4 * vz);
+    add(ay, k3 * vx + k1 * vy + k5 * vz);
+    add(az, k4 * vx + k5 * vy + k2 * vz);
+  };
+  std::size_t e = 0;
+  for (; e < full; ++e) column(e, [](Lanes& acc, const Lanes& t) { acc += t; });
+  // Columns with padding: lanes whose row has ended add nothing (not even 0 * (u_i - u_i),
+  // which a non-finite u_i would turn into NaN).
+  for (; e < width; ++e) {
+    const auto live = Lanes(static_cast<double>(e)) < lanes_length;
+    column(e, [&](Lanes& acc, const Lanes& t) { where(live, acc) += t; });
+  }
+  for (std::size_t k = 0; k < C; ++k) {
+    hu[3 * k] = ax[k];
+    hu[3 * k + 1] = ay[k];
+    hu[3 * k + 2] = az[k];
+  }
 }
 
 void HessianOperator::apply(std::span<const double> u, std::span<double> out) const {
-  for_each_particle(offsets_.size() - 1, [&](std::size_t i) { store3(out, i, row_product(u, i)); });
+  const std::size_t slices = column_.size() - 1, per_block = particle_grain / C;
+  for_each_block((slices + per_block - 1) / per_block, [&](std::size_t b) {
+    for (std::size_t s = b * per_block; s < std::min(slices, (b + 1) * per_block); ++s) {
+      if (C * (s + 1) <= n_) {
+        slice_product(u.data(), s, out.data() + 3 * C * s);
+      } else {  // the last, partial slice
+        std::array<double, 3 * C> hu;
+        slice_product(u.data(), s, hu.data());
+        std::copy(hu.begin(), hu.begin() + static_cast<std::ptrdiff_t>(3 * (n_ - C * s)), out.begin() + 3 * C * s);
+      }
+    }
+  });
 }
 
 double HessianOperator::apply_and_dot(std::span<const double> u, std::span<double> out) const {
+  // Particle-wise over reduce_particles' tree, as a separate dot product would be. A chunk
+  // computes each slice it touches once, into its partial; a slice split between two chunks
+  // is computed by both (same bits), and each stores only its own rows.
+  struct Partial {
+    double dot = 0;
+    std::size_t slice = std::numeric_limits<std::size_t>::max();
+    std::array<double, 3 * C> hu{};
+  };
   return reduce_particles(
-      offsets_.size() - 1, 0.0,
-      [&](std::size_t i, double& s) {
-        const Vec3 hu = row_product(u, i);
-        store3(out, i, hu);
-        s += dot(load3(u, i), hu);
-      },
-      [](double& s, double t) { s += t; });
+             n_, Partial{},
+             [&](std::size_t i, Partial& p) {
+               if (p.slice != i / C) {
+                 p.slice = i / C;
+                 slice_product(u.data(), p.slice, p.hu.data());
+               }
+               const Vec3 hu{p.hu[3 * (i % C)], p.hu[3 * (i % C) + 1], p.hu[3 * (i % C) + 2]};
+               store3(out, i, hu);
+               p.dot += dot(load3(u, i), hu);
+             },
+             [](Partial& a, const Partial& b) { a.dot += b.dot; })
+      .dot;
 }
 
 }  // namespace gp

@@ -8,9 +8,20 @@
 // rows are zero and their bonds are dropped (they carry no load at equilibrium). The bond
 // blocks are computed once at construction, so apply() is one pass over the contacts.
 // Units: H in k (force per length); u in d; H u in k d.
+//
+// Layout: SELL-C (sliced ELLPACK), C = lane_count (kernels/lanes.hpp). The rows of C
+// consecutive particles form a slice, padded to its longest row; a slice's entries are stored
+// column by column, each column as C partner indices and the 6 block components as C-wide
+// runs (padding: zero block, partner = the row's own particle). The product does a slice's C
+// rows in the C SIMD lanes, column after column, and skips the padding of each lane with a
+// mask, so every lane does exactly the scalar row loop's operations in its order,
+//   acc = 0; for each contact j of i in list order: acc += apply_block(K_ij, u_i - u_j),
+// and the result has the bits of that loop for any lane count, thread count and input.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "hookean.hpp"
@@ -20,6 +31,25 @@
 namespace gp {
 
 using Block3 = std::array<double, 6>;  // symmetric 3x3: xx, yy, zz, xy, xz, yz
+
+// std::allocator whose resize() leaves arithmetic elements uninitialised, for arrays that a
+// parallel pass fills completely anyway (no serial zeroing pass first).
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+  using std::allocator<T>::allocator;
+  template <class U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
 
 class HessianOperator {
  public:
@@ -33,17 +63,23 @@ class HessianOperator {
   double apply_and_dot(std::span<const double> u, std::span<double> out) const;
   // The 3x3 diagonal block of particle i, sum_j K_ij (for block-Jacobi preconditioning).
   const Block3& diagonal_block(std::size_t i) const { return diagonal_[i]; }
-  std::size_t dimension() const { return 3 * (offsets_.size() - 1); }
-  std::size_t bonds() const { return partner_.size() / 2; }
+  std::size_t dimension() const { return 3 * n_; }
+  std::size_t bonds() const { return entries_ / 2; }
+  // Row entries as stored, with the slices' padding (>= 2 bonds(); for memory accounting).
+  std::size_t stored_entries() const { return partner_.size(); }
   const std::vector<bool>& active() const { return active_; }
 
  private:
-  Vec3 row_product(std::span<const double> u, std::size_t i) const;  // (H u)_i
+  // Rows [C s, C s + C) of H u, written to hu[3 k + a] for row C s + k, component a (rows
+  // past the last particle: zero).
+  void slice_product(const double* u, std::size_t s, double* hu) const;
 
+  std::size_t n_ = 0, entries_ = 0;
   std::vector<bool> active_;
-  std::vector<std::size_t> offsets_;   // CSR rows over active contacts
-  std::vector<std::uint32_t> partner_;
-  std::vector<Block3> block_;          // K_ij per row entry
+  std::vector<std::uint32_t> length_;  // entries of each row, padded to whole slices
+  std::vector<std::size_t> column_;    // first column of each slice (slices + 1)
+  std::vector<std::uint32_t, UninitialisedAllocator<std::uint32_t>> partner_;  // [column][lane]
+  std::vector<double, UninitialisedAllocator<double>> value_;  // K_ij, [column][component][lane]
   std::vector<Block3> diagonal_;
 };
 
