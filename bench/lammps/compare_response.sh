@@ -18,6 +18,7 @@
 #   5. prints bench_response's table, the LAMMPS table, and the comparison at matched error.
 # Environment (defaults in brackets): REPS [3]  DELTA_D [1e-4]  GP_THREADS [2]  LMP_RANKS ["2 1"]
 #   LMP_FTOLS ["1e-8 1e-9 1e-10 1e-11 1e-12 1e-13"] (1e-14 is below the round-off floor, ~2e-14)  TABLE ["spline 20000"]
+#   CG_TOLS [bench_response's: 1e-4,1e-6,1e-8,1e-10,1e-12] and FIRE_TOLS [1e-8,...,1e-13]: greenpack's sweeps
 #   TARGET_SETTING ["rel_tol 1e-10"] (the linear row, block Jacobi, whose error vs the
 #   nonlinear reference is the target)  WORK [mktemp -d]
 #   SUMMARY_ONLY [0]: 1 re-prints the tables of the run in WORK without running anything
@@ -95,8 +96,11 @@ done
 LOAD_MID=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "$LOAD_MID" >"$WORK/load_mid"
 echo "  bench_response ($GP_THREADS threads, $REPS reps), load $LOAD_MID" >&2
+SWEEPS=()
+[[ -n ${CG_TOLS:-} ]] && SWEEPS+=(--cg-tols "$CG_TOLS")
+[[ -n ${FIRE_TOLS:-} ]] && SWEEPS+=(--fire-tols "$FIRE_TOLS")
 "$BENCH" --packing "$WORK/c2.h5" --threads "$GP_THREADS" --reps "$REPS" --delta-d "$DELTA_D" \
-  "${DUMPS[@]}" --tsv "$WORK/rows.tsv" >"$WORK/bench_response.md"
+  "${SWEEPS[@]}" "${DUMPS[@]}" --tsv "$WORK/rows.tsv" >"$WORK/bench_response.md"
 LOAD_END=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "$LOAD_END" >"$WORK/load_end"
 cat "$WORK/bench_response.md"
