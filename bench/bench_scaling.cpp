@@ -157,17 +157,24 @@ void memory_report(int cells) {
   const long hwm = status_kb("VmHWM:");
   const double n = static_cast<double>(p.size());
   const double entries = static_cast<double>(nlist.pair_entries()) / n;
+  double slice_ids = 0;  // the sliced view's ids, padding included
+  for (std::size_t s = 0; s < nlist.slices(); ++s) slice_ids += static_cast<double>(nlist.slice_ids(s).size());
+  slice_ids /= n;
   const double bonds_per = 2.0 * static_cast<double>(h.bonds()) / n;
   auto per = [&](long kb) { return static_cast<double>(kb) * 1024.0 / n; };
   // Bytes the data structures hold by their declarations (kernels/*.hpp), for comparison.
   const double pack_model = 3 * 8 + 8;                                  // positions, diameters
-  // offsets, indices, pair offsets, entry pair ids, the two particles of each pair (entries / 2
-  // pairs), reference positions, and the build's per-block rows kept for their capacity
-  const double nlist_model = 4 + 4 * entries + 4 + 4 * entries + 2 * 4 * (entries / 2) + 3 * 8 + 4 * entries;
-  const double force_model = 3 * 8 + 3 * 8 * entries / 2;                // force vector, per-pair force workspace
+  // offsets, indices, pair offsets, the sliced view's pair ids (padded) and per-slice counts and
+  // offsets, the two particles of each pair (entries / 2 pairs), reference positions, and the
+  // build's per-block rows kept for their capacity
+  const double slice_width = static_cast<double>(gp::NeighbourList::slice_width);
+  const double nlist_model = 4 + 4 * entries + 4 + 4 * slice_ids + (4 + 4 + 8) / slice_width +
+                             2 * 4 * (entries / 2) + 3 * 8 + 4 * entries;
+  const double force_model = 3 * 8 + 3 * 8 * entries / 2;                // force vector, per-pair force workspace (+ its zero pair)
   const double hess_model = 1.0 / 8 + 8 + bonds_per * (4 + 48) + 48;    // active bits, offsets, partner + block per entry, diagonal
   std::printf("## Memory at N = %zu sites (cells = %d), from VmRSS\n\n", p.size(), cells);
-  std::printf("list entries / particle %.2f, Hessian row entries / particle %.2f\n\n", entries, bonds_per);
+  std::printf("list entries / particle %.2f (%.2f in the sliced view, with its padding), Hessian row entries / particle %.2f\n\n",
+              entries, slice_ids, bonds_per);
   std::printf("| structure | RSS increase (MiB) | bytes / particle (measured) | bytes / particle (from the declarations) |\n");
   std::printf("|---|---|---|---|\n");
   std::printf("| packing (positions, diameters) | %.1f | %.1f | %.1f |\n", rss1 / 1024.0 - rss0 / 1024.0, per(rss1 - rss0), pack_model);

@@ -35,7 +35,8 @@ struct ForceSummary {
 };
 
 // Scratch memory of the kernels: one force vector per list pair (x, y, z of pair id m at 3 m),
-// padded like the list's pairs (NeighbourList::pair_first). Keep one across calls (as the minimiser does)
+// padded like the list's pairs (NeighbourList::pair_first), then the list's zero pair, kept at
+// +0 (NeighbourList::zero_pair). Keep one across calls (as the minimiser does)
 // to avoid an allocation per evaluation; one workspace must not be shared by concurrent calls.
 struct ForceWorkspace {
   std::vector<double> pair_forces;
@@ -49,7 +50,8 @@ struct ForceWorkspace {
 // into the pair's own slot of the workspace: with energy and virial, parallel over particles i
 // (each sums its owned pairs' energy and virial in row order); without them, a flat vector
 // map over pair ids (lanes.hpp: the same bits at any SIMD width). Pass 2, parallel over
-// particles, sums F_i = -g over i's owned pairs plus g over the pairs (j < i, i), in row order.
+// particles, sums F_i = -g over i's owned pairs plus g over the pairs (j < i, i), in row order,
+// a vector of particles at a time from the list's sliced view (per lane the scalar sum's bits).
 // No atomics, and each F_i is summed in an order fixed by the list alone.
 ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist,
                             const HookeanContact& contact, std::span<double> forces,

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -14,76 +16,88 @@ namespace {
 // Particles sorted into cubic cells of side >= cutoff, so all partners of a particle lie in
 // its own and the 26 adjacent cells. With fewer than 3 cells a side the adjacent cells would
 // repeat, so small boxes fall back to checking every particle.
+//
+// The members of all cells are stored in cell order (x fastest), with their positions copied
+// alongside as three coordinate arrays, so that the cells x-1, x, x+1 of one (y, z) row are one
+// contiguous run of candidates (two where the row wraps) that a vector loop reads directly.
 class CellGrid {
  public:
   CellGrid(const Packing& p, double cutoff) : box_(p.box) {
-    cells_ = static_cast<int>(std::floor(p.box.L / cutoff));
-    if (cells_ < 3) return;
     const std::size_t n = p.size();
-    const std::size_t total = static_cast<std::size_t>(cells_) * cells_ * cells_;
-    std::vector<std::size_t> cell_of(n);
-    start_.assign(total + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      cell_of[i] = cell_index(p.position(i));
-      ++start_[cell_of[i] + 1];
-    }
-    for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
-    members_.resize(n);
-    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) members_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
-    // The members' positions in cell order, so that a cell's candidates are read contiguously
-    // rather than gathered from all over the packing.
-    sorted_.resize(3 * n);
-    for (std::size_t m = 0; m < n; ++m) store3(sorted_, m, p.position(members_[m]));
-  }
-
-  // The candidate partners of a particle: the members of its 27 cells, or every particle when
-  // the grid has fewer than 3 cells a side. `count` bounds the partners.
-  struct Neighbourhood {
-    std::size_t cells[27];
-    std::size_t count = 0;
-  };
-  Neighbourhood neighbourhood(const Vec3& r, std::size_t n) const {
-    Neighbourhood nb;
-    if (cells_ < 3) {
-      nb.count = n;
-      return nb;
-    }
-    around(r, nb.cells);
-    for (std::size_t c : nb.cells) nb.count += start_[c + 1] - start_[c];
-    return nb;
-  }
-
-  // Calls visit(j, r_j) for every candidate j of the neighbourhood (j may be the particle).
-  template <class Visit>
-  void for_candidates(const Packing& p, const Neighbourhood& nb, const Visit& visit) const {
-    if (cells_ < 3) {
-      for (std::size_t j = 0; j < p.size(); ++j) visit(j, p.position(j));
-      return;
-    }
-    for (std::size_t c : nb.cells)
-      for (std::size_t m = start_[c]; m < start_[c + 1]; ++m) visit(members_[m], load3(sorted_, m));
-  }
-
- private:
-  // The cell of r and its 26 periodic neighbours, wrapped without an integer division (27
-  // cells x 3 axes of `%` per particle were most of the build).
-  void around(const Vec3& r, std::size_t (&cells)[27]) const {
-    auto wrap3 = [this](int c, std::size_t (&out)[3]) {
-      for (int d = -1; d <= 1; ++d) {
-        const int w = c + d;
-        out[d + 1] = static_cast<std::size_t>(w < 0 ? w + cells_ : (w >= cells_ ? w - cells_ : w));
+    cells_ = static_cast<int>(std::floor(p.box.L / cutoff));
+    members_.resize(n + slice_pad);
+    position_of_.resize(n);
+    if (cells_ < 3) {  // one run of every particle, in index order
+      for (std::size_t i = 0; i < n; ++i) members_[i] = static_cast<std::uint32_t>(i);
+    } else {
+      const std::size_t total = static_cast<std::size_t>(cells_) * cells_ * cells_;
+      std::vector<std::uint32_t> cell_of(n);
+      start_.assign(total + 1, 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        cell_of[i] = static_cast<std::uint32_t>(cell_index(p.position(i)));
+        ++start_[cell_of[i] + 1];
       }
-    };
-    std::size_t xs[3], ys[3], zs[3];
-    wrap3(coord(r.x), xs);
+      for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
+      std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+      for (std::size_t i = 0; i < n; ++i) members_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+    }
+    for (std::size_t c = 0; c < 3; ++c) sorted_[c].assign(n + slice_pad, 0.0);
+    for (std::size_t m = 0; m < n; ++m) {
+      const std::size_t i = members_[m];
+      position_of_[i] = static_cast<std::uint32_t>(m);
+      for (std::size_t c = 0; c < 3; ++c) sorted_[c][m] = p.positions[3 * i + c];
+    }
+  }
+
+  // The candidate partners of a particle (the particle itself among them): runs [begin, end)
+  // of the cell-ordered arrays, and their total length.
+  struct Runs {
+    std::uint32_t begin[18], end[18];
+    std::size_t count = 0, candidates = 0;
+    void add(std::size_t b, std::size_t e) {
+      begin[count] = static_cast<std::uint32_t>(b);
+      end[count++] = static_cast<std::uint32_t>(e);
+      candidates += e - b;
+    }
+  };
+  Runs runs(const Vec3& r) const {
+    Runs out;
+    if (cells_ < 3) {
+      out.add(0, members_.size() - slice_pad);
+      return out;
+    }
+    const int x = coord(r.x);
+    int ys[3], zs[3];
     wrap3(coord(r.y), ys);
     wrap3(coord(r.z), zs);
-    const auto side = static_cast<std::size_t>(cells_);
-    std::size_t k = 0;
-    for (std::size_t z : zs)
-      for (std::size_t y : ys)
-        for (std::size_t x : xs) cells[k++] = (z * side + y) * side + x;
+    for (int z : zs)
+      for (int y : ys) {
+        const std::size_t row = flat(0, y, z);
+        if (x == 0) {  // cells side-1 | 0, 1
+          out.add(start_[row], start_[row + 2]);
+          out.add(start_[row + cells_ - 1], start_[row + cells_]);
+        } else if (x == cells_ - 1) {  // cells side-2, side-1 | 0
+          out.add(start_[row + x - 1], start_[row + x + 1]);
+          out.add(start_[row], start_[row + 1]);
+        } else {
+          out.add(start_[row + x - 1], start_[row + x + 2]);
+        }
+      }
+    return out;
+  }
+
+  // Cell-ordered arrays, readable up to slice_pad entries past the last member.
+  const std::uint32_t* members() const { return members_.data(); }
+  const double* sorted(std::size_t c) const { return sorted_[c].data(); }
+  std::size_t position_of(std::size_t i) const { return position_of_[i]; }
+  static constexpr std::size_t slice_pad = lane_count;
+
+ private:
+  void wrap3(int c, int (&out)[3]) const {  // c - 1, c, c + 1 wrapped, without a `%`
+    for (int d = -1; d <= 1; ++d) {
+      const int w = c + d;
+      out[d + 1] = w < 0 ? w + cells_ : (w >= cells_ ? w - cells_ : w);
+    }
   }
   int coord(double x) const {
     return std::min(cells_ - 1, static_cast<int>(box_.wrap(x) / box_.L * cells_));
@@ -97,10 +111,27 @@ class CellGrid {
 
   PeriodicBox box_;
   int cells_ = 0;
-  std::vector<std::size_t> start_;
-  std::vector<std::uint32_t> members_;
-  std::vector<double> sorted_;  // members' positions, 3 per member
+  std::vector<std::uint32_t> start_;
+  std::vector<std::uint32_t> members_;      // cell order (index order without cells), padded
+  std::vector<std::uint32_t> position_of_;  // particle -> its place in members_
+  std::vector<double> sorted_[3];           // members' x, y, z, padded
 };
+
+// Sorts the k indices of row[0, k) ascending into out (distinct values): each value's place
+// is the number of smaller ones, counted in integer vectors, with no data-dependent branch
+// (a comparison sort mispredicts on about every other step for rows this short). row must
+// be padded with INT32_MAX up to a whole number of vectors. Long rows (the all-pairs
+// fallback) go through std::sort instead.
+using IndexLanes = stdx::native_simd<std::int32_t>;
+constexpr std::size_t rank_sort_limit = 64;
+
+std::size_t count_below(const std::int32_t* row, std::size_t vectors, std::int32_t x) {
+  int count = 0;
+  const IndexLanes xs(x);
+  for (std::size_t v = 0; v < vectors; ++v)
+    count += stdx::popcount(IndexLanes(row + v * IndexLanes::size(), stdx::element_aligned) < xs);
+  return static_cast<std::size_t>(count);
+}
 
 double max_diameter(const Packing& p) {
   return p.diameters.empty() ? 0.0 : *std::max_element(p.diameters.begin(), p.diameters.end());
@@ -117,6 +148,8 @@ void NeighbourList::build(const Packing& p) {
   const std::size_t n = p.size();
   for (double x : p.positions)
     if (!std::isfinite(x)) throw std::invalid_argument("neighbour list: non-finite particle position");
+  if (n >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw std::invalid_argument("neighbour list: too many particles for 32-bit indices");
   built_dmax_ = max_diameter(p);
   cutoff_ = built_dmax_ + skin_;
   if (p.box.L <= 2 * cutoff_)
@@ -126,28 +159,71 @@ void NeighbourList::build(const Packing& p) {
   const CellGrid grid(p, cutoff_);
   const double rc2 = cutoff_ * cutoff_;
   const FastImage image(p.box.L);
-  // Appends the partners of i (r < cut-off, j != i) to rows. Every candidate is written and
-  // the count advances only for partners: no branch on the distance, which is unpredictable
-  // (about a third of the candidates are partners).
-  auto append_partners = [&](std::size_t i, std::vector<std::uint32_t>& rows) {
+  const std::uint32_t* members = grid.members();
+  const double* sx = grid.sorted(0);
+  const double* sy = grid.sorted(1);
+  const double* sz = grid.sorted(2);
+  constexpr std::size_t W = lane_count;
+  constexpr std::size_t IW = IndexLanes::size();
+  pair_offsets_.assign(n + 1, 0);
+  // Appends the partners of i (r < cut-off, j != i) to rows, sorted, and returns their count;
+  // counts i's owned partners (j > i) into pair_offsets_[i + 1]. First the candidates' squared
+  // distances, lane_count at a time (per lane the scalar operations, so the same partners to
+  // the bit), into r2s in run order; then every candidate is written and the count advances
+  // only for partners, with no branch on the distance, which is unpredictable (most
+  // candidates are not partners).
+  auto append_partners = [&](std::size_t i, std::vector<std::uint32_t>& rows, std::vector<double>& r2s,
+                             std::vector<std::int32_t>& found) {
     const Vec3 ri = p.position(i);
-    const auto nb = grid.neighbourhood(ri, n);
-    const std::size_t begin = rows.size();
-    rows.resize(begin + nb.count);
-    std::uint32_t* out = rows.data() + begin;
-    std::size_t k = 0;
-    grid.for_candidates(p, nb, [&](std::size_t j, const Vec3& rj) {
-      const Vec3 d = image(rj - ri);
-      const double r2 = dot(d, d);
+    const auto runs = grid.runs(ri);
+    const std::size_t self = grid.position_of(i);
+    r2s.resize(runs.candidates + W);
+    found.resize(runs.candidates + IW);
+    const Lanes xi(ri.x), yi(ri.y), zi(ri.z);
+    double* r2 = r2s.data();
+    for (std::size_t r = 0; r < runs.count; ++r) {  // a run's last vector spills into the next's
+      const std::size_t begin = runs.begin[r], end = runs.end[r];
+      for (std::size_t m = begin; m < end; m += W) {
+        const Lanes dx = image(Lanes(sx + m, stdx::element_aligned) - xi);
+        const Lanes dy = image(Lanes(sy + m, stdx::element_aligned) - yi);
+        const Lanes dz = image(Lanes(sz + m, stdx::element_aligned) - zi);
+        (dx * dx + dy * dy + dz * dz).copy_to(r2 + (m - begin), stdx::element_aligned);
+      }
+      r2 += end - begin;
+    }
+    std::int32_t* out = found.data();
+    std::size_t k = 0, q = 0;
+    bool coincident = false;
+    for (std::size_t r = 0; r < runs.count; ++r)
+      for (std::size_t m = runs.begin[r]; m < runs.end[r]; ++m, ++q) {
+        out[k] = static_cast<std::int32_t>(members[m]);
+        k += static_cast<std::size_t>((r2s[q] < rc2) & (m != self));
+        coincident |= (r2s[q] == 0) & (m != self);
+      }
+    if (coincident) {
       // Coincident centres have no line of centres: the force direction is undefined.
-      if (r2 == 0 && j != i)
-        throw std::invalid_argument("particles " + std::to_string(std::min(i, j)) + " and " +
-                                    std::to_string(std::max(i, j)) + " sit at the same position");
-      out[k] = static_cast<std::uint32_t>(j);
-      k += static_cast<std::size_t>((r2 < rc2) & (j != i));
-    });
+      std::size_t j = 0;
+      q = 0;
+      for (std::size_t r = 0; r < runs.count; ++r)
+        for (std::size_t m = runs.begin[r]; m < runs.end[r]; ++m, ++q)
+          if (r2s[q] == 0 && m != self) j = members[m];
+      throw std::invalid_argument("particles " + std::to_string(std::min(i, j)) + " and " +
+                                  std::to_string(std::max(i, j)) + " sit at the same position");
+    }
+    const std::size_t begin = rows.size();
     rows.resize(begin + k);
-    std::sort(rows.begin() + static_cast<std::ptrdiff_t>(begin), rows.end());
+    std::uint32_t* row = rows.data() + begin;
+    if (k <= rank_sort_limit) {
+      const std::size_t vectors = (k + IW - 1) / IW;
+      std::fill(out + k, out + vectors * IW, std::numeric_limits<std::int32_t>::max());
+      for (std::size_t e = 0; e < k; ++e) row[count_below(out, vectors, out[e])] = static_cast<std::uint32_t>(out[e]);
+      pair_offsets_[i + 1] = static_cast<std::uint32_t>(k - count_below(out, vectors, static_cast<std::int32_t>(i)));
+    } else {
+      std::copy(out, out + k, row);
+      std::sort(row, row + k);
+      pair_offsets_[i + 1] = static_cast<std::uint32_t>(
+          (row + k) - std::upper_bound(row, row + k, static_cast<std::uint32_t>(i)));
+    }
     return k;
   };
 
@@ -159,9 +235,11 @@ void NeighbourList::build(const Packing& p) {
   offsets_.assign(n + 1, 0);
   for_each_block(blocks, [&](std::size_t b) {
     std::vector<std::uint32_t>& rows = block_rows_[b];
+    std::vector<double> r2s;
+    std::vector<std::int32_t> found;
     rows.clear();
     for (std::size_t i = b * particle_grain; i < std::min(n, (b + 1) * particle_grain); ++i)
-      offsets_[i + 1] = static_cast<std::uint32_t>(append_partners(i, rows));
+      offsets_[i + 1] = static_cast<std::uint32_t>(append_partners(i, rows, r2s, found));
   });
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   indices_.resize(offsets_[n]);
@@ -175,47 +253,72 @@ void NeighbourList::build(const Packing& p) {
   ++builds_;
 }
 
+// From the rows and the owned counts in pair_offsets_[i + 1]: the pair ids and the sliced view.
 void NeighbourList::build_half_view() {
   const std::size_t n = particles();
-  auto upper_start = [&](std::size_t i) {
-    const auto row = neighbours(i);
-    return static_cast<std::size_t>(
-        std::upper_bound(row.begin(), row.end(), static_cast<std::uint32_t>(i)) - row.begin());
-  };
-  pair_offsets_.assign(n + 1, 0);
-  for_each_particle(n, [&](std::size_t i) {
-    pair_offsets_[i + 1] = static_cast<std::uint32_t>(neighbours(i).size() - upper_start(i));
-  });
   for (std::size_t i = 0; i < n; ++i) pair_offsets_[i + 1] += pair_offsets_[i];
   if (2 * static_cast<std::size_t>(pair_offsets_[n]) != indices_.size())
     throw std::logic_error("neighbour list: rows are not symmetric");
-  entry_pair_.resize(indices_.size());
-  const std::size_t padded = (pair_offsets_[n] + pair_padding - 1) / pair_padding * pair_padding;
+  const std::size_t pairs = pair_offsets_[n];
+  const std::size_t padded = (pairs + pair_padding - 1) / pair_padding * pair_padding;
   pair_first_.resize(padded);
   pair_second_.resize(padded);
   for_each_particle(n, [&](std::size_t i) {
     const auto row = neighbours(i);
     const std::size_t upper = upper_begin(i);
-    std::uint32_t* out = entry_pair_.data() + offsets_[i];
-    for (std::size_t m = 0; m < upper; ++m) {  // j < i: the pair is j's, find i in j's row
-      const std::size_t j = row[m];
-      const auto rj = neighbours(j);
-      const auto it = std::lower_bound(rj.begin(), rj.end(), static_cast<std::uint32_t>(i));
-      if (it == rj.end() || *it != i) throw std::logic_error("neighbour list: rows are not symmetric");
-      out[m] = static_cast<std::uint32_t>(pair_offsets_[j] + (static_cast<std::size_t>(it - rj.begin()) - upper_begin(j)));
-    }
     for (std::size_t m = upper; m < row.size(); ++m) {
       const std::size_t id = pair_offsets_[i] + (m - upper);
-      out[m] = static_cast<std::uint32_t>(id);
       pair_first_[id] = static_cast<std::uint32_t>(i);
       pair_second_[id] = row[m];
     }
   });
-  const std::size_t pairs = pair_offsets_[n];
-  for (std::size_t id = pairs; id < pair_first_.size(); ++id) {
+  for (std::size_t id = pairs; id < padded; ++id) {
     pair_first_[id] = pairs ? pair_first_[pairs - 1] : 0;
     pair_second_[id] = pairs ? pair_second_[pairs - 1] : 0;
   }
+
+  // Slices: as many rows as the slice's longest row, then the ids lane by lane.
+  constexpr std::size_t W = slice_width;
+  const std::size_t slices = (n + W - 1) / W;
+  slice_rows_.assign(slices, 0);
+  slice_begin_.assign(slices + 1, 0);
+  slice_owned_.assign(slices * W, 0.0);
+  for (std::size_t s = 0; s < slices; ++s) {
+    std::size_t rows = 0;
+    for (std::size_t i = s * W; i < std::min(n, (s + 1) * W); ++i) {
+      rows = std::max(rows, static_cast<std::size_t>(offsets_[i + 1] - offsets_[i]));
+      slice_owned_[i] = static_cast<double>(pair_offsets_[i + 1] - pair_offsets_[i]);
+    }
+    slice_rows_[s] = static_cast<std::uint32_t>(rows);
+    slice_begin_[s + 1] = slice_begin_[s] + rows * W;
+  }
+  slice_ids_.resize(slice_begin_[slices]);
+  const auto zero = static_cast<std::uint32_t>(zero_pair());
+  for_each_particle(slices, [&](std::size_t s) {
+    std::uint32_t* ids = slice_ids_.data() + slice_begin_[s];
+    const std::size_t rows = slice_rows_[s];
+    for (std::size_t l = 0; l < W; ++l) {
+      const std::size_t i = s * W + l;
+      if (i >= n) {
+        for (std::size_t m = 0; m < rows; ++m) ids[m * W + l] = zero;
+        continue;
+      }
+      const auto row = neighbours(i);
+      const std::size_t lower = upper_begin(i), owned = row.size() - lower;
+      for (std::size_t m = 0; m < owned; ++m) ids[m * W + l] = static_cast<std::uint32_t>(pair_offsets_[i] + m);
+      for (std::size_t m = 0; m < lower; ++m) {
+        // j < i: the pair is j's; its id is j's first owned id plus the number of j's owned
+        // partners below i (counted without a branch on the row's contents).
+        const std::size_t j = row[m];
+        const auto rj = neighbours(j);
+        std::size_t below = 0;
+        for (std::uint32_t e : rj) below += e < i;
+        if (below >= rj.size() || rj[below] != i) throw std::logic_error("neighbour list: rows are not symmetric");
+        ids[(owned + m) * W + l] = static_cast<std::uint32_t>(pair_offsets_[j] + (below - upper_begin(j)));
+      }
+      for (std::size_t m = row.size(); m < rows; ++m) ids[m * W + l] = zero;
+    }
+  });
 }
 
 double NeighbourList::max_displacement_squared(const Packing& p) const {

@@ -9,15 +9,26 @@
 // 0 .. pairs()-1 number the pairs (i, j), i < j, in the order of i and then j, so particle i
 // owns the contiguous ids owned_pairs_begin(i) .. owned_pairs_begin(i + 1) - 1, and these are
 // the entries of row i with j > i (the tail of the sorted row, from upper_begin(i)).
-// entry_pairs(i)[m] is the pair id of the m-th entry of row i, owned or not. The list covers all pairs with r < d_max + skin at build
-// time; it stays valid while no particle moved more than skin/2 (then no pair can have closed
-// the gap from beyond the cut-off to contact), and while the largest diameter is unchanged.
+// The list covers all pairs with r < d_max + skin at build time; it stays valid while no
+// particle moved more than skin/2 (then no pair can have closed the gap from beyond the
+// cut-off to contact), and while the largest diameter is unchanged.
+//
+// Sliced view of the same entries, for a vector kernel that sums each particle's pairs in
+// lanes: slice s holds the slice_width consecutive particles s W .. s W + W - 1 (W =
+// slice_width, the SIMD lane count), and slice_ids(s) its entries' pair ids column-major,
+// slice_rows(s) rows of W ids, lane k = particle s W + k: down lane k, first the particle's
+// owned pairs (i, j > i), then its pairs (j < i, i), each in row order (the row's upper
+// entries, then its lower ones), then padding with zero_pair(), a slot just past the padded
+// pair ids that a kernel keeps at +0. slice_owned(s)[k] is the number of owned pairs of lane
+// k (as a double, to compare with a row number in a vector). Lanes of particles >= N are
+// all padding.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "fast_image.hpp"
+#include "lanes.hpp"
 #include "packing.hpp"
 
 namespace gp {
@@ -51,9 +62,6 @@ class NeighbourList {
   std::size_t pairs() const { return indices_.size() / 2; }
 
   // Half-list view (see above).
-  std::span<const std::uint32_t> entry_pairs(std::size_t i) const {
-    return {entry_pair_.data() + offsets_[i], entry_pair_.data() + offsets_[i + 1]};
-  }
   std::size_t owned_pairs_begin(std::size_t i) const { return pair_offsets_[i]; }
   // The two particles (i < j) of every pair id, for kernels that run over pairs rather than
   // particles. Both spans are padded to a multiple of pair_padding with copies of the last
@@ -66,6 +74,20 @@ class NeighbourList {
   std::size_t upper_begin(std::size_t i) const {
     return (offsets_[i + 1] - offsets_[i]) - (pair_offsets_[i + 1] - pair_offsets_[i]);
   }
+
+  // Sliced view (see above).
+  static constexpr std::size_t slice_width = lane_count;
+  std::size_t slices() const { return slice_rows_.size(); }
+  std::size_t slice_rows(std::size_t s) const { return slice_rows_[s]; }
+  // slice_rows(s) x slice_width ids.
+  std::span<const std::uint32_t> slice_ids(std::size_t s) const {
+    return {slice_ids_.data() + slice_begin_[s], slice_ids_.data() + slice_begin_[s + 1]};
+  }
+  std::span<const double> slice_owned(std::size_t s) const {
+    return {slice_owned_.data() + s * slice_width, slice_width};
+  }
+  std::size_t zero_pair() const { return pair_first_.size(); }
+
   double skin() const { return skin_; }
   double cutoff() const { return cutoff_; }
   std::size_t builds() const { return builds_; }
@@ -81,7 +103,10 @@ class NeighbourList {
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> indices_;
   std::vector<std::uint32_t> pair_offsets_;  // N + 1: first pair id owned by each particle
-  std::vector<std::uint32_t> entry_pair_;    // per full-list entry: its pair id
+  std::vector<std::uint32_t> slice_rows_;  // per slice: its longest row
+  std::vector<std::size_t> slice_begin_;   // slices + 1: offsets into slice_ids_
+  std::vector<std::uint32_t> slice_ids_;
+  std::vector<double> slice_owned_;        // per slice lane: its owned pairs
   std::vector<std::uint32_t> pair_first_, pair_second_;  // per pair id (padded): i < j
   std::vector<double> reference_;  // positions at the last build
   std::vector<std::vector<std::uint32_t>> block_rows_;  // build scratch, kept for its capacity

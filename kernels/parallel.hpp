@@ -36,20 +36,32 @@ void for_each_block(std::size_t blocks, const Body& body) {
                     });
 }
 
-// Accumulates acc(i, T&) over i in fixed-order chunks, then joins chunks with join(T&, const T&)
-// in a fixed tree. T must be copyable; `identity` is the neutral element.
-template <class T, class Accumulate, class Join>
-T reduce_particles(std::size_t n, const T& identity, const Accumulate& acc, const Join& join) {
+// Accumulates acc(begin, end, T&) over fixed-order chunks [begin, end) of [0, n), then joins
+// chunks with join(T&, const T&) in a fixed tree. T must be copyable; `identity` is the
+// neutral element. The chunks and the tree depend on n and particle_grain only.
+template <class T, class AccumulateRange, class Join>
+T reduce_particle_ranges(std::size_t n, const T& identity, const AccumulateRange& acc, const Join& join) {
   return tbb::parallel_deterministic_reduce(
       tbb::blocked_range<std::size_t>(0, n, particle_grain), identity,
       [&](const tbb::blocked_range<std::size_t>& r, T partial) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) acc(i, partial);
+        acc(r.begin(), r.end(), partial);
         return partial;
       },
       [&](T a, const T& b) {
         join(a, b);
         return a;
       });
+}
+
+// The same chunks and tree, with acc(i, T&) per particle in index order.
+template <class T, class Accumulate, class Join>
+T reduce_particles(std::size_t n, const T& identity, const Accumulate& acc, const Join& join) {
+  return reduce_particle_ranges(
+      n, identity,
+      [&](std::size_t begin, std::size_t end, T& partial) {
+        for (std::size_t i = begin; i != end; ++i) acc(i, partial);
+      },
+      join);
 }
 
 }  // namespace gp

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "kernels/fast_image.hpp"
 #include "kernels/forces.hpp"
 #include "test_support.hpp"
 
@@ -94,6 +95,54 @@ TEST(Forces, BitIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(one.f, two.f);
   EXPECT_EQ(one.s.energy, two.s.energy);
   EXPECT_EQ(one.s.virial, two.s.virial);
+}
+
+TEST(Forces, BitIdenticalToAScalarSumOverTheRows) {
+  // The reference: per particle, in row order, F_i = -g over the pairs (i, j > i), then + g
+  // over the pairs (j < i, i), with g = (f / r) r_ij of the owner's pair, computed one pair at
+  // a time in scalar code. The kernel must give these bits for any lane count, particle count
+  // (N not a multiple of the slice width; chunks that split a slice) and thread count.
+  for (const std::size_t drop : {0, 1, 3}) {
+    Packing p = test_packing();
+    p.positions.resize(3 * (p.size() - drop));
+    p.diameters.resize(p.size() - drop);
+    Packing bigger = test::jittered_fcc(7, 0.742, 0.05, 8);  // N = 1372: chunks of 171 / 172
+    bigger.positions.resize(3 * (bigger.size() - drop));
+    bigger.diameters.resize(bigger.size() - drop);
+    for (const Packing* q : {&p, &bigger}) {
+      NeighbourList nlist(0.3);
+      nlist.build(*q);
+      const HookeanContact contact{1.7};
+      const FastImage image(q->box.L);
+      auto g = [&](std::size_t i, std::size_t j) {  // the pair (i < j)
+        const Vec3 r = image.separation(q->position(i), q->position(j));
+        const double r2 = dot(r, r);
+        const double dij = HookeanContact::contact_distance(q->diameters[i], q->diameters[j]);
+        const double f_over_r = contact.force(std::max(0.0, dij - std::sqrt(r2))) / std::sqrt(r2);
+        return Vec3{f_over_r * r.x, f_over_r * r.y, f_over_r * r.z};
+      };
+      std::vector<double> expected(q->positions.size());
+      double max_f2 = 0;
+      for (std::size_t i = 0; i < q->size(); ++i) {
+        Vec3 fi;
+        for (std::uint32_t j : nlist.neighbours(i))
+          if (j > i) fi -= g(i, j);
+        for (std::uint32_t j : nlist.neighbours(i))
+          if (j < i) fi += g(j, i);
+        store3(expected, i, fi);
+        max_f2 = std::max(max_f2, dot(fi, fi));
+      }
+      for (std::size_t threads : {1, 2}) {
+        std::vector<double> f(q->positions.size()), fast(q->positions.size());
+        const ForceSummary s = test::with_threads(threads, [&] { return compute_forces(*q, nlist, contact, f); });
+        const double max_force = test::with_threads(threads, [&] { return compute_forces_only(*q, nlist, contact, fast); });
+        EXPECT_EQ(f, expected) << "N " << q->size() << " threads " << threads;
+        EXPECT_EQ(fast, expected) << "N " << q->size() << " threads " << threads;
+        EXPECT_EQ(s.max_force, std::sqrt(max_f2));
+        EXPECT_EQ(max_force, std::sqrt(max_f2));
+      }
+    }
+  }
 }
 
 TEST(Forces, FastVariantGivesTheSameForces) {
