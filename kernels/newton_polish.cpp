@@ -76,7 +76,7 @@ void free_rattlers(Packing& p, const NeighbourList& nlist, const ContactNetwork&
 
 void NewtonParams::validate() const {
   if (!(std::isfinite(start_below) && start_below >= 0))
-    throw std::invalid_argument("Newton start_below must be finite and non-negative");
+    throw std::invalid_argument("newton_below (the Newton hand-over) must be finite and non-negative");
   if (!(min_cg_tol > 0 && min_cg_tol < 1)) throw std::invalid_argument("Newton min_cg_tol must lie in (0, 1)");
   if (!(min_decrease > 0 && min_decrease < 1)) throw std::invalid_argument("Newton min_decrease must lie in (0, 1)");
   if (max_steps == 0) throw std::invalid_argument("Newton max_steps must be at least 1");
