@@ -7,6 +7,12 @@
 
 namespace gp {
 
+std::vector<bool> ContactNetwork::non_rattlers() const {
+  std::vector<bool> out(rattler.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = !rattler[i];
+  return out;
+}
+
 ContactNetwork contact_network(const Packing& p, const NeighbourList& nlist) {
   const std::size_t n = p.size();
   ContactNetwork net;

@@ -43,6 +43,8 @@ struct ContactStats {
 struct ContactNetwork {
   std::vector<std::uint32_t> degree;  // contacts of each particle
   std::vector<bool> rattler;
+  // The complement of rattler: the particles a Hessian keeps (hessian.hpp's active mask).
+  std::vector<bool> non_rattlers() const;
 };
 
 ContactNetwork contact_network(const Packing& p, const NeighbourList& nlist);

@@ -1,7 +1,7 @@
 #include "fire.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -104,8 +104,9 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
       t.steps += nr.steps;
       t.rejected += nr.rejected;
       t.cg_iterations += nr.cg_iterations;
-      t.force_evals += 1 + nr.steps + 2 * nr.rejected;
-      result.force_evals += 1 + nr.steps + 2 * nr.rejected;
+      const std::size_t evals = 1 + nr.steps + 2 * nr.rejected;  // polish_newton's own
+      t.force_evals += evals;
+      result.force_evals += evals;
       if (nr.converged) return finish(FireStatus::converged);
       newton_below = 0.1 * nr.max_force;
       if (nr.steps) {  // FIRE starts afresh from the Newton iterate

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "lanes.hpp"
@@ -137,27 +136,25 @@ void HessianOperator::apply(std::span<const double> u, std::span<double> out) co
 }
 
 double HessianOperator::apply_and_dot(std::span<const double> u, std::span<double> out) const {
-  // Particle-wise over reduce_particles' tree, as a separate dot product would be. A chunk
-  // computes each slice it touches once, into its partial; a slice split between two chunks
-  // is computed by both (same bits), and each stores only its own rows.
-  struct Partial {
-    double dot = 0;
-    std::size_t slice = std::numeric_limits<std::size_t>::max();
-    std::array<double, 3 * C> hu{};
-  };
-  return reduce_particles(
-             n_, Partial{},
-             [&](std::size_t i, Partial& p) {
-               if (p.slice != i / C) {
-                 p.slice = i / C;
-                 slice_product(u.data(), p.slice, p.hu.data());
-               }
-               const Vec3 hu{p.hu[3 * (i % C)], p.hu[3 * (i % C) + 1], p.hu[3 * (i % C) + 2]};
-               store3(out, i, hu);
-               p.dot += dot(load3(u, i), hu);
-             },
-             [](Partial& a, const Partial& b) { a.dot += b.dot; })
-      .dot;
+  // Over reduce_particles' chunks and tree, each chunk adding u_i . (H u)_i in index order, as
+  // a separate particle-wise dot product would. A slice split between two chunks is computed
+  // by both (same bits), and each stores only its own rows.
+  return reduce_particle_ranges(
+      n_, 0.0,
+      [&](std::size_t begin, std::size_t end, double& sum) {
+        std::array<double, 3 * C> hu;
+        for (std::size_t s = begin / C; s * C < end; ++s) {
+          slice_product(u.data(), s, hu.data());
+          for (std::size_t k = 0; k < C; ++k) {
+            const std::size_t i = s * C + k;
+            if (i < begin || i >= end) continue;
+            const Vec3 hui{hu[3 * k], hu[3 * k + 1], hu[3 * k + 2]};
+            store3(out, i, hui);
+            sum += dot(load3(u, i), hui);
+          }
+        }
+      },
+      [](double& a, double b) { a += b; });
 }
 
 }  // namespace gp

@@ -16,6 +16,12 @@
 namespace gp {
 namespace {
 
+// The unit vector from particle i towards j (minimum image).
+Vec3 unit_separation(const Packing& p, std::size_t i, std::size_t j) {
+  const Vec3 sep = p.box.separation(p.position(i), p.position(j));
+  return (1.0 / norm(sep)) * sep;
+}
+
 // F without the contacts that touch a rattler: the forces the non-rattlers will feel once the
 // rattlers have left their contacts (at the minimum a rattler touches nothing, so the
 // Hessian, which drops those bonds, and this right-hand side describe the same system).
@@ -27,9 +33,7 @@ void remove_rattler_contacts(const Packing& p, const NeighbourList& nlist, const
     for (std::uint32_t j : nlist.neighbours(r)) {
       double overlap = 0;
       if (network.rattler[j] || !in_contact(p, r, j, &overlap)) continue;
-      const Vec3 sep = p.box.separation(p.position(r), p.position(j));
-      const Vec3 n = (1.0 / std::sqrt(dot(sep, sep))) * sep;
-      store3(f, j, load3(f, j) - contact.force(overlap) * n);  // r pushed j along n
+      store3(f, j, load3(f, j) - contact.force(overlap) * unit_separation(p, r, j));  // r pushed j away
     }
   }
 }
@@ -44,8 +48,7 @@ bool free_rattler(Packing& p, const NeighbourList& nlist, std::size_t r) {
   for (std::uint32_t j : nlist.neighbours(r)) {
     double overlap = 0;
     if (!in_contact(p, r, j, &overlap)) continue;
-    const Vec3 sep = p.box.separation(p.position(r), p.position(j));
-    normals.push_back((1.0 / std::sqrt(dot(sep, sep))) * sep);
+    normals.push_back(unit_separation(p, r, j));
     overlaps.push_back(overlap);
   }
   if (normals.empty()) return false;
@@ -89,7 +92,6 @@ NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContac
   out.max_force = max_force;
   const std::size_t n = p.size();
   std::vector<double> f(3 * n), dx(3 * n), before;
-  std::vector<bool> active(n);
   ForceWorkspace work;
   compute_forces_only(p, nlist, contact, f, work);
   while (!(out.max_force < f_tol)) {
@@ -98,8 +100,7 @@ NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContac
       break;
     }
     const ContactNetwork network = contact_network(p, nlist);
-    for (std::size_t i = 0; i < n; ++i) active[i] = !network.rattler[i];
-    const HessianOperator h(p, nlist, contact, active);
+    const HessianOperator h(p, nlist, contact, network.non_rattlers());
     remove_rattler_contacts(p, nlist, contact, network, f);
     // Solve only as far as the next step needs: the linear residual 0.3 f_tol suffices for the
     // last step, and a looser solve costs fewer iterations while the quadratic term dominates.
@@ -123,10 +124,11 @@ NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContac
         },
         [](bool& a, bool b) { a = a && b; });
     if (finite) {
-      nlist.update(p);
+      nlist.update(p);  // free_rattlers reads the neighbours at the stepped positions
       free_rattlers(p, nlist, network);
+      nlist.update(p);
     }
-    double trial = finite ? (nlist.update(p), compute_forces_only(p, nlist, contact, f, work)) : 0.0;
+    const double trial = finite ? compute_forces_only(p, nlist, contact, f, work) : 0.0;
     if (!finite || !(trial < params.min_decrease * out.max_force)) {
       p.positions = before;
       nlist.update(p);

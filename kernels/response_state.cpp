@@ -2,11 +2,7 @@
 
 namespace gp {
 
-std::vector<bool> ResponseState::active() const {
-  std::vector<bool> out(network.rattler.size());
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = !network.rattler[i];
-  return out;
-}
+std::vector<bool> ResponseState::active() const { return network.non_rattlers(); }
 
 ResponseState response_state(const Packing& relaxed) {
   ResponseState s{NeighbourList(contact_list_skin), {}};
