@@ -50,9 +50,8 @@ void BM_ForcesAndPowers(benchmark::State& state) {
   gp::NeighbourList nlist(0.3);
   nlist.build(p);
   std::vector<double> f(p.positions.size()), v(p.positions.size(), 1e-3);
-  gp::ForceWorkspace work;  // kept across calls, as minimise_fire does
   for (auto _ : state) {
-    auto s = gp::compute_forces_and_powers(p, nlist, gp::HookeanContact{1.0}, f, v, work);
+    auto s = gp::compute_forces_and_powers(p, nlist, gp::HookeanContact{1.0}, f, v);
     benchmark::DoNotOptimize(s);
   }
   particle_counters(state, p.size());

@@ -118,11 +118,10 @@ void BM_ForcesOnly(benchmark::State& state) {
   State& s = state_for(cells);
   std::vector<double> f(s.p.positions.size());
   const gp::HookeanContact contact{1.0};
-  gp::ForceWorkspace work;  // kept across calls, as minimise_fire does
-  gp::compute_forces_only(s.p, *s.nlist, contact, f, work);
+  gp::compute_forces_only(s.p, *s.nlist, contact, f);
   const double c0 = process_cpu_seconds();
   for (auto _ : state) {
-    double m = gp::compute_forces_only(s.p, *s.nlist, contact, f, work);
+    double m = gp::compute_forces_only(s.p, *s.nlist, contact, f);
     benchmark::DoNotOptimize(m);
     benchmark::ClobberMemory();
   }
@@ -232,40 +231,38 @@ void memory_report(int cells) {
   nlist.build(p);
   const long rss2 = status_kb("VmRSS:");
   std::vector<double> f(p.positions.size());
-  gp::ForceWorkspace work;
-  gp::compute_forces_only(p, nlist, gp::HookeanContact{1.0}, f, work);
+  gp::compute_forces_only(p, nlist, gp::HookeanContact{1.0}, f);
   const long rss25 = status_kb("VmRSS:");
   gp::HessianOperator h(p, nlist, gp::HookeanContact{1.0}, std::vector<bool>(p.size(), true));
   const long rss3 = status_kb("VmRSS:");
   const long hwm = status_kb("VmHWM:");
   const double n = static_cast<double>(p.size());
   const double entries = static_cast<double>(nlist.pair_entries()) / n;
-  double slice_ids = 0;  // the sliced view's ids, padding included
-  for (std::size_t s = 0; s < nlist.slices(); ++s) slice_ids += static_cast<double>(nlist.slice_ids(s).size());
-  slice_ids /= n;
+  double slice_entries = 0;  // the sliced view's neighbours, padding included
+  for (std::size_t s = 0; s < nlist.slices(); ++s) slice_entries += static_cast<double>(nlist.slice_neighbours(s).size());
+  slice_entries /= n;
   const double bonds_per = 2.0 * static_cast<double>(h.bonds()) / n;
   auto per = [&](long kb) { return static_cast<double>(kb) * 1024.0 / n; };
   // Bytes the data structures hold by their declarations (kernels/*.hpp), for comparison.
   const double pack_model = 3 * 8 + 8;                                  // positions, diameters
-  // offsets, indices, pair offsets, the sliced view's pair ids (padded) and per-slice counts and
-  // offsets, the two particles of each pair (entries / 2 pairs), reference positions, and the
-  // build's per-block rows kept for their capacity
+  // offsets, indices, upper_begin, the sliced view's neighbours (padded), lane lengths and
+  // per-slice rows and offsets, reference positions, and the build's per-block rows kept for
+  // their capacity
   const double slice_width = static_cast<double>(gp::NeighbourList::slice_width);
-  const double nlist_model = 4 + 4 * entries + 4 + 4 * slice_ids + (4 + 4 + 8) / slice_width +
-                             2 * 4 * (entries / 2) + 3 * 8 + 4 * entries;
-  const double force_model = 3 * 8 + 3 * 8 * entries / 2;                // force vector, per-pair force workspace (+ its zero pair)
+  const double nlist_model = 4 + 4 * entries + 4 + 4 * slice_entries + 8 + (4 + 8) / slice_width + 3 * 8 + 4 * entries;
+  const double force_model = 3 * 8;                                      // the force vector
   const double stored_per = static_cast<double>(h.stored_entries()) / n;  // row entries with the slices' padding
   // active bits, row lengths, slice offsets, partner + block per stored entry, diagonal
   const double hess_model = 1.0 / 8 + 4 + 8.0 / static_cast<double>(gp::lane_count) + stored_per * (4 + 48) + 48;
   std::printf("## Memory at N = %zu sites (cells = %d), from VmRSS\n\n", p.size(), cells);
   std::printf("list entries / particle %.2f (%.2f in the sliced view, with its padding), Hessian row entries / particle "
               "%.2f (stored, with the SELL padding: %.2f)\n\n",
-              entries, slice_ids, bonds_per, stored_per);
+              entries, slice_entries, bonds_per, stored_per);
   std::printf("| structure | RSS increase (MiB) | bytes / particle (measured) | bytes / particle (from the declarations) |\n");
   std::printf("|---|---|---|---|\n");
   std::printf("| packing (positions, diameters) | %.1f | %.1f | %.1f |\n", rss1 / 1024.0 - rss0 / 1024.0, per(rss1 - rss0), pack_model);
   std::printf("| neighbour list (skin 0.3) | %.1f | %.1f | %.1f |\n", (rss2 - rss1) / 1024.0, per(rss2 - rss1), nlist_model);
-  std::printf("| forces + ForceWorkspace (FIRE's scratch) | %.1f | %.1f | %.1f |\n", (rss25 - rss2) / 1024.0, per(rss25 - rss2), force_model);
+  std::printf("| forces | %.1f | %.1f | %.1f |\n", (rss25 - rss2) / 1024.0, per(rss25 - rss2), force_model);
   std::printf("| Hessian (SELL-C blocks) | %.1f | %.1f | %.1f |\n", (rss3 - rss25) / 1024.0, per(rss3 - rss25), hess_model);
   std::printf("| total | %.1f | %.1f | %.1f |\n", (rss3 - rss0) / 1024.0, per(rss3 - rss0), pack_model + nlist_model + force_model + hess_model);
   std::printf("\nprocess VmRSS before %.1f MiB, after %.1f MiB, peak VmHWM %.1f MiB (peak includes the "

@@ -76,15 +76,14 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
   auto keep_in_box = [box](double x) { return (x < 0 || x >= box.L) ? box.wrap(x) : x; };
   FireResult result;
   ForcePowers pw;  // max|F| and F.v, |F|^2, |v|^2 at the current positions and velocities
-  ForceWorkspace work;
   auto evaluate = [&] {  // nlist must be valid for the current positions
-    pw = compute_forces_and_powers(p, nlist, contact, f, v, work);
+    pw = compute_forces_and_powers(p, nlist, contact, f, v);
     ++result.force_evals;
   };
   auto finish = [&](FireStatus status) {
     // Energy and virial of the result; the forces are recomputed by the same arithmetic, so
     // the residual is the one the convergence test saw.
-    result.final = compute_forces(p, nlist, contact, f, work);
+    result.final = compute_forces(p, nlist, contact, f);
     result.status = std::isfinite(result.final.energy) ? status : FireStatus::non_finite;
     result.neighbour_builds = nlist.builds();
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

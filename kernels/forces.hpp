@@ -34,28 +34,16 @@ struct ForceSummary {
   std::size_t contacts = 0; // pairs with r < d_ij
 };
 
-// Scratch memory of the kernels: one force vector per list pair (x, y, z of pair id m at 3 m),
-// padded like the list's pairs (NeighbourList::pair_first), then the list's zero pair, kept at
-// +0 (NeighbourList::zero_pair). Keep one across calls (as the minimiser does)
-// to avoid an allocation per evaluation; one workspace must not be shared by concurrent calls.
-struct ForceWorkspace {
-  std::vector<double> pair_forces;
-};
-
 // Writes forces (3N) and returns the summary. `nlist` must be valid for `p`
 // (NeighbourList::update). Results are bit-identical for any thread count.
 //
-// Method: each pair is evaluated once, from the half-list view of `nlist` (one sqrt and one
-// division per pair), in two passes. Pass 1 computes the force vector g of every pair (i, j > i)
-// into the pair's own slot of the workspace: with energy and virial, parallel over particles i
-// (each sums its owned pairs' energy and virial in row order); without them, a flat vector
-// map over pair ids (lanes.hpp: the same bits at any SIMD width). Pass 2, parallel over
-// particles, sums F_i = -g over i's owned pairs plus g over the pairs (j < i, i), in row order,
-// a vector of particles at a time from the list's sliced view (per lane the scalar sum's bits).
-// No atomics, and each F_i is summed in an order fixed by the list alone.
-ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist,
-                            const HookeanContact& contact, std::span<double> forces,
-                            ForceWorkspace& work);
+// Method: one pass, parallel over particles, a vector of slice_width particles at a time from
+// the list's sliced view: each lane sums its particle's pairs from its own row, so each pair
+// is evaluated from both ends (one sqrt and one division per end) and nothing is written that
+// another thread reads. Both ends of a pair get its force to the bit, negated (Newton's third
+// law holds exactly pair by pair). No atomics, and each F_i is summed in an order fixed by the
+// list alone. With energy and virial, a first pass evaluates each pair once, from the
+// owned half of each row (j > i).
 ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist,
                             const HookeanContact& contact, std::span<double> forces);
 
@@ -64,13 +52,10 @@ ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist,
 // callers detect it from a sum such as |F|^2.
 // The forces are bit-identical to compute_forces'.
 double compute_forces_only(const Packing& p, const NeighbourList& nlist,
-                           const HookeanContact& contact, std::span<double> forces,
-                           ForceWorkspace& work);
-double compute_forces_only(const Packing& p, const NeighbourList& nlist,
                            const HookeanContact& contact, std::span<double> forces);
 
-// The minimiser's per-step sums, fused into the force kernel's last pass so that FIRE makes
-// one pass over the particles less per step. Sums over particles in the deterministic tree of
+// The minimiser's per-step sums, fused into the force pass so that FIRE makes one pass over
+// the particles less per step. Sums over particles in the deterministic tree of
 // reduce_particles, each particle's terms in component order x, y, z.
 struct ForcePowers {
   double max_force = 0;  // max_i |F_i|, units k d
@@ -81,6 +66,6 @@ struct ForcePowers {
 // compute_forces_only (the same forces to the bit) plus the sums with `velocities` (3N).
 ForcePowers compute_forces_and_powers(const Packing& p, const NeighbourList& nlist,
                                       const HookeanContact& contact, std::span<double> forces,
-                                      std::span<const double> velocities, ForceWorkspace& work);
+                                      std::span<const double> velocities);
 
 }  // namespace gp

@@ -23,8 +23,9 @@ HessianOperator::HessianOperator(const Packing& p, const NeighbourList& nlist,
     : n_(p.size()), active_(active) {
   const std::size_t n = n_;
   if (active.size() != n) throw std::invalid_argument("Hessian: active mask has the wrong size");
-  // Row i keeps the contacts of an active i with active partners.
-  auto bond = [&](std::size_t i, std::uint32_t j, Block3* out) {
+  // Row i keeps the contacts of an active i with active partners. A bond is stored as
+  // m = sqrt(k + f/r) n and b = f/r, K_ij = m m^T - b I (Bond); its block for the diagonal.
+  auto bond = [&](std::size_t i, std::uint32_t j, Bond* stored, Block3* out) {
     if (!active[i] || !active[j]) return false;
     const Vec3 rij = p.box.separation(p.position(i), p.position(j));
     const double dij = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]);
@@ -37,6 +38,8 @@ HessianOperator::HessianOperator(const Packing& p, const NeighbourList& nlist,
       const double nn = contact.normal_stiffness() + f_over_r;  // coefficient of n n^T
       *out = {nn * u.x * u.x - f_over_r, nn * u.y * u.y - f_over_r, nn * u.z * u.z - f_over_r,
               nn * u.x * u.y,            nn * u.x * u.z,            nn * u.y * u.z};
+      const Vec3 m = (std::sqrt(nn) / r) * rij;  // odd in r_ij: row j stores -m, the same block
+      *stored = {m.x, m.y, m.z, f_over_r};
     }
     return true;
   };
@@ -44,7 +47,7 @@ HessianOperator::HessianOperator(const Packing& p, const NeighbourList& nlist,
   length_.assign(slices * C, 0);  // rows past the last particle stay empty
   for_each_particle(n, [&](std::size_t i) {
     std::uint32_t count = 0;
-    for (std::uint32_t j : nlist.neighbours(i)) count += bond(i, j, nullptr);
+    for (std::uint32_t j : nlist.neighbours(i)) count += bond(i, j, nullptr, nullptr);
     length_[i] = count;
   });
   column_.assign(slices + 1, 0);
@@ -53,30 +56,29 @@ HessianOperator::HessianOperator(const Packing& p, const NeighbourList& nlist,
     column_[s + 1] = column_[s] + *std::max_element(first, first + C);
     for (std::size_t k = 0; k < C; ++k) entries_ += first[k];
   }
-  // Every slot is written below, in parallel: the contacts, then the padding (zero block,
+  // Every slot is written below, in parallel: the contacts, then the padding (zero bond,
   // partner = the row itself; for rows past the end, the last particle).
   partner_.resize(C * column_[slices]);
-  value_.resize(6 * C * column_[slices]);
+  value_.resize(bond_components * C * column_[slices]);
   diagonal_.assign(n, Block3{});
   for_each_particle(slices * C, [&](std::size_t i) {
     const std::size_t s = i / C, k = i % C, width = column_[s + 1] - column_[s];
     std::uint32_t* partner = &partner_[C * column_[s] + k];
-    double* value = &value_[6 * C * column_[s] + k];
+    double* value = &value_[bond_components * C * column_[s] + k];
     std::size_t e = 0;
     if (i < n)
       for (std::uint32_t j : nlist.neighbours(i)) {
+        Bond stored;
         Block3 b;
-        if (!bond(i, j, &b)) continue;
+        if (!bond(i, j, &stored, &b)) continue;
         partner[C * e] = j;
-        for (std::size_t c = 0; c < 6; ++c) {
-          value[6 * C * e + C * c] = b[c];
-          diagonal_[i][c] += b[c];
-        }
+        for (std::size_t c = 0; c < bond_components; ++c) value[bond_components * C * e + C * c] = stored[c];
+        for (std::size_t c = 0; c < 6; ++c) diagonal_[i][c] += b[c];
         ++e;
       }
     for (; e < width; ++e) {
       partner[C * e] = static_cast<std::uint32_t>(std::min(i, n - 1));
-      for (std::size_t c = 0; c < 6; ++c) value[6 * C * e + C * c] = 0.0;
+      for (std::size_t c = 0; c < bond_components; ++c) value[bond_components * C * e + C * c] = 0.0;
     }
   });
 }
@@ -91,19 +93,21 @@ void HessianOperator::slice_product(const double* u, std::size_t s, double* hu) 
   const std::size_t full = *std::min_element(length, length + C);  // columns without padding
   const std::size_t width = column_[s + 1] - column_[s];
   const std::uint32_t* partner = &partner_[C * column_[s]];
-  const double* value = &value_[6 * C * column_[s]];
+  const double* value = &value_[bond_components * C * column_[s]];
   Lanes ax = 0.0, ay = 0.0, az = 0.0;
-  // acc += apply_block(K, u_i - u_j), per lane, in the scalar expression's order.
+  // acc += (m . v) m - b v with v = u_i - u_j, per lane, in the scalar expression's order.
   auto column = [&](std::size_t e, auto add) {
     const std::uint32_t* j = partner + C * e;
-    const double* kv = value + 6 * C * e;
-    const Lanes vx = ux - gather(u, j, 3, 0), vy = uy - gather(u, j, 3, 1), vz = uz - gather(u, j, 3, 2);
-    const Lanes k0(kv, stdx::element_aligned), k1(kv + C, stdx::element_aligned),
-        k2(kv + 2 * C, stdx::element_aligned), k3(kv + 3 * C, stdx::element_aligned),
-        k4(kv + 4 * C, stdx::element_aligned), k5(kv + 5 * C, stdx::element_aligned);
-    add(ax, k0 * vx + k3 * vy + k4 * vz);
-    add(ay, k3 * vx + k1 * vy + k5 * vz);
-    add(az, k4 * vx + k5 * vy + k2 * vz);
+    const double* kv = value + bond_components * C * e;
+    Lanes ujx, ujy, ujz;
+    gather_xyz(u, j, ujx, ujy, ujz);
+    const Lanes vx = ux - ujx, vy = uy - ujy, vz = uz - ujz;
+    const Lanes mx(kv, stdx::element_aligned), my(kv + C, stdx::element_aligned),
+        mz(kv + 2 * C, stdx::element_aligned), b(kv + 3 * C, stdx::element_aligned);
+    const Lanes mv = mx * vx + my * vy + mz * vz;
+    add(ax, mv * mx - b * vx);
+    add(ay, mv * my - b * vy);
+    add(az, mv * mz - b * vz);
   };
   std::size_t e = 0;
   for (; e < full; ++e) column(e, [](Lanes& acc, const Lanes& t) { acc += t; });

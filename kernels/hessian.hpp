@@ -5,17 +5,22 @@
 //
 // over the contacts (r < d_ij) among `active` particles, n the unit vector between the
 // centres, f = k (d_ij - r) >= 0. Rattlers are excluded by passing them as inactive: their
-// rows are zero and their bonds are dropped (they carry no load at equilibrium). The bond
-// blocks are computed once at construction, so apply() is one pass over the contacts.
+// rows are zero and their bonds are dropped (they carry no load at equilibrium). The bonds
+// are computed once at construction, so apply() is one pass over the contacts.
+//
+// A bond is stored as 4 numbers, m = sqrt(k + f/r) n and b = f/r, since K_ij = m m^T - b I
+// (k + f/r > 0), and applied as K v = (m . v) m - b v: 32 bytes an entry instead of the 48 of
+// a symmetric block, in a product bound by memory traffic (docs/response-benchmarks.md).
+// m is odd in r_ij, so rows i and j hold the same K_ij to the bit (H is exactly symmetric).
 // Units: H in k (force per length); u in d; H u in k d.
 //
 // Layout: SELL-C (sliced ELLPACK), C = lane_count (kernels/lanes.hpp). The rows of C
 // consecutive particles form a slice, padded to its longest row; a slice's entries are stored
-// column by column, each column as C partner indices and the 6 block components as C-wide
-// runs (padding: zero block, partner = the row's own particle). The product does a slice's C
+// column by column, each column as C partner indices and the 4 bond components as C-wide
+// runs (padding: zero bond, partner = the row's own particle). The product does a slice's C
 // rows in the C SIMD lanes, column after column, and skips the padding of each lane with a
 // mask, so every lane does exactly the scalar row loop's operations in its order,
-//   acc = 0; for each contact j of i in list order: acc += apply_block(K_ij, u_i - u_j),
+//   acc = 0; for each contact j of i in list order: v = u_i - u_j, acc += (m_ij . v) m_ij - b_ij v,
 // and the result has the bits of that loop for any lane count, thread count and input.
 #include <array>
 #include <cstdint>
@@ -31,6 +36,7 @@
 namespace gp {
 
 using Block3 = std::array<double, 6>;  // symmetric 3x3: xx, yy, zz, xy, xz, yz
+using Bond = std::array<double, 4>;    // m_x, m_y, m_z, b: K = m m^T - b I
 
 // std::allocator whose resize() leaves arithmetic elements uninitialised, for arrays that a
 // parallel pass fills completely anyway (no serial zeroing pass first).
@@ -79,7 +85,8 @@ class HessianOperator {
   std::vector<std::uint32_t> length_;  // entries of each row, padded to whole slices
   std::vector<std::size_t> column_;    // first column of each slice (slices + 1)
   std::vector<std::uint32_t, UninitialisedAllocator<std::uint32_t>> partner_;  // [column][lane]
-  std::vector<double, UninitialisedAllocator<double>> value_;  // K_ij, [column][component][lane]
+  static constexpr std::size_t bond_components = std::tuple_size_v<Bond>;
+  std::vector<double, UninitialisedAllocator<double>> value_;  // Bond, [column][component][lane]
   std::vector<Block3> diagonal_;
 };
 

@@ -165,9 +165,9 @@ void NeighbourList::build(const Packing& p) {
   const double* sz = grid.sorted(2);
   constexpr std::size_t W = lane_count;
   constexpr std::size_t IW = IndexLanes::size();
-  pair_offsets_.assign(n + 1, 0);
+  upper_begin_.assign(n, 0);
   // Appends the partners of i (r < cut-off, j != i) to rows, sorted, and returns their count;
-  // counts i's owned partners (j > i) into pair_offsets_[i + 1]. First the candidates' squared
+  // records where its partners j > i begin in upper_begin_[i]. First the candidates' squared
   // distances, lane_count at a time (per lane the scalar operations, so the same partners to
   // the bit), into r2s in run order; then every candidate is written and the count advances
   // only for partners, with no branch on the distance, which is unpredictable (most
@@ -217,12 +217,11 @@ void NeighbourList::build(const Packing& p) {
       const std::size_t vectors = (k + IW - 1) / IW;
       std::fill(out + k, out + vectors * IW, std::numeric_limits<std::int32_t>::max());
       for (std::size_t e = 0; e < k; ++e) row[count_below(out, vectors, out[e])] = static_cast<std::uint32_t>(out[e]);
-      pair_offsets_[i + 1] = static_cast<std::uint32_t>(k - count_below(out, vectors, static_cast<std::int32_t>(i)));
+      upper_begin_[i] = static_cast<std::uint32_t>(count_below(out, vectors, static_cast<std::int32_t>(i)));
     } else {
       std::copy(out, out + k, row);
       std::sort(row, row + k);
-      pair_offsets_[i + 1] = static_cast<std::uint32_t>(
-          (row + k) - std::upper_bound(row, row + k, static_cast<std::uint32_t>(i)));
+      upper_begin_[i] = static_cast<std::uint32_t>(std::upper_bound(row, row + k, static_cast<std::uint32_t>(i)) - row);
     }
     return k;
   };
@@ -247,76 +246,52 @@ void NeighbourList::build(const Packing& p) {
     const std::vector<std::uint32_t>& rows = block_rows_[b];
     std::copy(rows.begin(), rows.end(), indices_.begin() + offsets_[b * particle_grain]);
   });
-  build_half_view();
+  build_sliced_view();
   reference_ = p.positions;
   image_ = FastImage(p.box.L);
   ++builds_;
 }
 
-// From the rows and the owned counts in pair_offsets_[i + 1]: the pair ids and the sliced view.
-void NeighbourList::build_half_view() {
+// From the rows and upper_begin_: the sliced view.
+void NeighbourList::build_sliced_view() {
   const std::size_t n = particles();
-  for (std::size_t i = 0; i < n; ++i) pair_offsets_[i + 1] += pair_offsets_[i];
-  if (2 * static_cast<std::size_t>(pair_offsets_[n]) != indices_.size())
-    throw std::logic_error("neighbour list: rows are not symmetric");
-  const std::size_t pairs = pair_offsets_[n];
-  const std::size_t padded = (pairs + pair_padding - 1) / pair_padding * pair_padding;
-  pair_first_.resize(padded);
-  pair_second_.resize(padded);
-  for_each_particle(n, [&](std::size_t i) {
-    const auto row = neighbours(i);
-    const std::size_t upper = upper_begin(i);
-    for (std::size_t m = upper; m < row.size(); ++m) {
-      const std::size_t id = pair_offsets_[i] + (m - upper);
-      pair_first_[id] = static_cast<std::uint32_t>(i);
-      pair_second_[id] = row[m];
-    }
-  });
-  for (std::size_t id = pairs; id < padded; ++id) {
-    pair_first_[id] = pairs ? pair_first_[pairs - 1] : 0;
-    pair_second_[id] = pairs ? pair_second_[pairs - 1] : 0;
-  }
+  // Rows are symmetric when as many entries lie below the diagonal as above it (the cell
+  // search finds each pair from both ends; a mismatch would be a bug in the search).
+  std::size_t lower = 0;
+  for (std::size_t i = 0; i < n; ++i) lower += upper_begin_[i];
+  if (2 * lower != indices_.size()) throw std::logic_error("neighbour list: rows are not symmetric");
 
-  // Slices: as many rows as the slice's longest row, then the ids lane by lane.
+  // Slices: as many rows as the slice's longest row, then the neighbours lane by lane.
   constexpr std::size_t W = slice_width;
   const std::size_t slices = (n + W - 1) / W;
   slice_rows_.assign(slices, 0);
   slice_begin_.assign(slices + 1, 0);
-  slice_owned_.assign(slices * W, 0.0);
+  slice_lengths_.assign(slices * W, 0.0);
   for (std::size_t s = 0; s < slices; ++s) {
     std::size_t rows = 0;
     for (std::size_t i = s * W; i < std::min(n, (s + 1) * W); ++i) {
-      rows = std::max(rows, static_cast<std::size_t>(offsets_[i + 1] - offsets_[i]));
-      slice_owned_[i] = static_cast<double>(pair_offsets_[i + 1] - pair_offsets_[i]);
+      const std::size_t length = offsets_[i + 1] - offsets_[i];
+      rows = std::max(rows, length);
+      slice_lengths_[i] = static_cast<double>(length);
     }
     slice_rows_[s] = static_cast<std::uint32_t>(rows);
     slice_begin_[s + 1] = slice_begin_[s] + rows * W;
   }
-  slice_ids_.resize(slice_begin_[slices]);
-  const auto zero = static_cast<std::uint32_t>(zero_pair());
+  slice_neighbours_.resize(slice_begin_[slices]);
   for_each_particle(slices, [&](std::size_t s) {
-    std::uint32_t* ids = slice_ids_.data() + slice_begin_[s];
+    std::uint32_t* js = slice_neighbours_.data() + slice_begin_[s];
     const std::size_t rows = slice_rows_[s];
     for (std::size_t l = 0; l < W; ++l) {
       const std::size_t i = s * W + l;
       if (i >= n) {
-        for (std::size_t m = 0; m < rows; ++m) ids[m * W + l] = zero;
+        for (std::size_t m = 0; m < rows; ++m) js[m * W + l] = 0;
         continue;
       }
       const auto row = neighbours(i);
-      const std::size_t lower = upper_begin(i), owned = row.size() - lower;
-      for (std::size_t m = 0; m < owned; ++m) ids[m * W + l] = static_cast<std::uint32_t>(pair_offsets_[i] + m);
-      for (std::size_t m = 0; m < lower; ++m) {
-        // j < i: the pair is j's; its id is j's first owned id plus the number of j's owned
-        // partners below i (counted without a branch on the row's contents).
-        const std::size_t j = row[m];
-        const auto rj = neighbours(j);
-        std::size_t below = 0;
-        for (std::uint32_t e : rj) below += e < i;
-        if (below >= rj.size() || rj[below] != i) throw std::logic_error("neighbour list: rows are not symmetric");
-        ids[(owned + m) * W + l] = static_cast<std::uint32_t>(pair_offsets_[j] + (below - upper_begin(j)));
-      }
-      for (std::size_t m = row.size(); m < rows; ++m) ids[m * W + l] = zero;
+      const std::size_t below = upper_begin(i), owned = row.size() - below;
+      for (std::size_t m = 0; m < owned; ++m) js[m * W + l] = row[below + m];
+      for (std::size_t m = 0; m < below; ++m) js[(owned + m) * W + l] = row[m];
+      for (std::size_t m = row.size(); m < rows; ++m) js[m * W + l] = static_cast<std::uint32_t>(i);
     }
   });
 }

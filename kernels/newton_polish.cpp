@@ -92,8 +92,7 @@ NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContac
   out.max_force = max_force;
   const std::size_t n = p.size();
   std::vector<double> f(3 * n), dx(3 * n), before;
-  ForceWorkspace work;
-  compute_forces_only(p, nlist, contact, f, work);
+  compute_forces_only(p, nlist, contact, f);
   while (!(out.max_force < f_tol)) {
     if (out.steps == params.max_steps) {
       out.stopped = "Newton step limit";
@@ -128,11 +127,11 @@ NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContac
       free_rattlers(p, nlist, network);
       nlist.update(p);
     }
-    const double trial = finite ? compute_forces_only(p, nlist, contact, f, work) : 0.0;
+    const double trial = finite ? compute_forces_only(p, nlist, contact, f) : 0.0;
     if (!finite || !(trial < params.min_decrease * out.max_force)) {
       p.positions = before;
       nlist.update(p);
-      compute_forces_only(p, nlist, contact, f, work);
+      compute_forces_only(p, nlist, contact, f);
       ++out.rejected;
       out.stopped = finite ? "a Newton step did not reduce max|F| enough" : "non-finite Newton step";
       break;

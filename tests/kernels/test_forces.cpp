@@ -164,9 +164,8 @@ TEST(Forces, FusedPowersAreTheSumsOverParticles) {
   std::vector<double> v(p.positions.size());
   for (double& x : v) x = uniform_unit(rng) - 0.5;
   std::vector<double> f(p.positions.size()), plain(p.positions.size());
-  ForceWorkspace work;
   const ForcePowers pw = test::with_threads(
-      1, [&] { return compute_forces_and_powers(p, nlist, HookeanContact{1.0}, f, v, work); });
+      1, [&] { return compute_forces_and_powers(p, nlist, HookeanContact{1.0}, f, v); });
   EXPECT_EQ(pw.max_force, compute_forces_only(p, nlist, HookeanContact{1.0}, plain));
   EXPECT_EQ(f, plain);
   double fv = 0, ff = 0, vv = 0;  // serial sums: another order, so equal to round-off only
@@ -180,33 +179,11 @@ TEST(Forces, FusedPowersAreTheSumsOverParticles) {
   EXPECT_NEAR(pw.vv, vv, 1e-12 * vv);
   const ForcePowers two = test::with_threads(2, [&] {
     std::vector<double> f2(f.size());
-    return compute_forces_and_powers(p, nlist, HookeanContact{1.0}, f2, v, work);
+    return compute_forces_and_powers(p, nlist, HookeanContact{1.0}, f2, v);
   });
   EXPECT_EQ(two.fv, pw.fv);
   EXPECT_EQ(two.ff, pw.ff);
   EXPECT_EQ(two.vv, pw.vv);
-}
-
-TEST(Forces, AReusedWorkspaceGivesTheSameResults) {
-  // The minimiser keeps one ForceWorkspace across evaluations and list rebuilds: results
-  // must not depend on what it held before (a larger list, another packing).
-  const Packing big = test::jittered_fcc(6, 0.742, 0.02, 3);
-  const Packing p = test_packing();
-  ForceWorkspace work;
-  std::vector<double> f_big(big.positions.size()), f(p.positions.size());
-  NeighbourList nl_big(0.3), nlist(0.3);
-  nl_big.build(big);
-  nlist.build(p);
-  compute_forces(big, nl_big, HookeanContact{1.0}, f_big, work);
-  const ForceSummary s = compute_forces(p, nlist, HookeanContact{1.0}, f, work);
-  const Evaluated fresh = evaluate(p);
-  EXPECT_EQ(f, fresh.f);
-  EXPECT_EQ(s.energy, fresh.s.energy);
-  EXPECT_EQ(s.virial, fresh.s.virial);
-  EXPECT_EQ(s.contacts, fresh.s.contacts);
-  std::vector<double> fast(p.positions.size());
-  EXPECT_EQ(compute_forces_only(p, nlist, HookeanContact{1.0}, fast, work), fresh.s.max_force);
-  EXPECT_EQ(fast, fresh.f);
 }
 
 }  // namespace gp

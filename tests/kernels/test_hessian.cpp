@@ -50,8 +50,9 @@ const Defected& defected() {
   return d;
 }
 
-// The truth: blocks assembled here from the positions, in list order, and each row summed
-// as acc += K_ij (u_i - u_j) in that order, one particle at a time.
+// The truth: bonds assembled here from the positions, in list order, and each row summed
+// as acc += K_ij (u_i - u_j) in that order, one particle at a time, K_ij v = (m . v) m - b v
+// (hessian.hpp); the diagonal blocks sum K_ij written out as a symmetric block.
 struct Reference {
   std::vector<double> hu;
   std::vector<Block3> diagonal;
@@ -80,10 +81,12 @@ Reference reference_product(const Defected& d, const std::vector<double>& u) {
       const Vec3 n = (1.0 / r) * rij;
       const Block3 k{nn * n.x * n.x - f_over_r, nn * n.y * n.y - f_over_r, nn * n.z * n.z - f_over_r,
                      nn * n.x * n.y,            nn * n.x * n.z,            nn * n.y * n.z};
+      const Vec3 m = (std::sqrt(nn) / r) * rij;
       const Vec3 v = ui - Vec3{u[3 * j], u[3 * j + 1], u[3 * j + 2]};
-      acc.x += k[0] * v.x + k[3] * v.y + k[4] * v.z;
-      acc.y += k[3] * v.x + k[1] * v.y + k[5] * v.z;
-      acc.z += k[4] * v.x + k[5] * v.y + k[2] * v.z;
+      const double mv = m.x * v.x + m.y * v.y + m.z * v.z;
+      acc.x += mv * m.x - f_over_r * v.x;
+      acc.y += mv * m.y - f_over_r * v.y;
+      acc.z += mv * m.z - f_over_r * v.z;
       for (int c = 0; c < 6; ++c) ref.diagonal[i][c] += k[c];
       ++row;
     }

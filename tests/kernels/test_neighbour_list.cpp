@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <limits>
-#include <map>
 #include <set>
 #include <utility>
 
@@ -58,26 +57,6 @@ TEST(NeighbourList, TheCallersDisplacementDecidesTheRebuild) {
   EXPECT_EQ(nlist.builds(), 3u);
 }
 
-TEST(NeighbourList, PairIdsNameBothParticlesAndArePadded) {
-  const Packing p = test::jittered_fcc(4, 0.742, 0.1, 2);
-  NeighbourList nlist(0.3);
-  nlist.build(p);
-  const auto first = nlist.pair_first(), second = nlist.pair_second();
-  ASSERT_EQ(first.size() % NeighbourList::pair_padding, 0u);
-  ASSERT_GE(first.size(), nlist.pairs());
-  ASSERT_LT(first.size(), nlist.pairs() + NeighbourList::pair_padding);
-  std::set<std::pair<std::uint32_t, std::uint32_t>> from_rows, from_ids;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::uint32_t j : nlist.neighbours(i))
-      if (j > i) from_rows.insert({static_cast<std::uint32_t>(i), j});
-  for (std::size_t id = 0; id < nlist.pairs(); ++id) {
-    EXPECT_LT(first[id], second[id]);
-    from_ids.insert({first[id], second[id]});
-  }
-  EXPECT_EQ(from_ids, from_rows);
-  EXPECT_EQ(from_ids.size(), nlist.pairs());
-}
-
 namespace {
 
 // A jittered FCC packing, optionally polydisperse and with its last `drop` particles removed
@@ -95,7 +74,7 @@ Packing varied_packing(int cells, double amplitude, std::uint64_t seed, bool pol
 
 }  // namespace
 
-TEST(NeighbourList, RowsArePairIdsAndSlicesOfTheBruteForceList) {
+TEST(NeighbourList, RowsAndSlicesAreTheBruteForceList) {
   struct Case {
     int cells;
     double amplitude, skin;
@@ -120,47 +99,37 @@ TEST(NeighbourList, RowsArePairIdsAndSlicesOfTheBruteForceList) {
         const Vec3 d = image.separation(p.position(i), p.position(j));
         if (j != i && dot(d, d) < rc2) rows_of[i].push_back(static_cast<std::uint32_t>(j));
       }
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> id_of;  // pair ids in (i, j) order
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::uint32_t j : rows_of[i])
-        if (j > i) id_of.emplace(std::pair{static_cast<std::uint32_t>(i), j}, id_of.size());
-    ASSERT_EQ(nlist.pairs(), id_of.size()) << "cells " << c.cells;
+    std::size_t entries = 0;
+    for (const auto& row : rows_of) entries += row.size();
+    ASSERT_EQ(nlist.pairs(), entries / 2) << "cells " << c.cells;
     for (std::size_t i = 0; i < n; ++i) {
       const auto row = nlist.neighbours(i);
       ASSERT_EQ(std::vector<std::uint32_t>(row.begin(), row.end()), rows_of[i]) << "cells " << c.cells << " i " << i;
       const std::size_t lower = static_cast<std::size_t>(
           std::count_if(rows_of[i].begin(), rows_of[i].end(), [&](std::uint32_t j) { return j < i; }));
       EXPECT_EQ(nlist.upper_begin(i), lower);
-      if (lower < rows_of[i].size()) {
-        EXPECT_EQ(nlist.owned_pairs_begin(i), (id_of.at({static_cast<std::uint32_t>(i), rows_of[i][lower]})));
-      }
     }
-    for (const auto& [ij, id] : id_of) {
-      EXPECT_EQ(nlist.pair_first()[id], ij.first);
-      EXPECT_EQ(nlist.pair_second()[id], ij.second);
-    }
-    // The sliced view: lane k of slice s is particle s W + k; its owned pair ids, then the ids
-    // of its pairs (j < i, i), in row order, padded with the zero pair.
+    // The sliced view: lane k of slice s is particle s W + k; its neighbours j > i, then its
+    // neighbours j < i, in row order, padded with the particle itself.
     const std::size_t W = NeighbourList::slice_width;
     ASSERT_EQ(nlist.slices(), (n + W - 1) / W);
-    EXPECT_GE(nlist.zero_pair(), nlist.pairs());
     for (std::size_t s = 0; s < nlist.slices(); ++s) {
-      const auto ids = nlist.slice_ids(s);
+      const auto js = nlist.slice_neighbours(s);
       const std::size_t rows = nlist.slice_rows(s);
-      ASSERT_EQ(ids.size(), rows * W);
+      ASSERT_EQ(js.size(), rows * W);
       std::size_t longest = 0;
       for (std::size_t k = 0; k < W; ++k) {
         const std::size_t i = s * W + k;
-        std::vector<std::size_t> owned, expected;
+        std::vector<std::uint32_t> expected;
         for (std::size_t m = 0; i < n && m < rows_of[i].size(); ++m)
-          if (const std::uint32_t j = rows_of[i][m]; j > i) owned.push_back(id_of.at({static_cast<std::uint32_t>(i), j}));
-        expected = owned;
+          if (rows_of[i][m] > i) expected.push_back(rows_of[i][m]);
         for (std::size_t m = 0; i < n && m < rows_of[i].size(); ++m)
-          if (const std::uint32_t j = rows_of[i][m]; j < i) expected.push_back(id_of.at({j, static_cast<std::uint32_t>(i)}));
+          if (rows_of[i][m] < i) expected.push_back(rows_of[i][m]);
         longest = std::max(longest, expected.size());
-        EXPECT_EQ(nlist.slice_owned(s)[k], static_cast<double>(owned.size()));
+        EXPECT_EQ(nlist.slice_lengths(s)[k], static_cast<double>(expected.size()));
+        const std::uint32_t padding = i < n ? static_cast<std::uint32_t>(i) : 0;
         for (std::size_t m = 0; m < rows; ++m)
-          EXPECT_EQ(ids[m * W + k], m < expected.size() ? expected[m] : nlist.zero_pair()) << "i " << i << " m " << m;
+          EXPECT_EQ(js[m * W + k], m < expected.size() ? expected[m] : padding) << "i " << i << " m " << m;
       }
       EXPECT_EQ(rows, longest);
     }
@@ -179,7 +148,7 @@ TEST(NeighbourList, TheSameListForOneAndTwoThreads) {
       all.insert(all.end(), row.begin(), row.end());
     }
     for (std::size_t s = 0; s < nlist.slices(); ++s)
-      all.insert(all.end(), nlist.slice_ids(s).begin(), nlist.slice_ids(s).end());
+      all.insert(all.end(), nlist.slice_neighbours(s).begin(), nlist.slice_neighbours(s).end());
     return all;
   };
   EXPECT_EQ(test::with_threads(1, rows), test::with_threads(2, rows));
