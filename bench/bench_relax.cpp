@@ -15,6 +15,7 @@
 #include "kernels/contacts.hpp"
 #include "kernels/fire.hpp"
 #include "kernels/forces.hpp"
+#include "kernels/heap_reuse.hpp"
 #include "stages/packing_stages.hpp"
 
 namespace {
@@ -121,4 +122,11 @@ BENCHMARK(BM_StartForcesFull)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  gp::retain_freed_memory();  // as the greenpack command does
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

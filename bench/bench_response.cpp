@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "io/packing_file.hpp"
+#include "kernels/heap_reuse.hpp"
 #include "kernels/linear_response.hpp"
 #include "kernels/stress_maps.hpp"
 #include "lammps/lammps_io.hpp"
@@ -150,6 +151,7 @@ gp::NonlinearResponse run_fire(const Context& cx, double f_tol, std::size_t max_
 }  // namespace
 
 int main(int argc, char** argv) {
+  gp::retain_freed_memory();  // as the greenpack command does
   CLI::App app{"Time and error of the linear and nonlinear stress response (docs/response-benchmarks.md)"};
   gp::PackingSpec spec;
   spec.remove = 1000;

@@ -17,6 +17,7 @@ add_library(greenpack_kernels STATIC
   linear_response.cpp
   response_state.cpp
   generation.cpp
+  heap_reuse.cpp
 )
 target_include_directories(greenpack_kernels PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(greenpack_kernels PUBLIC TBB::tbb Eigen3::Eigen)
