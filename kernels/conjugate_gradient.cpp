@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -95,17 +96,20 @@ std::vector<Block3> inverse_blocks(const HessianOperator& h) {
   return inv;
 }
 
-// What one fused CG pass accumulates: |r|^2 and the active sum of z = M r (z's projection
-// needs its mean). Each field adds the same per-particle terms in the same fixed tree as a
-// separate reduction would, so fusing changes no bits.
+// What one fused CG pass accumulates: |r|^2, r.z for z = M r, and the active sums of z and r.
+// z's projection z' = z - mean (over the active particles) then needs no pass of its own:
+// r.z' = r.z - mean . (sum of active r). Each field adds the same per-particle terms in the
+// same fixed tree as a separate reduction would.
 struct PassSums {
-  double rr = 0;
-  Vec3 z;
+  double rr = 0, rz = 0;
+  Vec3 z, r;
 };
 
 void join(PassSums& a, const PassSums& b) {
   a.rr += b.rr;
+  a.rz += b.rz;
   a.z += b.z;
+  a.r += b.r;
 }
 
 }  // namespace
@@ -127,19 +131,22 @@ CgResult solve_cg(const HessianOperator& h, std::span<const double> b_in, std::s
     acc.rr += dot(ri, ri);
     const Vec3 zi = params.precondition ? apply_block(inv[i], ri) : ri;
     store3(z, i, zi);
-    if (active[i]) acc.z += zi;
+    acc.rz += dot(ri, zi);
+    if (active[i]) {
+      acc.z += zi;
+      acc.r += ri;
+    }
   };
-  // Projects z (removes its active mean, zeroes rattlers) and returns r.z, in one pass.
-  auto project_z = [&](const PassSums& s) {
-    const Vec3 mean = n_active > 0 ? (1.0 / n_active) * s.z : Vec3{};
-    return reduce_particles(
-        n, 0.0,
-        [&](std::size_t i, double& rz) {
-          const Vec3 zi = active[i] ? load3(z, i) - mean : Vec3{};
-          store3(z, i, zi);
-          rz += dot(load3(r, i), zi);
-        },
-        [](double& a, double b) { a += b; });
+  auto mean_of_z = [&](const PassSums& s) { return n_active > 0 ? (1.0 / n_active) * s.z : Vec3{}; };
+  auto projected_rz = [&](const PassSums& s) { return s.rz - dot(mean_of_z(s), s.r); };
+  // d = z' + beta d with z' = z projected (its active mean removed, rattlers zeroed), in one
+  // pass; a restart (no beta) sets d = z' without reading the old d.
+  auto new_direction = [&](const PassSums& s, std::optional<double> beta) {
+    const Vec3 mean = mean_of_z(s);
+    for_each_particle(n, [&](std::size_t i) {
+      const Vec3 zi = active[i] ? load3(z, i) - mean : Vec3{};
+      store3(d, i, beta ? zi + *beta * load3(d, i) : zi);
+    });
   };
   auto true_residual = [&] {
     h.apply(x, hd);
@@ -167,15 +174,15 @@ CgResult solve_cg(const HessianOperator& h, std::span<const double> b_in, std::s
     true_residual();
     const PassSums s = reduce_particles(
         n, PassSums{}, [&](std::size_t i, PassSums& acc) { precondition(i, load3(r, i), acc); }, join);
-    rz = project_z(s);
-    d = z;
+    rz = projected_rz(s);
+    new_direction(s, std::nullopt);
     return s.rr;
   };
   double rr = restart();
   const double target = params.rel_tol * b_norm;
   int restarts = 0;
-  // Four passes over the vectors per iteration: H d with d.Hd; the x and r updates with
-  // z = M r and its sums; z's projection with r.z; the new direction.
+  // Three passes over the vectors per iteration: H d with d.Hd; the x and r updates with
+  // z = M r and its sums; the new direction from the projected z.
   for (std::size_t it = 0; it < max_iter; ++it) {
     if (std::sqrt(rr) <= target) {
       rr = restart();
@@ -195,10 +202,10 @@ CgResult solve_cg(const HessianOperator& h, std::span<const double> b_in, std::s
         },
         join);
     rr = s.rr;
-    const double rz_next = project_z(s);
+    const double rz_next = projected_rz(s);
     const double beta = rz_next / rz;
     rz = rz_next;
-    for_each_particle(n, [&](std::size_t i) { store3(d, i, load3(z, i) + beta * load3(d, i)); });
+    new_direction(s, beta);
     ++result.iterations;
   }
   return finish(CgStatus::max_iterations);
