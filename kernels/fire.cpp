@@ -93,6 +93,19 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
   evaluate();
   int n_positive = 0, n_negative = 0;
   double newton_below = params.newton.start_below;
+  // An upper bound on every particle's displacement since the list's build, in d: the sum
+  // over steps of the step's largest drift |dt v_i|, plus a rounding allowance for x + dt v
+  // (ulps of coordinates < L, far below this). The exact check, a pass over the positions
+  // at the build, runs only once the bound passes skin/2, so the list rebuilds at the very
+  // steps an exact check every step would pick, and the update pass streams three arrays,
+  // not four. Steps that move particles otherwise (half step back, Newton) reset the bound
+  // to the exact displacement.
+  constexpr double rounding_allowance = 1e-12;
+  double drift_bound = 0;
+  auto check_list = [&] {
+    const double exact2 = nlist.max_displacement_squared(p);
+    drift_bound = nlist.update(p, exact2) ? 0.0 : std::sqrt(exact2);
+  };
   for (std::size_t step = 0;; ++step) {
     if (!std::isfinite(pw.ff) || !std::isfinite(pw.vv)) return finish(FireStatus::non_finite);
     if (pw.max_force < params.f_tol) return finish(FireStatus::converged);
@@ -108,6 +121,7 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
       result.force_evals += evals;
       if (nr.converged) return finish(FireStatus::converged);
       newton_below = 0.1 * nr.max_force;
+      check_list();
       if (nr.steps) {  // FIRE starts afresh from the Newton iterate
         std::fill(v.begin(), v.end(), 0.0);
         dt = params.dt_start * time_unit;
@@ -157,28 +171,31 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
       // The kick below must use the forces where the particles now are, not where they were
       // before the half step back: one extra evaluation per uphill step.
       if (params.half_step_back) {
-        nlist.update(p);
+        check_list();
         evaluate();
         if (pw.max_force < params.f_tol) return finish(FireStatus::converged);
       }
     }
-    // One pass: semi-implicit Euler kick, mixing, drift, and the largest displacement since the
-    // neighbour list's build (so the list's staleness check needs no pass of its own).
+    // One pass: semi-implicit Euler kick, mixing, drift, and the step's largest |v_i|^2 for
+    // the drift bound (so the list's staleness check needs no pass of its own).
     const double* force = f.data();
     double* velocity = v.data();
     double* x = p.positions.data();
-    const double moved2 = reduce_particles(
+    const double max_v2 = reduce_particles(
         n3 / 3, 0.0,
-        [=, &nlist](std::size_t i, double& max_moved2) {  // scalars by value: no reloads
+        [=](std::size_t i, double& max_speed2) {  // scalars by value: no reloads
+          double v2 = 0;
           for (std::size_t c = 3 * i; c < 3 * i + 3; ++c) {
             const double vk = velocity[c] + dt * force[c];
             velocity[c] = keep * vk + mix * force[c];
             x[c] = keep_in_box(x[c] + dt * velocity[c]);
+            v2 += velocity[c] * velocity[c];
           }
-          max_moved2 = std::max(max_moved2, nlist.displacement_squared(i, {x[3 * i], x[3 * i + 1], x[3 * i + 2]}));
+          max_speed2 = std::max(max_speed2, v2);
         },
         [](double& a, double b) { a = std::max(a, b); });
-    nlist.update(p, moved2);
+    drift_bound += dt * std::sqrt(max_v2) + rounding_allowance;
+    if (!(drift_bound <= 0.5 * nlist.skin())) check_list();  // also for a NaN velocity
     ++result.iterations;
     evaluate();
   }

@@ -49,6 +49,8 @@ class NeighbourList {
     return dot(d, d);
   }
   bool update(const Packing& p, double max_displacement_squared);
+  // The largest displacement_squared over the particles (a pass over them).
+  double max_displacement_squared(const Packing& p) const;
 
   std::span<const std::uint32_t> neighbours(std::size_t i) const {
     return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};
@@ -77,7 +79,6 @@ class NeighbourList {
   std::size_t builds() const { return builds_; }
 
  private:
-  double max_displacement_squared(const Packing& p) const;
   void build_sliced_view();
 
   double skin_;
