@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fast_image.hpp"
 #include "lanes.hpp"
 #include "parallel.hpp"
 
@@ -23,11 +24,12 @@ HessianOperator::HessianOperator(const Packing& p, const NeighbourList& nlist,
     : n_(p.size()), active_(active) {
   const std::size_t n = n_;
   if (active.size() != n) throw std::invalid_argument("Hessian: active mask has the wrong size");
+  const FastImage image(p.box.L);  // list pairs are in reach: the box's bits (fast_image.hpp)
   // Row i keeps the contacts of an active i with active partners. A bond is stored as
   // m = sqrt(k + f/r) n and b = f/r, K_ij = m m^T - b I (Bond); its block for the diagonal.
   auto bond = [&](std::size_t i, std::uint32_t j, Bond* stored, Block3* out) {
     if (!active[i] || !active[j]) return false;
-    const Vec3 rij = p.box.separation(p.position(i), p.position(j));
+    const Vec3 rij = image.separation(p.position(i), p.position(j));
     const double dij = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]);
     const double r2 = dot(rij, rij);
     if (r2 >= dij * dij) return false;

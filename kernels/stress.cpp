@@ -1,5 +1,6 @@
 #include "stress.hpp"
 
+#include "fast_image.hpp"
 #include "parallel.hpp"
 
 namespace gp {
@@ -10,11 +11,12 @@ std::vector<SymTensor> per_particle_stress(const Packing& p, const NeighbourList
                                            const HookeanContact& contact, double volume) {
   std::vector<SymTensor> sigma(p.size());
   const double scale = 1.0 / (2.0 * volume);
+  const FastImage image(p.box.L);  // list pairs are in reach: the box's bits (fast_image.hpp)
   for_each_particle(p.size(), [&](std::size_t i) {
     const Vec3 ri = p.position(i);
     SymTensor s{};
     for (std::uint32_t j : nlist.neighbours(i)) {
-      const Vec3 rij = p.box.separation(ri, p.position(j));
+      const Vec3 rij = image.separation(ri, p.position(j));
       const double r2 = dot(rij, rij);
       const double dij = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]);
       if (r2 >= dij * dij) continue;
@@ -32,13 +34,14 @@ std::vector<SymTensor> stress_rate(const Packing& p, const NeighbourList& nlist,
                                    const std::vector<bool>& active, double volume) {
   std::vector<SymTensor> rate(p.size());
   const double scale = 1.0 / (2.0 * volume);
+  const FastImage image(p.box.L);
   for_each_particle(p.size(), [&](std::size_t i) {
     SymTensor s{};
     if (active[i]) {
       const Vec3 ri = p.position(i), ui = load3(u, i);
       for (std::uint32_t j : nlist.neighbours(i)) {
         if (!active[j]) continue;
-        const Vec3 rij = p.box.separation(ri, p.position(j));
+        const Vec3 rij = image.separation(ri, p.position(j));
         const double r2 = dot(rij, rij);
         const double dij = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]);
         if (r2 >= dij * dij) continue;
