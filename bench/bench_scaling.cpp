@@ -252,8 +252,9 @@ void memory_report(int cells) {
   const double nlist_model = 4 + 4 * entries + 4 + 4 * slice_entries + 8 + (4 + 8) / slice_width + 3 * 8 + 4 * entries;
   const double force_model = 3 * 8;                                      // the force vector
   const double stored_per = static_cast<double>(h.stored_entries()) / n;  // row entries with the slices' padding
-  // active bits, row lengths, slice offsets, partner + block per stored entry, diagonal
-  const double hess_model = 1.0 / 8 + 4 + 8.0 / static_cast<double>(gp::lane_count) + stored_per * (4 + 48) + 48;
+  // active bits, row lengths, slice offsets, partner + bond (m, b) per stored entry, diagonal
+  const double hess_model = 1.0 / 8 + 4 + 8.0 / static_cast<double>(gp::lane_count) +
+                            stored_per * (4 + sizeof(gp::Bond)) + sizeof(gp::Block3);
   std::printf("## Memory at N = %zu sites (cells = %d), from VmRSS\n\n", p.size(), cells);
   std::printf("list entries / particle %.2f (%.2f in the sliced view, with its padding), Hessian row entries / particle "
               "%.2f (stored, with the SELL padding: %.2f)\n\n",
@@ -263,7 +264,7 @@ void memory_report(int cells) {
   std::printf("| packing (positions, diameters) | %.1f | %.1f | %.1f |\n", rss1 / 1024.0 - rss0 / 1024.0, per(rss1 - rss0), pack_model);
   std::printf("| neighbour list (skin 0.3) | %.1f | %.1f | %.1f |\n", (rss2 - rss1) / 1024.0, per(rss2 - rss1), nlist_model);
   std::printf("| forces | %.1f | %.1f | %.1f |\n", (rss25 - rss2) / 1024.0, per(rss25 - rss2), force_model);
-  std::printf("| Hessian (SELL-C blocks) | %.1f | %.1f | %.1f |\n", (rss3 - rss25) / 1024.0, per(rss3 - rss25), hess_model);
+  std::printf("| Hessian (SELL-C bonds) | %.1f | %.1f | %.1f |\n", (rss3 - rss25) / 1024.0, per(rss3 - rss25), hess_model);
   std::printf("| total | %.1f | %.1f | %.1f |\n", (rss3 - rss0) / 1024.0, per(rss3 - rss0), pack_model + nlist_model + force_model + hess_model);
   std::printf("\nprocess VmRSS before %.1f MiB, after %.1f MiB, peak VmHWM %.1f MiB (peak includes the "
               "cell list and the build temporaries)\n\n", rss0 / 1024.0, rss3 / 1024.0, hwm / 1024.0);
