@@ -39,6 +39,30 @@ TEST_P(FireOnDefectedPackings, ReachesTheToleranceAtATrueMinimum) {
 
 INSTANTIATE_TEST_SUITE_P(Cells, FireOnDefectedPackings, ::testing::Values(4, 5, 6));
 
+// The forces do not depend on the skin while the list holds every pair in contact (pairs out
+// of contact add +0), so runs with different skins follow the same trajectory to the bit
+// unless a list went stale. A small skin makes FIRE rebuild dozens of times through the
+// collapse of the vacancies, each time decided by its drift bound (fire.cpp).
+TEST(Fire, TheSkinChangesTheRebuildsNotTheTrajectory) {
+  const Packing lattice = make_fcc({5, 0.742});
+  const Packing start = remove_sites(lattice, lattice.size() / 3, 4, 0.742);
+  auto relax = [&](double skin) {
+    Packing p = start;
+    FireParams params;
+    params.skin = skin;
+    const FireResult r = minimise_fire(p, HookeanContact{1.0}, params);
+    EXPECT_TRUE(r.converged()) << r.describe(params);
+    return std::pair{p, r};
+  };
+  const auto [thin, r_thin] = relax(0.03);
+  const auto [wide, r_wide] = relax(0.5);
+  EXPECT_GT(r_thin.neighbour_builds, 3 * r_wide.neighbour_builds);
+  EXPECT_GT(r_thin.neighbour_builds, 30u);
+  EXPECT_EQ(r_thin.iterations, r_wide.iterations);
+  EXPECT_EQ(thin.positions, wide.positions);
+  EXPECT_NEAR(r_thin.final.energy, test::brute_force_energy(thin, 1.0), 1e-12);
+}
+
 TEST(Fire, BitIdenticalPositionsForOneAndTwoThreads) {
   auto relax = [] {
     Packing p = small_defected(6, 2);
