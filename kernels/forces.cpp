@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 #include "fast_image.hpp"
 #include "lanes.hpp"
 #include "parallel.hpp"
@@ -51,10 +50,9 @@ struct ParticleSums {
 };
 
 // The forces of slice s's lanes into f[c][lane], from the positions: down each lane the
-// particle's neighbours j in the sliced view's order, each adding -(f / r) r_ij with
-// r_ij = r_j - r_i; the padding adds (+0) r_ii = +0, which leaves F's bits unchanged (F
-// starts at +0, and F + 0 is F for every F but -0, which a rounded sum is only from
-// (-0) + (-0)).
+// particle's neighbours j in the sliced view's order, each subtracting (f / r) r_ij with
+// r_ij = r_j - r_i. A padding slot (the particle itself, r = 0) has its f / r masked to +0
+// and subtracts +0, which leaves every F's bits unchanged.
 //
 // Each pair is evaluated from both ends, and both ends get the same bits, negated: the minimum
 // image and the products are odd in r_ij and d_ij is symmetric. So Newton's third law holds

@@ -7,7 +7,6 @@
 // of the box, dU/d eps_ab = -W^{ab}, and the global virial stress is W / L^3.
 #include <array>
 #include <span>
-#include <vector>
 
 #include "hookean.hpp"
 #include "neighbour_list.hpp"
