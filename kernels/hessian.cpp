@@ -52,12 +52,8 @@ HessianOperator::HessianOperator(const Packing& p, const NeighbourList& nlist,
     for (std::uint32_t j : nlist.neighbours(i)) count += bond(i, j, nullptr, nullptr);
     length_[i] = count;
   });
-  column_.assign(slices + 1, 0);
-  for (std::size_t s = 0; s < slices; ++s) {
-    const auto first = length_.begin() + static_cast<std::ptrdiff_t>(C * s);
-    column_[s + 1] = column_[s] + *std::max_element(first, first + C);
-    for (std::size_t k = 0; k < C; ++k) entries_ += first[k];
-  }
+  column_ = slice_columns(n, C, [&](std::size_t i) { return length_[i]; });
+  for (std::size_t i = 0; i < n; ++i) entries_ += length_[i];
   // Every slot is written below, in parallel: the contacts, then the padding (zero bond,
   // partner = the row itself; for rows past the end, the last particle).
   partner_.resize(C * column_[slices]);

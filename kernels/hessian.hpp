@@ -32,6 +32,7 @@
 #include "hookean.hpp"
 #include "neighbour_list.hpp"
 #include "packing.hpp"
+#include "sliced_layout.hpp"
 
 namespace gp {
 
@@ -83,7 +84,7 @@ class HessianOperator {
   std::size_t n_ = 0, entries_ = 0;
   std::vector<bool> active_;
   std::vector<std::uint32_t> length_;  // entries of each row, padded to whole slices
-  std::vector<std::size_t> column_;    // first column of each slice (slices + 1)
+  std::vector<std::size_t> column_;    // first column of each slice (slices + 1, sliced_layout.hpp)
   std::vector<std::uint32_t, UninitialisedAllocator<std::uint32_t>> partner_;  // [column][lane]
   static constexpr std::size_t bond_components = std::tuple_size_v<Bond>;
   std::vector<double, UninitialisedAllocator<double>> value_;  // Bond, [column][component][lane]

@@ -263,24 +263,15 @@ void NeighbourList::build_sliced_view() {
 
   // Slices: as many rows as the slice's longest row, then the neighbours lane by lane.
   constexpr std::size_t W = slice_width;
-  const std::size_t slices = (n + W - 1) / W;
-  slice_rows_.assign(slices, 0);
-  slice_begin_.assign(slices + 1, 0);
+  auto length = [&](std::size_t i) { return offsets_[i + 1] - offsets_[i]; };
+  slice_columns_ = slice_columns(n, W, length);
+  const std::size_t slices = slice_columns_.size() - 1;
   slice_lengths_.assign(slices * W, 0.0);
-  for (std::size_t s = 0; s < slices; ++s) {
-    std::size_t rows = 0;
-    for (std::size_t i = s * W; i < std::min(n, (s + 1) * W); ++i) {
-      const std::size_t length = offsets_[i + 1] - offsets_[i];
-      rows = std::max(rows, length);
-      slice_lengths_[i] = static_cast<double>(length);
-    }
-    slice_rows_[s] = static_cast<std::uint32_t>(rows);
-    slice_begin_[s + 1] = slice_begin_[s] + rows * W;
-  }
-  slice_neighbours_.resize(slice_begin_[slices]);
+  for (std::size_t i = 0; i < n; ++i) slice_lengths_[i] = static_cast<double>(length(i));
+  slice_neighbours_.resize(W * slice_columns_[slices]);
   for_each_particle(slices, [&](std::size_t s) {
-    std::uint32_t* js = slice_neighbours_.data() + slice_begin_[s];
-    const std::size_t rows = slice_rows_[s];
+    std::uint32_t* js = slice_neighbours_.data() + W * slice_columns_[s];
+    const std::size_t rows = slice_rows(s);
     for (std::size_t l = 0; l < W; ++l) {
       const std::size_t i = s * W + l;
       if (i >= n) {

@@ -26,6 +26,7 @@
 #include "fast_image.hpp"
 #include "lanes.hpp"
 #include "packing.hpp"
+#include "sliced_layout.hpp"
 
 namespace gp {
 
@@ -64,11 +65,12 @@ class NeighbourList {
 
   // Sliced view (see above).
   static constexpr std::size_t slice_width = lane_count;
-  std::size_t slices() const { return slice_rows_.size(); }
-  std::size_t slice_rows(std::size_t s) const { return slice_rows_[s]; }
+  std::size_t slices() const { return slice_columns_.size() - 1; }
+  std::size_t slice_rows(std::size_t s) const { return slice_columns_[s + 1] - slice_columns_[s]; }
   // slice_rows(s) x slice_width neighbour indices.
   std::span<const std::uint32_t> slice_neighbours(std::size_t s) const {
-    return {slice_neighbours_.data() + slice_begin_[s], slice_neighbours_.data() + slice_begin_[s + 1]};
+    return {slice_neighbours_.data() + slice_width * slice_columns_[s],
+            slice_neighbours_.data() + slice_width * slice_columns_[s + 1]};
   }
   std::span<const double> slice_lengths(std::size_t s) const {
     return {slice_lengths_.data() + s * slice_width, slice_width};
@@ -88,8 +90,7 @@ class NeighbourList {
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> indices_;
   std::vector<std::uint32_t> upper_begin_;  // N: see upper_begin
-  std::vector<std::uint32_t> slice_rows_;   // per slice: its longest row
-  std::vector<std::size_t> slice_begin_;    // slices + 1: offsets into slice_neighbours_
+  std::vector<std::size_t> slice_columns_{0};  // slices + 1 (sliced_layout.hpp)
   std::vector<std::uint32_t> slice_neighbours_;
   std::vector<double> slice_lengths_;       // per slice lane: its row length
   std::vector<double> reference_;  // positions at the last build
