@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -57,6 +58,46 @@ std::string FireResult::describe(const FireParams& params) const {
 void require_converged(const FireResult& result, const FireParams& params, const std::string& context) {
   if (!result.converged()) throw ConvergenceError(context + ": " + result.describe(params));
 }
+
+namespace {
+
+// FIRE's velocity and position update over all particles: v <- keep (v + dt F) + mix F, then
+// x <- x + dt v, folded back into [0, L). Returns max_i |v_i|^2 of the new velocities.
+// Each chunk runs as flat loops over its components, which the compiler vectorises (the
+// arrays never alias); the rare coordinate that left the box is folded in a second loop.
+// The arithmetic is the per-component one, so the bits do not depend on the vectorisation.
+double kick_mix_drift(Packing& p, std::span<const double> f, std::span<double> v, double dt,
+                      double keep, double mix) {
+  const PeriodicBox box = p.box;
+  const double* __restrict force = f.data();
+  double* __restrict velocity = v.data();
+  double* __restrict x = p.positions.data();
+  return reduce_particle_ranges(
+      p.positions.size() / 3, 0.0,
+      [=](std::size_t begin, std::size_t end, double& max_speed2) {
+        const std::size_t c0 = 3 * begin, c1 = 3 * end;
+        int outside = 0;
+        for (std::size_t c = c0; c < c1; ++c) {
+          const double vk = velocity[c] + dt * force[c];
+          const double vc = keep * vk + mix * force[c];
+          velocity[c] = vc;
+          const double xc = x[c] + dt * vc;
+          x[c] = xc;
+          outside |= (xc < 0) | (xc >= box.L);
+        }
+        if (outside)
+          for (std::size_t c = c0; c < c1; ++c)
+            if (x[c] < 0 || x[c] >= box.L) x[c] = box.wrap(x[c]);
+        for (std::size_t c = c0; c < c1; c += 3) {
+          const double v2 = velocity[c] * velocity[c] + velocity[c + 1] * velocity[c + 1] +
+                            velocity[c + 2] * velocity[c + 2];
+          max_speed2 = std::max(max_speed2, v2);
+        }
+      },
+      [](double& a, double b) { a = std::max(a, b); });
+}
+
+}  // namespace
 
 FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FireParams& params) {
   params.validate();
@@ -178,22 +219,7 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
     }
     // One pass: semi-implicit Euler kick, mixing, drift, and the step's largest |v_i|^2 for
     // the drift bound (so the list's staleness check needs no pass of its own).
-    const double* force = f.data();
-    double* velocity = v.data();
-    double* x = p.positions.data();
-    const double max_v2 = reduce_particles(
-        n3 / 3, 0.0,
-        [=](std::size_t i, double& max_speed2) {  // scalars by value: no reloads
-          double v2 = 0;
-          for (std::size_t c = 3 * i; c < 3 * i + 3; ++c) {
-            const double vk = velocity[c] + dt * force[c];
-            velocity[c] = keep * vk + mix * force[c];
-            x[c] = keep_in_box(x[c] + dt * velocity[c]);
-            v2 += velocity[c] * velocity[c];
-          }
-          max_speed2 = std::max(max_speed2, v2);
-        },
-        [](double& a, double b) { a = std::max(a, b); });
+    const double max_v2 = kick_mix_drift(p, f, v, dt, keep, mix);
     drift_bound += dt * std::sqrt(max_v2) + rounding_allowance;
     if (!(drift_bound <= 0.5 * nlist.skin())) check_list();  // also for a NaN velocity
     ++result.iterations;
