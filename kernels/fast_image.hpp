@@ -1,11 +1,13 @@
 #pragma once
-// Minimum image for the hot loops: PeriodicBox::minimum_image, dx - L floor(dx / L + 0.5), with
-// the division replaced by a multiplication by 1/L (a division per component dominated the
-// force kernel and the neighbour-list build).
+// Minimum image for the hot loops: PeriodicBox::minimum_image, dx - L floor(dx / L + 0.5), as
+// dx - L rint(dx / L), with the division replaced by a multiplication by 1/L (a division per
+// component dominated the force kernel and the neighbour-list build) and the + 0.5 dropped
+// (rint rounds to nearest; one add fewer per component in every pair kernel).
 //
-// The image index can differ from the box's only where dx / L + 0.5 lies within an ulp of an
-// integer, i.e. |dx| ~ L/2. The neighbour list requires L > 2 (d_max + skin), so such a pair
-// is beyond the cut-off either way: for every pair in reach the result has the box's bits.
+// The image index can differ from the box's only where dx / L lies within an ulp of a half
+// integer, i.e. |dx| ~ L/2 (the box rounds that tie up, rint to even). The neighbour list
+// requires L > 2 (d_max + skin), so such a pair is beyond the cut-off either way: for every
+// pair in reach the result has the box's bits (test: FastImage.HasTheBoxBitsInReach).
 // Templated on double or Lanes (lanes.hpp): the same operations, the same bits, per lane.
 #include "lanes.hpp"
 #include "vec3.hpp"
@@ -18,7 +20,7 @@ struct FastImage {
 
   template <class T>
   T operator()(const T& dx) const {
-    return dx - L * floor_each(dx * inv_L + 0.5);
+    return dx - L * rint_each(dx * inv_L);
   }
   Vec3 operator()(const Vec3& d) const { return {(*this)(d.x), (*this)(d.y), (*this)(d.z)}; }
   // r_j - r_i to the nearest image of j.

@@ -13,10 +13,16 @@ namespace {
 // (f / r) of one pair at squared distance r2 and contact distance dij: zero out of contact
 // (the skin shell) without a branch. One body for double and Lanes, so the vector and scalar
 // passes give the same bits (lanes.hpp).
+//
+// The division is by max(r, r_floor): a padding slot of the sliced view (the particle itself,
+// r_ij = 0) then gets a finite f / r, times r_ij = 0, and subtracts +0 with no mask. A real
+// pair has r > r_floor (the list rejects coincident centres; r_floor is 1e-150 d) and keeps
+// the bits of f / r.
+constexpr double r_floor = 1e-150;
 template <class T>
 T force_over_distance(const HookeanContact& contact, const T& r2, const T& dij) {
   const T r = sqrt_each(r2);
-  return contact.force(positive_part(dij - r)) / r;
+  return contact.force(positive_part(dij - r)) / max_each(r, T(r_floor));
 }
 
 // Energy, virial and contacts of particle i's owned pairs (i, j > i), in row order: each
@@ -51,8 +57,8 @@ struct ParticleSums {
 
 // The forces of slice s's lanes into f[c][lane], from the positions: down each lane the
 // particle's neighbours j in the sliced view's order, each subtracting (f / r) r_ij with
-// r_ij = r_j - r_i. A padding slot (the particle itself, r = 0) has its f / r masked to +0
-// and subtracts +0, which leaves every F's bits unchanged.
+// r_ij = r_j - r_i. A padding slot (the particle itself, r_ij = 0) subtracts +0, which leaves
+// every F's bits unchanged (force_over_distance).
 //
 // Each pair is evaluated from both ends, and both ends get the same bits, negated: the minimum
 // image and the products are odd in r_ij and d_ij is symmetric. So Newton's third law holds
@@ -67,7 +73,6 @@ void slice_forces(const Packing& p, const NeighbourList& nlist, const HookeanCon
                   const FastImage& image, std::size_t s, double (&f)[3][W]) {
   const std::uint32_t* js = nlist.slice_neighbours(s).data();
   const std::size_t rows = nlist.slice_rows(s);
-  const Lanes length(nlist.slice_lengths(s).data(), stdx::element_aligned);
   const double* x = p.positions.data();
   const double* d = p.diameters.data();
   std::uint32_t self[W];
@@ -80,8 +85,8 @@ void slice_forces(const Packing& p, const NeighbourList& nlist, const HookeanCon
     gather_xyz(x, js, xj, yj, zj);
     const Lanes rx = image(xj - xi), ry = image(yj - yi), rz = image(zj - zi);
     const Lanes r2 = rx * rx + ry * ry + rz * rz;
-    Lanes f_over_r = force_over_distance(contact, r2, HookeanContact::contact_distance(di, gather(d, js, 1, 0)));
-    where(!(Lanes(static_cast<double>(m)) < length), f_over_r) = 0.0;  // padding: r = 0, 0/0
+    const Lanes f_over_r =
+        force_over_distance(contact, r2, HookeanContact::contact_distance(di, gather(d, js, 1, 0)));
     fx -= f_over_r * rx;
     fy -= f_over_r * ry;
     fz -= f_over_r * rz;

@@ -53,8 +53,15 @@ inline void gather_xyz(const double* base, const std::uint32_t* index, Lanes& x,
 #endif
 }
 
-inline double floor_each(double x) { return std::floor(x); }
-inline Lanes floor_each(const Lanes& x) { return stdx::floor(x); }
+inline double rint_each(double x) { return std::rint(x); }  // to nearest, ties to even
+inline Lanes rint_each(const Lanes& x) { return stdx::rint(x); }
+// std::max(a, b)'s semantics, lane by lane: b if a < b, else a (also for NaN).
+inline double max_each(double a, double b) { return std::max(a, b); }
+inline Lanes max_each(const Lanes& a, const Lanes& b) {
+  Lanes r = a;
+  where(a < b, r) = b;
+  return r;
+}
 inline double sqrt_each(double x) { return std::sqrt(x); }
 inline Lanes sqrt_each(const Lanes& x) { return stdx::sqrt(x); }
 

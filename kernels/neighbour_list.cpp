@@ -266,8 +266,6 @@ void NeighbourList::build_sliced_view() {
   auto length = [&](std::size_t i) { return offsets_[i + 1] - offsets_[i]; };
   slice_columns_ = slice_columns(n, W, length);
   const std::size_t slices = slice_columns_.size() - 1;
-  slice_lengths_.assign(slices * W, 0.0);
-  for (std::size_t i = 0; i < n; ++i) slice_lengths_[i] = static_cast<double>(length(i));
   slice_neighbours_.resize(W * slice_columns_[slices]);
   for_each_particle(slices, [&](std::size_t s) {
     std::uint32_t* js = slice_neighbours_.data() + W * slice_columns_[s];
@@ -275,7 +273,7 @@ void NeighbourList::build_sliced_view() {
     for (std::size_t l = 0; l < W; ++l) {
       const std::size_t i = s * W + l;
       if (i >= n) {
-        for (std::size_t m = 0; m < rows; ++m) js[m * W + l] = 0;
+        for (std::size_t m = 0; m < rows; ++m) js[m * W + l] = static_cast<std::uint32_t>(n - 1);
         continue;
       }
       const auto row = neighbours(i);

@@ -16,8 +16,8 @@
 // slice_width, the SIMD lane count), and slice_neighbours(s) their neighbours column-major,
 // slice_rows(s) rows of W, lane k = particle s W + k: down lane k, first the particle's
 // owned neighbours (j > i), then its others (j < i), each in row order, then padding with the
-// particle itself. slice_lengths(s)[k] is lane k's row length (as a double, to mask the
-// padding in a vector). Lanes of particles >= N are all padding (neighbour 0, length 0).
+// particle itself (r_ij = 0, which a force kernel must make contribute +0). Lanes of particles
+// >= N are all padding, with particle N - 1, the particle such a lane's kernel loads as its own.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -72,9 +72,6 @@ class NeighbourList {
     return {slice_neighbours_.data() + slice_width * slice_columns_[s],
             slice_neighbours_.data() + slice_width * slice_columns_[s + 1]};
   }
-  std::span<const double> slice_lengths(std::size_t s) const {
-    return {slice_lengths_.data() + s * slice_width, slice_width};
-  }
 
   double skin() const { return skin_; }
   double cutoff() const { return cutoff_; }
@@ -92,7 +89,6 @@ class NeighbourList {
   std::vector<std::uint32_t> upper_begin_;  // N: see upper_begin
   std::vector<std::size_t> slice_columns_{0};  // slices + 1 (sliced_layout.hpp)
   std::vector<std::uint32_t> slice_neighbours_;
-  std::vector<double> slice_lengths_;       // per slice lane: its row length
   std::vector<double> reference_;  // positions at the last build
   std::vector<std::vector<std::uint32_t>> block_rows_;  // build scratch, kept for its capacity
   FastImage image_{1.0};           // the box at the last build

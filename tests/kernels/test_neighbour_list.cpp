@@ -110,7 +110,8 @@ TEST(NeighbourList, RowsAndSlicesAreTheBruteForceList) {
       EXPECT_EQ(nlist.upper_begin(i), lower);
     }
     // The sliced view: lane k of slice s is particle s W + k; its neighbours j > i, then its
-    // neighbours j < i, in row order, padded with the particle itself.
+    // neighbours j < i, in row order, padded with the particle itself (lanes past the last
+    // particle: with the last particle).
     const std::size_t W = NeighbourList::slice_width;
     ASSERT_EQ(nlist.slices(), (n + W - 1) / W);
     for (std::size_t s = 0; s < nlist.slices(); ++s) {
@@ -126,8 +127,7 @@ TEST(NeighbourList, RowsAndSlicesAreTheBruteForceList) {
         for (std::size_t m = 0; i < n && m < rows_of[i].size(); ++m)
           if (rows_of[i][m] < i) expected.push_back(rows_of[i][m]);
         longest = std::max(longest, expected.size());
-        EXPECT_EQ(nlist.slice_lengths(s)[k], static_cast<double>(expected.size()));
-        const std::uint32_t padding = i < n ? static_cast<std::uint32_t>(i) : 0;
+        const std::uint32_t padding = static_cast<std::uint32_t>(std::min(i, n - 1));
         for (std::size_t m = 0; m < rows; ++m)
           EXPECT_EQ(js[m * W + k], m < expected.size() ? expected[m] : padding) << "i " << i << " m " << m;
       }
