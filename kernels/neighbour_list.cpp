@@ -1,6 +1,8 @@
 #include "neighbour_list.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -26,27 +28,23 @@ class CellGrid {
     const std::size_t n = p.size();
     cells_ = static_cast<int>(std::floor(p.box.L / cutoff));
     members_.resize(n + slice_pad);
-    position_of_.resize(n);
     if (cells_ < 3) {  // one run of every particle, in index order
       for (std::size_t i = 0; i < n; ++i) members_[i] = static_cast<std::uint32_t>(i);
     } else {
       const std::size_t total = static_cast<std::size_t>(cells_) * cells_ * cells_;
       std::vector<std::uint32_t> cell_of(n);
+      for_each_particle(n, [&](std::size_t i) { cell_of[i] = static_cast<std::uint32_t>(cell_index(p.position(i))); });
       start_.assign(total + 1, 0);
-      for (std::size_t i = 0; i < n; ++i) {
-        cell_of[i] = static_cast<std::uint32_t>(cell_index(p.position(i)));
-        ++start_[cell_of[i] + 1];
-      }
+      for (std::size_t i = 0; i < n; ++i) ++start_[cell_of[i] + 1];
       for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
       std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
       for (std::size_t i = 0; i < n; ++i) members_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
     }
     for (std::size_t c = 0; c < 3; ++c) sorted_[c].assign(n + slice_pad, 0.0);
-    for (std::size_t m = 0; m < n; ++m) {
+    for_each_particle(n, [&](std::size_t m) {
       const std::size_t i = members_[m];
-      position_of_[i] = static_cast<std::uint32_t>(m);
       for (std::size_t c = 0; c < 3; ++c) sorted_[c][m] = p.positions[3 * i + c];
-    }
+    });
   }
 
   // The candidate partners of a particle (the particle itself among them): runs [begin, end)
@@ -89,7 +87,6 @@ class CellGrid {
   // Cell-ordered arrays, readable up to slice_pad entries past the last member.
   const std::uint32_t* members() const { return members_.data(); }
   const double* sorted(std::size_t c) const { return sorted_[c].data(); }
-  std::size_t position_of(std::size_t i) const { return position_of_[i]; }
   static constexpr std::size_t slice_pad = lane_count;
 
  private:
@@ -113,7 +110,6 @@ class CellGrid {
   int cells_ = 0;
   std::vector<std::uint32_t> start_;
   std::vector<std::uint32_t> members_;      // cell order (index order without cells), padded
-  std::vector<std::uint32_t> position_of_;  // particle -> its place in members_
   std::vector<double> sorted_[3];           // members' x, y, z, padded
 };
 
@@ -132,6 +128,53 @@ std::size_t count_below(const std::int32_t* row, std::size_t vectors, std::int32
     count += stdx::popcount(IndexLanes(row + v * IndexLanes::size(), stdx::element_aligned) < xs);
   return static_cast<std::size_t>(count);
 }
+
+// Writes members[0, W) whose bit is set in keep to out, in lane order, and returns how many.
+// Up to W entries of out are written whatever keep is. With AVX2 one byte shuffle from a
+// 16-entry table does it; otherwise lane by lane, with no branch on the bits.
+#if defined(__AVX2__) && !defined(__AVX512F__)
+static_assert(lane_count == 4, "AVX2: 4 doubles a vector");
+inline unsigned below_bits(const Lanes& r2, double limit) {
+  return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(static_cast<__m256d>(r2), _mm256_set1_pd(limit), _CMP_LT_OQ)));
+}
+inline unsigned zero_bits(const Lanes& r2) {
+  return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(static_cast<__m256d>(r2), _mm256_setzero_pd(), _CMP_EQ_OQ)));
+}
+inline std::size_t append_kept(const std::uint32_t* members, unsigned keep, std::int32_t* out) {
+  // table[bits]: the byte shuffle that moves the kept lanes' 4-byte indices to the front.
+  static constexpr auto table = [] {
+    std::array<std::array<std::uint8_t, 16>, 16> t{};
+    for (unsigned bits = 0; bits < 16; ++bits) {
+      unsigned k = 0;
+      for (unsigned l = 0; l < 4; ++l)
+        if (bits >> l & 1u) {
+          for (unsigned b = 0; b < 4; ++b) t[bits][4 * k + b] = static_cast<std::uint8_t>(4 * l + b);
+          ++k;
+        }
+      for (unsigned b = 4 * k; b < 16; ++b) t[bits][b] = 0x80;  // a zero byte
+    }
+    return t;
+  }();
+  const __m128i indices = _mm_loadu_si128(reinterpret_cast<const __m128i*>(members));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_shuffle_epi8(indices, _mm_loadu_si128(reinterpret_cast<const __m128i*>(table[keep].data()))));
+  return static_cast<std::size_t>(std::popcount(keep));
+}
+#else
+inline unsigned below_bits(const Lanes& r2, double limit) {
+  unsigned bits = 0;
+  for (std::size_t l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(r2[l] < limit) << l;
+  return bits;
+}
+inline unsigned zero_bits(const Lanes& r2) { return below_bits(r2, 0.0) ^ below_bits(r2, std::numeric_limits<double>::min()); }
+inline std::size_t append_kept(const std::uint32_t* members, unsigned keep, std::int32_t* out) {
+  std::size_t k = 0;
+  for (std::size_t l = 0; l < lane_count; ++l) {
+    out[k] = static_cast<std::int32_t>(members[l]);
+    k += keep >> l & 1u;
+  }
+  return k;
+}
+#endif
 
 double max_diameter(const Packing& p) {
   return p.diameters.empty() ? 0.0 : *std::max_element(p.diameters.begin(), p.diameters.end());
@@ -167,63 +210,64 @@ void NeighbourList::build(const Packing& p) {
   constexpr std::size_t IW = IndexLanes::size();
   upper_begin_.assign(n, 0);
   // Appends the partners of i (r < cut-off, j != i) to rows, sorted, and returns their count;
-  // records where its partners j > i begin in upper_begin_[i]. First the candidates' squared
-  // distances, lane_count at a time (per lane the scalar operations, so the same partners to
-  // the bit), into r2s in run order; then every candidate is written and the count advances
-  // only for partners, with no branch on the distance, which is unpredictable (most
-  // candidates are not partners).
-  auto append_partners = [&](std::size_t i, std::vector<std::uint32_t>& rows, std::vector<double>& r2s,
-                             std::vector<std::int32_t>& found) {
+  // records where its partners j > i begin in upper_begin_[i]. The candidates' squared
+  // distances come lane_count at a time (per lane the scalar operations, so the same partners
+  // to the bit), and each vector's candidates within the cut-off are appended at once
+  // (append_kept), with no branch on the distance, which is unpredictable (most candidates
+  // are not partners). i itself (r = 0) is among them; the sort drops it.
+  auto append_partners = [&](std::size_t i, std::vector<std::uint32_t>& rows, std::vector<std::int32_t>& found) {
     const Vec3 ri = p.position(i);
     const auto runs = grid.runs(ri);
-    const std::size_t self = grid.position_of(i);
-    r2s.resize(runs.candidates + W);
-    found.resize(runs.candidates + IW);
+    found.resize(runs.candidates + std::max(W, IW));
     const Lanes xi(ri.x), yi(ri.y), zi(ri.z);
-    double* r2 = r2s.data();
-    for (std::size_t r = 0; r < runs.count; ++r) {  // a run's last vector spills into the next's
+    std::int32_t* out = found.data();
+    std::size_t k = 0, zeros = 0;
+    for (std::size_t r = 0; r < runs.count; ++r) {
       const std::size_t begin = runs.begin[r], end = runs.end[r];
       for (std::size_t m = begin; m < end; m += W) {
         const Lanes dx = image(Lanes(sx + m, stdx::element_aligned) - xi);
         const Lanes dy = image(Lanes(sy + m, stdx::element_aligned) - yi);
         const Lanes dz = image(Lanes(sz + m, stdx::element_aligned) - zi);
-        (dx * dx + dy * dy + dz * dz).copy_to(r2 + (m - begin), stdx::element_aligned);
+        const Lanes r2 = dx * dx + dy * dy + dz * dz;
+        const unsigned in_run = end - m >= W ? (1u << W) - 1 : (1u << (end - m)) - 1;
+        k += append_kept(members + m, below_bits(r2, rc2) & in_run, out + k);
+        zeros += static_cast<std::size_t>(std::popcount(zero_bits(r2) & in_run));
       }
-      r2 += end - begin;
     }
-    std::int32_t* out = found.data();
-    std::size_t k = 0, q = 0;
-    bool coincident = false;
-    for (std::size_t r = 0; r < runs.count; ++r)
-      for (std::size_t m = runs.begin[r]; m < runs.end[r]; ++m, ++q) {
-        out[k] = static_cast<std::int32_t>(members[m]);
-        k += static_cast<std::size_t>((r2s[q] < rc2) & (m != self));
-        coincident |= (r2s[q] == 0) & (m != self);
-      }
-    if (coincident) {
+    if (zeros != 1 || k == 0) {
       // Coincident centres have no line of centres: the force direction is undefined.
-      std::size_t j = 0;
-      q = 0;
-      for (std::size_t r = 0; r < runs.count; ++r)
-        for (std::size_t m = runs.begin[r]; m < runs.end[r]; ++m, ++q)
-          if (r2s[q] == 0 && m != self) j = members[m];
-      throw std::invalid_argument("particles " + std::to_string(std::min(i, j)) + " and " +
-                                  std::to_string(std::max(i, j)) + " sit at the same position");
+      for (std::size_t e = 0; e < k; ++e) {
+        const auto j = static_cast<std::size_t>(out[e]);
+        const Vec3 d = image.separation(ri, p.position(j));
+        if (j != i && dot(d, d) == 0)
+          throw std::invalid_argument("particles " + std::to_string(std::min(i, j)) + " and " +
+                                      std::to_string(std::max(i, j)) + " sit at the same position");
+      }
+      throw std::logic_error("neighbour list: particle " + std::to_string(i) + " is not its own candidate");
     }
+    // out[0, k) holds the partners and i: sorted, i at position upper_begin (the count of
+    // smaller indices), and every later entry one place down.
     const std::size_t begin = rows.size();
-    rows.resize(begin + k);
+    rows.resize(begin + k);  // one spare slot, where i lands, dropped below
     std::uint32_t* row = rows.data() + begin;
+    const auto self = static_cast<std::int32_t>(i);
     if (k <= rank_sort_limit) {
       const std::size_t vectors = (k + IW - 1) / IW;
       std::fill(out + k, out + vectors * IW, std::numeric_limits<std::int32_t>::max());
-      for (std::size_t e = 0; e < k; ++e) row[count_below(out, vectors, out[e])] = static_cast<std::uint32_t>(out[e]);
-      upper_begin_[i] = static_cast<std::uint32_t>(count_below(out, vectors, static_cast<std::int32_t>(i)));
+      const std::size_t below = count_below(out, vectors, self);
+      for (std::size_t e = 0; e < k; ++e) {
+        const std::size_t rank = count_below(out, vectors, out[e]);
+        const std::size_t place = out[e] == self ? k - 1 : rank - static_cast<std::size_t>(rank > below);
+        row[place] = static_cast<std::uint32_t>(out[e]);
+      }
+      upper_begin_[i] = static_cast<std::uint32_t>(below);
     } else {
-      std::copy(out, out + k, row);
-      std::sort(row, row + k);
-      upper_begin_[i] = static_cast<std::uint32_t>(std::upper_bound(row, row + k, static_cast<std::uint32_t>(i)) - row);
+      std::copy_if(out, out + k, row, [&](std::int32_t j) { return j != self; });
+      std::sort(row, row + k - 1);
+      upper_begin_[i] = static_cast<std::uint32_t>(std::upper_bound(row, row + k - 1, static_cast<std::uint32_t>(i)) - row);
     }
-    return k;
+    rows.resize(begin + k - 1);
+    return k - 1;
   };
 
   // One sweep over the candidates: each block of particle_grain particles collects its rows
@@ -234,11 +278,10 @@ void NeighbourList::build(const Packing& p) {
   offsets_.assign(n + 1, 0);
   for_each_block(blocks, [&](std::size_t b) {
     std::vector<std::uint32_t>& rows = block_rows_[b];
-    std::vector<double> r2s;
     std::vector<std::int32_t> found;
     rows.clear();
     for (std::size_t i = b * particle_grain; i < std::min(n, (b + 1) * particle_grain); ++i)
-      offsets_[i + 1] = static_cast<std::uint32_t>(append_partners(i, rows, r2s, found));
+      offsets_[i + 1] = static_cast<std::uint32_t>(append_partners(i, rows, found));
   });
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   indices_.resize(offsets_[n]);
