@@ -81,15 +81,32 @@ void slice_forces(const Packing& p, const NeighbourList& nlist, const HookeanCon
   gather_xyz(x, self, xi, yi, zi);
   const Lanes di = gather(d, self, 1, 0);
   Lanes fx = 0.0, fy = 0.0, fz = 0.0;
-  for (std::size_t m = 0; m < rows; ++m, js += W) {
-    gather_xyz(x, js, xj, yj, zj);
-    const Lanes rx = image(xj - xi), ry = image(yj - yi), rz = image(zj - zi);
-    const Lanes r2 = rx * rx + ry * ry + rz * rz;
-    const Lanes f_over_r =
-        force_over_distance(contact, r2, HookeanContact::contact_distance(di, gather(d, js, 1, 0)));
-    fx -= f_over_r * rx;
-    fy -= f_over_r * ry;
-    fz -= f_over_r * rz;
+  // Rows in blocks: first every row's r_ij and f / r into a buffer, then the sums. The first
+  // loop carries no dependence from row to row, and only the buffer's store waits for a
+  // row's division, so many rows' square roots and divisions run at once; summed in one
+  // loop, the products and sums waiting for each division filled the scheduler and the rows
+  // ran nearly one at a time (docs/benchmarks.md). The sums are in row order either way.
+  constexpr std::size_t block = 16;
+  alignas(64) double buffer[4][block][W];  // r_ij x, y, z and f / r per row
+  for (std::size_t m0 = 0; m0 < rows; m0 += block, js += block * W) {
+    const std::size_t count = std::min(block, rows - m0);
+    for (std::size_t m = 0; m < count; ++m) {
+      gather_xyz(x, js + m * W, xj, yj, zj);
+      const Lanes rx = image(xj - xi), ry = image(yj - yi), rz = image(zj - zi);
+      const Lanes r2 = rx * rx + ry * ry + rz * rz;
+      const Lanes f_over_r =
+          force_over_distance(contact, r2, HookeanContact::contact_distance(di, gather(d, js + m * W, 1, 0)));
+      rx.copy_to(buffer[0][m], stdx::vector_aligned);
+      ry.copy_to(buffer[1][m], stdx::vector_aligned);
+      rz.copy_to(buffer[2][m], stdx::vector_aligned);
+      f_over_r.copy_to(buffer[3][m], stdx::vector_aligned);
+    }
+    for (std::size_t m = 0; m < count; ++m) {
+      const Lanes f_over_r(buffer[3][m], stdx::vector_aligned);
+      fx -= f_over_r * Lanes(buffer[0][m], stdx::vector_aligned);
+      fy -= f_over_r * Lanes(buffer[1][m], stdx::vector_aligned);
+      fz -= f_over_r * Lanes(buffer[2][m], stdx::vector_aligned);
+    }
   }
   fx.copy_to(f[0], stdx::element_aligned);
   fy.copy_to(f[1], stdx::element_aligned);
