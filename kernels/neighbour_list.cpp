@@ -33,7 +33,9 @@ class CellGrid {
     } else {
       const std::size_t total = static_cast<std::size_t>(cells_) * cells_ * cells_;
       std::vector<std::uint32_t> cell_of(n);
-      for_each_particle(n, [&](std::size_t i) { cell_of[i] = static_cast<std::uint32_t>(cell_index(p.position(i))); });
+      for_each_particle(n, [&](std::size_t i) {
+        cell_of[i] = static_cast<std::uint32_t>(cell_index(p.position(i)));
+      });
       start_.assign(total + 1, 0);
       for (std::size_t i = 0; i < n; ++i) ++start_[cell_of[i] + 1];
       for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
@@ -129,16 +131,21 @@ std::size_t count_below(const std::int32_t* row, std::size_t vectors, std::int32
   return static_cast<std::size_t>(count);
 }
 
-// Writes members[0, W) whose bit is set in keep to out, in lane order, and returns how many.
-// Up to W entries of out are written whatever keep is. With AVX2 one byte shuffle from a
-// 16-entry table does it; otherwise lane by lane, with no branch on the bits.
+// The build's vector steps, lane l of a vector of squared distances giving bit l:
+//   below_bits(r2, limit): r2 < limit;  zero_bits(r2): r2 == 0;
+//   append_kept(members, keep, out): writes members[0, W) whose bit is set in keep to out, in
+//   lane order, and returns how many (up to W entries of out are written whatever keep is).
+// With AVX2: compares and movemask, and one byte shuffle from a 16-entry table; otherwise
+// lane by lane, with no branch on the bits.
 #if defined(__AVX2__) && !defined(__AVX512F__)
 static_assert(lane_count == 4, "AVX2: 4 doubles a vector");
 inline unsigned below_bits(const Lanes& r2, double limit) {
-  return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(static_cast<__m256d>(r2), _mm256_set1_pd(limit), _CMP_LT_OQ)));
+  const __m256d below = _mm256_cmp_pd(static_cast<__m256d>(r2), _mm256_set1_pd(limit), _CMP_LT_OQ);
+  return static_cast<unsigned>(_mm256_movemask_pd(below));
 }
 inline unsigned zero_bits(const Lanes& r2) {
-  return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(static_cast<__m256d>(r2), _mm256_setzero_pd(), _CMP_EQ_OQ)));
+  const __m256d zero = _mm256_cmp_pd(static_cast<__m256d>(r2), _mm256_setzero_pd(), _CMP_EQ_OQ);
+  return static_cast<unsigned>(_mm256_movemask_pd(zero));
 }
 inline std::size_t append_kept(const std::uint32_t* members, unsigned keep, std::int32_t* out) {
   // table[bits]: the byte shuffle that moves the kept lanes' 4-byte indices to the front.
@@ -156,7 +163,8 @@ inline std::size_t append_kept(const std::uint32_t* members, unsigned keep, std:
     return t;
   }();
   const __m128i indices = _mm_loadu_si128(reinterpret_cast<const __m128i*>(members));
-  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_shuffle_epi8(indices, _mm_loadu_si128(reinterpret_cast<const __m128i*>(table[keep].data()))));
+  const __m128i shuffle = _mm_loadu_si128(reinterpret_cast<const __m128i*>(table[keep].data()));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_shuffle_epi8(indices, shuffle));
   return static_cast<std::size_t>(std::popcount(keep));
 }
 #else
@@ -165,7 +173,11 @@ inline unsigned below_bits(const Lanes& r2, double limit) {
   for (std::size_t l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(r2[l] < limit) << l;
   return bits;
 }
-inline unsigned zero_bits(const Lanes& r2) { return below_bits(r2, 0.0) ^ below_bits(r2, std::numeric_limits<double>::min()); }
+inline unsigned zero_bits(const Lanes& r2) {
+  unsigned bits = 0;
+  for (std::size_t l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(r2[l] == 0) << l;
+  return bits;
+}
 inline std::size_t append_kept(const std::uint32_t* members, unsigned keep, std::int32_t* out) {
   std::size_t k = 0;
   for (std::size_t l = 0; l < lane_count; ++l) {
@@ -215,7 +227,8 @@ void NeighbourList::build(const Packing& p) {
   // to the bit), and each vector's candidates within the cut-off are appended at once
   // (append_kept), with no branch on the distance, which is unpredictable (most candidates
   // are not partners). i itself (r = 0) is among them; the sort drops it.
-  auto append_partners = [&](std::size_t i, std::vector<std::uint32_t>& rows, std::vector<std::int32_t>& found) {
+  auto append_partners = [&](std::size_t i, std::vector<std::uint32_t>& rows,
+                             std::vector<std::int32_t>& found) {
     const Vec3 ri = p.position(i);
     const auto runs = grid.runs(ri);
     found.resize(runs.candidates + std::max(W, IW));
@@ -264,7 +277,8 @@ void NeighbourList::build(const Packing& p) {
     } else {
       std::copy_if(out, out + k, row, [&](std::int32_t j) { return j != self; });
       std::sort(row, row + k - 1);
-      upper_begin_[i] = static_cast<std::uint32_t>(std::upper_bound(row, row + k - 1, static_cast<std::uint32_t>(i)) - row);
+      const auto* first_above = std::upper_bound(row, row + k - 1, static_cast<std::uint32_t>(i));
+      upper_begin_[i] = static_cast<std::uint32_t>(first_above - row);
     }
     rows.resize(begin + k - 1);
     return k - 1;

@@ -30,7 +30,7 @@ struct Defected {
 const Defected& defected() {
   static const Defected d = [] {
     Defected s;
-    s.p = remove_sites(make_fcc({6, 0.742}), 90, 11, 0.742);
+    s.p = remove_sites(make_fcc({6, 0.742}), 91, 11, 0.742);  // N = 773: odd, a partial slice for 2, 4 or 8 lanes
     EXPECT_TRUE(minimise_fire(s.p, HookeanContact{1.0}, FireParams{}).converged());
     s.nlist.build(s.p);
     const ContactNetwork net = contact_network(s.p, s.nlist);
@@ -125,7 +125,7 @@ std::vector<double> random_vector(std::size_t size, std::uint64_t seed) {
 TEST(HessianLayout, TestPackingHasVaryingAndEmptyRows) {
   const Defected& d = defected();
   const Reference ref = reference_product(d, std::vector<double>(d.p.positions.size(), 0.0));
-  EXPECT_EQ(d.p.size(), 774u);
+  EXPECT_EQ(d.p.size(), 773u);
   EXPECT_GT(d.rattlers, 0u);
   EXPECT_GT(d.extra_inactive, 3u);
   EXPECT_LT(ref.shortest + 3, ref.longest);  // active rows of many lengths
