@@ -13,7 +13,8 @@
 # and prints a Markdown table of medians. Environment (defaults in brackets):
 #   REPS [3]  FTOL [1e-13]  CONFIGS ["C2:1000 C12:6000"] (name:removed sites, n = 16, seed 1)
 #   SEED [1]  TABLE ["spline 20000"] (LAMMPS pair_style table style and N)  WORK [mktemp -d]
-#   TABLE_RLO [0.7] (table inner cutoff: the C12 start has pairs at r = 0.86)
+#   TABLE_RLO [0.7] (table inner cutoff: the seed-1 C12 start has pairs at r = 0.86; seed 4's
+#   has one at 0.699, so other seeds want TABLE_RLO=0.5, which keeps the table error at 2.6e-16)
 #   GP_THREADS ["2 1"]  LMP_RANKS ["2 1"]
 set -euo pipefail
 

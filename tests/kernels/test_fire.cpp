@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "kernels/fire.hpp"
@@ -126,6 +127,28 @@ TEST(Fire, OverlapLargerThanARadiusIsResolved) {
   const FireResult r = minimise_fire(p, HookeanContact{1.0}, FireParams{});
   EXPECT_TRUE(r.converged()) << r.describe(FireParams{});
   EXPECT_GE(norm(p.box.separation(p.position(0), p.position(1))), 1.0 - 1e-12);
+}
+
+TEST(Fire, ParticlesThatCrossAFaceAreFoldedBackIntoTheBox) {
+  // Two particles 0.6 d apart along the diagonal, just inside the corner at the origin: they
+  // push each other apart along the diagonal, about their fixed centre, until out of contact
+  // (FIRE may overshoot, so 1 d apart or more). That takes the first through the x, y and z
+  // faces at once.
+  Packing p;
+  p.box.L = 6.0;
+  const double s = 0.6 / std::sqrt(3.0);
+  p.positions = {0.05, 0.05, 0.05, 0.05 + s, 0.05 + s, 0.05 + s};
+  p.diameters = {1.0, 1.0};
+  const FireResult r = minimise_fire(p, HookeanContact{1.0}, FireParams{});
+  ASSERT_TRUE(r.converged()) << r.describe(FireParams{});
+  EXPECT_NO_THROW(validate(p));  // every coordinate in [0, L)
+  const double centre = 0.05 + 0.5 * s;
+  const double half_gap = 0.5 / std::sqrt(3.0);  // per axis, at contact
+  for (std::size_t c = 0; c < 3; ++c) {
+    EXPECT_GT(p.positions[c], p.box.L - 0.2) << c;  // crossed the face, folded back
+    EXPECT_LE(p.positions[c], p.box.L + centre - half_gap + 1e-12) << c;
+    EXPECT_NEAR(0.5 * (p.positions[c] - p.box.L + p.positions[3 + c]), centre, 1e-12) << c;
+  }
 }
 
 TEST(Fire, NanForcesMidRunAreReportedAsDivergence) {
