@@ -245,11 +245,10 @@ void memory_report(int cells) {
   auto per = [&](long kb) { return static_cast<double>(kb) * 1024.0 / n; };
   // Bytes the data structures hold by their declarations (kernels/*.hpp), for comparison.
   const double pack_model = 3 * 8 + 8;                                  // positions, diameters
-  // offsets, indices, upper_begin, the sliced view's neighbours (padded), lane lengths and
-  // per-slice rows and offsets, reference positions, and the build's per-block rows kept for
-  // their capacity
+  // offsets, indices, upper_begin, the sliced view's neighbours (padded) and per-slice rows
+  // and offsets, reference positions, and the build's per-block rows kept for their capacity
   const double slice_width = static_cast<double>(gp::NeighbourList::slice_width);
-  const double nlist_model = 4 + 4 * entries + 4 + 4 * slice_entries + 8 + (4 + 8) / slice_width + 3 * 8 + 4 * entries;
+  const double nlist_model = 4 + 4 * entries + 4 + 4 * slice_entries + (4 + 8) / slice_width + 3 * 8 + 4 * entries;
   const double force_model = 3 * 8;                                      // the force vector
   const double stored_per = static_cast<double>(h.stored_entries()) / n;  // row entries with the slices' padding
   // active bits, row lengths, slice offsets, partner + bond (m, b) per stored entry, diagonal
