@@ -15,9 +15,10 @@ namespace {
 // passes give the same bits (lanes.hpp).
 //
 // The division is by max(r, r_floor): a padding slot of the sliced view (the particle itself,
-// r_ij = 0) then gets a finite f / r, times r_ij = 0, and subtracts +0 with no mask. A real
-// pair has r > r_floor (the list rejects coincident centres; r_floor is 1e-150 d) and keeps
-// the bits of f / r.
+// r_ij = 0) then gets a finite f / r, times r_ij = 0, and subtracts +0 with no mask. A pair at
+// r > r_floor = 1e-150 d keeps the bits of f / r. Closer centres have no physical meaning
+// here: the list build rejects coincident ones, and two centres that met exactly during a
+// minimisation would push each other with +0 instead of the 0/0 of the bare formula.
 constexpr double r_floor = 1e-150;
 template <class T>
 T force_over_distance(const HookeanContact& contact, const T& r2, const T& dij) {
