@@ -61,6 +61,11 @@ void require_converged(const FireResult& result, const FireParams& params, const
 
 namespace {
 
+// x folded into [0, L); a coordinate already inside is returned as it is, without wrap's floor.
+double fold_into_box(const PeriodicBox& box, double x) {
+  return (x < 0 || x >= box.L) ? box.wrap(x) : x;
+}
+
 // FIRE's velocity and position update over all particles: v <- keep (v + dt F) + mix F, then
 // x <- x + dt v, folded back into [0, L). Returns max_i |v_i|^2 of the new velocities.
 // Each chunk runs as flat loops over its components, which the compiler vectorises (the
@@ -87,7 +92,7 @@ double kick_mix_drift(Packing& p, std::span<const double> f, std::span<double> v
         }
         if (outside)
           for (std::size_t c = c0; c < c1; ++c)
-            if (x[c] < 0 || x[c] >= box.L) x[c] = box.wrap(x[c]);
+            x[c] = fold_into_box(box, x[c]);
         for (std::size_t c = c0; c < c1; c += 3) {
           const double v2 = velocity[c] * velocity[c] + velocity[c + 1] * velocity[c + 1] +
                             velocity[c + 2] * velocity[c + 2];
@@ -114,7 +119,6 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
 
   // Positions stay in [0, L) at every step, so the returned state is exactly the evaluated one.
   const PeriodicBox box = p.box;
-  auto keep_in_box = [box](double x) { return (x < 0 || x >= box.L) ? box.wrap(x) : x; };
   FireResult result;
   ForcePowers pw;  // max|F| and F.v, |F|^2, |v|^2 at the current positions and velocities
   auto evaluate = [&] {  // nlist must be valid for the current positions
@@ -205,7 +209,7 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
       const double back = params.half_step_back ? 0.5 * dt : 0.0;
       for_each_particle(n3 / 3, [&](std::size_t i) {
         for (std::size_t c = 3 * i; c < 3 * i + 3; ++c) {
-          p.positions[c] = keep_in_box(p.positions[c] - back * v[c]);
+          p.positions[c] = fold_into_box(box, p.positions[c] - back * v[c]);
           v[c] = 0;
         }
       });

@@ -66,11 +66,7 @@ inline double sqrt_each(double x) { return std::sqrt(x); }
 inline Lanes sqrt_each(const Lanes& x) { return stdx::sqrt(x); }
 
 // max(0, x) with std::max(0.0, x)'s semantics: x if 0 < x, else +0 (also for NaN and -0).
-inline double positive_part(double x) { return std::max(0.0, x); }
-inline Lanes positive_part(const Lanes& x) {
-  Lanes r = 0.0;
-  where(Lanes(0.0) < x, r) = x;
-  return r;
-}
+inline double positive_part(double x) { return max_each(0.0, x); }
+inline Lanes positive_part(const Lanes& x) { return max_each(Lanes(0.0), x); }
 
 }  // namespace gp

@@ -168,16 +168,13 @@ inline std::size_t append_kept(const std::uint32_t* members, unsigned keep, std:
   return static_cast<std::size_t>(std::popcount(keep));
 }
 #else
-inline unsigned below_bits(const Lanes& r2, double limit) {
+inline unsigned mask_bits(const Lanes::mask_type& mask) {
   unsigned bits = 0;
-  for (std::size_t l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(r2[l] < limit) << l;
+  for (std::size_t l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(mask[l]) << l;
   return bits;
 }
-inline unsigned zero_bits(const Lanes& r2) {
-  unsigned bits = 0;
-  for (std::size_t l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(r2[l] == 0) << l;
-  return bits;
-}
+inline unsigned below_bits(const Lanes& r2, double limit) { return mask_bits(r2 < Lanes(limit)); }
+inline unsigned zero_bits(const Lanes& r2) { return mask_bits(r2 == Lanes(0.0)); }
 inline std::size_t append_kept(const std::uint32_t* members, unsigned keep, std::int32_t* out) {
   std::size_t k = 0;
   for (std::size_t l = 0; l < lane_count; ++l) {
