@@ -16,7 +16,7 @@ option(GREENPACK_BUILD_BENCH "Build the Google Benchmark programs" ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Same bits on every x86-64 machine (determinism is a product promise, docs/ARCHITECTURE.md):
 # a * b + c is never contracted into an FMA, so the instruction set changes the speed of the
-# vector kernels (kernels/lanes.hpp), never their results. x86-64-v2 (SSE4.2) is the floor
+# vector kernels (kernels/core/lanes.hpp), never their results. x86-64-v2 (SSE4.2) is the floor
 # (std::rint and std::floor in one instruction); GREENPACK_ISA picks wider vectors (docs/performance.md).
 add_compile_options(-ffp-contract=off)
 set(GREENPACK_ISA "auto" CACHE STRING

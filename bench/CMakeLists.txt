@@ -17,7 +17,7 @@ add_executable(write_start lammps/write_start.cpp)
 target_link_libraries(write_start PRIVATE greenpack_pipeline)
 
 # protocol_study: z, z_nr, rattlers, f_av of FCC and C2..C12 for each generation protocol,
-# beside the paper's Table 1 (kernels/generation.hpp, docs/protocols.md).
+# beside the paper's Table 1 (kernels/generation/generation.hpp, docs/protocols.md).
 add_executable(protocol_study protocol_study.cpp)
 target_link_libraries(protocol_study PRIVATE greenpack_kernels)
 

@@ -38,7 +38,7 @@
 #include <string>
 #include <vector>
 
-#include "kernels/linear_response.hpp"
+#include "kernels/response/linear_response.hpp"
 #include "relative_error.hpp"
 #include "render/line_plot.hpp"
 #include "response_source.hpp"

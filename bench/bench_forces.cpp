@@ -6,9 +6,9 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
-#include "kernels/forces.hpp"
-#include "kernels/lattice.hpp"
-#include "kernels/generation.hpp"
+#include "kernels/interaction/forces.hpp"
+#include "kernels/generation/lattice.hpp"
+#include "kernels/generation/generation.hpp"
 
 namespace {
 

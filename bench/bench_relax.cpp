@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "kernels/contacts.hpp"
-#include "kernels/fire.hpp"
-#include "kernels/forces.hpp"
-#include "kernels/heap_reuse.hpp"
+#include "kernels/interaction/contacts.hpp"
+#include "kernels/minimise/fire.hpp"
+#include "kernels/interaction/forces.hpp"
+#include "kernels/core/heap_reuse.hpp"
 #include "stages/packing_stages.hpp"
 
 namespace {

@@ -41,9 +41,9 @@
 #include <vector>
 
 #include "io/packing_file.hpp"
-#include "kernels/heap_reuse.hpp"
-#include "kernels/linear_response.hpp"
-#include "kernels/stress_maps.hpp"
+#include "kernels/core/heap_reuse.hpp"
+#include "kernels/response/linear_response.hpp"
+#include "kernels/stress/stress_maps.hpp"
 #include "lammps/lammps_io.hpp"
 #include "relative_error.hpp"
 #include "response_source.hpp"

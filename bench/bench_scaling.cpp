@@ -26,14 +26,14 @@
 #include <memory>
 #include <string>
 
-#include "kernels/contacts.hpp"
-#include "kernels/fire.hpp"
-#include "kernels/forces.hpp"
-#include "kernels/generation.hpp"
-#include "kernels/hessian.hpp"
-#include "kernels/lanes.hpp"
-#include "kernels/lattice.hpp"
-#include "kernels/random.hpp"
+#include "kernels/interaction/contacts.hpp"
+#include "kernels/minimise/fire.hpp"
+#include "kernels/interaction/forces.hpp"
+#include "kernels/generation/generation.hpp"
+#include "kernels/interaction/hessian.hpp"
+#include "kernels/core/lanes.hpp"
+#include "kernels/generation/lattice.hpp"
+#include "kernels/core/random.hpp"
 
 namespace {
 

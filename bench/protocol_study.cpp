@@ -24,10 +24,10 @@
 #include <string>
 #include <vector>
 
-#include "kernels/contacts.hpp"
-#include "kernels/fire.hpp"
-#include "kernels/generation.hpp"
-#include "kernels/lattice.hpp"
+#include "kernels/interaction/contacts.hpp"
+#include "kernels/minimise/fire.hpp"
+#include "kernels/generation/generation.hpp"
+#include "kernels/generation/lattice.hpp"
 
 namespace {
 

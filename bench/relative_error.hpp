@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <map>
 
-#include "kernels/profiles.hpp"
-#include "kernels/stress_maps.hpp"
+#include "kernels/stress/profiles.hpp"
+#include "kernels/stress/stress_maps.hpp"
 
 namespace gp::bench {
 

@@ -5,7 +5,7 @@
 // LAMMPS atom type 2), so that both sides inflate the same particle.
 #include <cstddef>
 
-#include "kernels/perturbation.hpp"
+#include "kernels/response/perturbation.hpp"
 
 namespace gp::bench {
 

@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "kernels/box.hpp"
+#include "kernels/core/box.hpp"
 #include "relative_error.hpp"
 #include "render/line_plot.hpp"
 #include "stages/packing_stages.hpp"

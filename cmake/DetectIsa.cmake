@@ -1,7 +1,7 @@
 # greenpack_detect_isa(<var>): x86-64-v3 (AVX2) if this machine runs it, else x86-64-v2, by
 # compiling and running a probe. The build runs where it was built (scripts/build.sh builds
 # from source), so this is safe; pass -DGREENPACK_ISA=x86-64-v2 for a binary to copy to older
-# machines. The level changes speed only: -ffp-contract=off keeps the bits (kernels/lanes.hpp).
+# machines. The level changes speed only: -ffp-contract=off keeps the bits (kernels/core/lanes.hpp).
 # x86-64-v4 (AVX-512) is not picked automatically: it works, but GCC 12's AVX-512 headers
 # raise false -Wmaybe-uninitialized warnings wherever Eigen or std::experimental::simd inline
 # them (docs/performance.md has its timings).

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "kernels/packing.hpp"
+#include "kernels/core/packing.hpp"
 
 namespace gp::lammps {
 

@@ -14,10 +14,10 @@
 #include "cli/run_command.hpp"
 #include "greenpack/version.hpp"
 #include "io/hdf5_file.hpp"
-#include "kernels/heap_reuse.hpp"
+#include "kernels/core/heap_reuse.hpp"
 
 int main(int argc, char** argv) {
-  gp::retain_freed_memory();  // stages and realisations reuse their pages (kernels/heap_reuse.hpp)
+  gp::retain_freed_memory();  // stages and realisations reuse their pages (kernels/core/heap_reuse.hpp)
   CLI::App app{"greenpack: Green's-function stress response of soft-sphere packings"};
   app.set_version_flag("--version", std::string("greenpack ") + gp::version_string);
   app.require_subcommand(1);

@@ -4,7 +4,7 @@
 
 #include "figures/figure_common.hpp"
 #include "io/packing_file.hpp"
-#include "kernels/perturbation.hpp"
+#include "kernels/response/perturbation.hpp"
 #include "render/schematic.hpp"
 
 namespace gp::figures::detail {

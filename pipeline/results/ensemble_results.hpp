@@ -15,7 +15,7 @@
 #include "analysis/ensemble.hpp"
 #include "analysis/fits.hpp"
 #include "analysis/profile.hpp"
-#include "kernels/stress_maps.hpp"
+#include "kernels/stress/stress_maps.hpp"
 
 namespace gp {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "kernels/format.hpp"
-#include "kernels/lattice.hpp"
+#include "kernels/core/format.hpp"
+#include "kernels/generation/lattice.hpp"
 
 namespace gp {
 

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include "kernels/contacts.hpp"
-#include "kernels/fire.hpp"
-#include "kernels/packing.hpp"
+#include "kernels/interaction/contacts.hpp"
+#include "kernels/minimise/fire.hpp"
+#include "kernels/core/packing.hpp"
 
 namespace gp {
 

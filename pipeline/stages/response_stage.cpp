@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "kernels/format.hpp"
-#include "kernels/linear_response.hpp"
+#include "kernels/core/format.hpp"
+#include "kernels/response/linear_response.hpp"
 
 namespace gp {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "kernels/conjugate_gradient.hpp"
-#include "kernels/profiles.hpp"
-#include "kernels/stress_maps.hpp"
+#include "kernels/minimise/conjugate_gradient.hpp"
+#include "kernels/stress/profiles.hpp"
+#include "kernels/stress/stress_maps.hpp"
 #include "stages/packing_stages.hpp"
 
 namespace gp {

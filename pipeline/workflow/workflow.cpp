@@ -8,8 +8,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
-#include "kernels/format.hpp"
-#include "kernels/lattice.hpp"
+#include "kernels/core/format.hpp"
+#include "kernels/generation/lattice.hpp"
 #include "workflow/accuracy.hpp"
 
 namespace gp {

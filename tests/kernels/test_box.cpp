@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <random>
 
-#include "kernels/box.hpp"
-#include "kernels/fast_image.hpp"
+#include "kernels/core/box.hpp"
+#include "kernels/core/fast_image.hpp"
 
 namespace gp {
 

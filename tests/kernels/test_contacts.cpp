@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "kernels/contacts.hpp"
+#include "kernels/interaction/contacts.hpp"
 #include "test_support.hpp"
 
 namespace gp {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "kernels/fire.hpp"
+#include "kernels/minimise/fire.hpp"
 #include "test_support.hpp"
 
 namespace gp {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "kernels/fast_image.hpp"
-#include "kernels/forces.hpp"
+#include "kernels/core/fast_image.hpp"
+#include "kernels/interaction/forces.hpp"
 #include "test_support.hpp"
 
 namespace gp {

@@ -1,4 +1,4 @@
-// Generation protocols (kernels/generation.hpp), each against an independent truth: the
+// Generation protocols (kernels/generation/generation.hpp), each against an independent truth: the
 // displacement bound, the equipartition value 3/2 N T, momentum conservation, energy
 // conservation of undamped velocity Verlet, the target volume fraction, and bit-identity for
 // 1 and 2 threads.
@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "kernels/forces.hpp"
-#include "kernels/generation.hpp"
-#include "kernels/lattice.hpp"
+#include "kernels/interaction/forces.hpp"
+#include "kernels/generation/generation.hpp"
+#include "kernels/generation/lattice.hpp"
 #include "test_support.hpp"
 
 namespace gp {

@@ -8,11 +8,11 @@
 #include <cstring>
 #include <limits>
 
-#include "kernels/contacts.hpp"
-#include "kernels/fire.hpp"
-#include "kernels/hessian.hpp"
-#include "kernels/lanes.hpp"
-#include "kernels/parallel.hpp"
+#include "kernels/interaction/contacts.hpp"
+#include "kernels/minimise/fire.hpp"
+#include "kernels/interaction/hessian.hpp"
+#include "kernels/core/lanes.hpp"
+#include "kernels/core/parallel.hpp"
 #include "test_support.hpp"
 
 namespace gp {

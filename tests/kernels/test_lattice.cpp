@@ -3,9 +3,9 @@
 #include <numbers>
 #include <set>
 
-#include "kernels/contacts.hpp"
-#include "kernels/forces.hpp"
-#include "kernels/lattice.hpp"
+#include "kernels/interaction/contacts.hpp"
+#include "kernels/interaction/forces.hpp"
+#include "kernels/generation/lattice.hpp"
 
 namespace gp {
 

@@ -4,8 +4,8 @@
 #include <set>
 #include <utility>
 
-#include "kernels/fast_image.hpp"
-#include "kernels/neighbour_list.hpp"
+#include "kernels/core/fast_image.hpp"
+#include "kernels/neighbours/neighbour_list.hpp"
 #include "test_support.hpp"
 
 namespace gp {

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "kernels/contacts.hpp"
-#include "kernels/fire.hpp"
-#include "kernels/newton_polish.hpp"
+#include "kernels/interaction/contacts.hpp"
+#include "kernels/minimise/fire.hpp"
+#include "kernels/minimise/newton_polish.hpp"
 #include "test_support.hpp"
 
 namespace gp {

@@ -4,7 +4,7 @@
 #include <limits>
 #include <string>
 
-#include "kernels/profiles.hpp"
+#include "kernels/stress/profiles.hpp"
 #include "test_support.hpp"
 
 namespace gp {

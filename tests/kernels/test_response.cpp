@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <iterator>
 
-#include "kernels/fire.hpp"
-#include "kernels/hessian.hpp"
-#include "kernels/linear_response.hpp"
+#include "kernels/minimise/fire.hpp"
+#include "kernels/interaction/hessian.hpp"
+#include "kernels/response/linear_response.hpp"
 #include "test_support.hpp"
 
 namespace gp {

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <string>
 
-#include "kernels/lattice.hpp"
-#include "kernels/stress_maps.hpp"
+#include "kernels/generation/lattice.hpp"
+#include "kernels/stress/stress_maps.hpp"
 #include "test_support.hpp"
 
 namespace gp {

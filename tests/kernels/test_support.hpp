@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "kernels/generation.hpp"
-#include "kernels/lattice.hpp"
-#include "kernels/random.hpp"
+#include "kernels/generation/generation.hpp"
+#include "kernels/generation/lattice.hpp"
+#include "kernels/core/random.hpp"
 
 namespace gp::test {
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "io/response_file.hpp"
-#include "kernels/linear_response.hpp"
+#include "kernels/response/linear_response.hpp"
 #include "stages/response_stage.hpp"
 
 namespace gp {

@@ -1,0 +1,100 @@
+#pragma once
+// Matrix-free Hessian of the Hookean energy at a given state.
+//
+//   (H u)_i = sum_j K_ij (u_i - u_j),   K_ij = k n n^T - (f/r) (I - n n^T)
+//
+// over the contacts (r < d_ij) among `active` particles, n the unit vector between the
+// centres, f = k (d_ij - r) >= 0. Rattlers are excluded by passing them as inactive: their
+// rows are zero and their bonds are dropped (they carry no load at equilibrium). The bonds
+// are computed once at construction, so apply() is one pass over the contacts.
+//
+// A bond is stored as 4 numbers, m = sqrt(k + f/r) n and b = f/r, since K_ij = m m^T - b I
+// (k + f/r > 0), and applied as K v = (m . v) m - b v: 32 bytes an entry instead of the 48 of
+// a symmetric block, in a product bound by memory traffic (docs/response-benchmarks.md).
+// m is odd in r_ij, so rows i and j hold the same K_ij to the bit (H is exactly symmetric).
+// Units: H in k (force per length); u in d; H u in k d.
+//
+// Layout: SELL-C (sliced ELLPACK), C = lane_count (kernels/core/lanes.hpp). The rows of C
+// consecutive particles form a slice, padded to its longest row; a slice's entries are stored
+// column by column, each column as C partner indices and the 4 bond components as C-wide
+// runs (padding: zero bond, partner = the row's own particle). The product does a slice's C
+// rows in the C SIMD lanes, column after column, and skips the padding of each lane with a
+// mask, so every lane does exactly the scalar row loop's operations in its order,
+//   acc = 0; for each contact j of i in list order: v = u_i - u_j, acc += (m_ij . v) m_ij - b_ij v,
+// and the result has the bits of that loop for any lane count, thread count and input.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "kernels/interaction/hookean.hpp"
+#include "kernels/neighbours/neighbour_list.hpp"
+#include "kernels/core/packing.hpp"
+#include "kernels/core/sliced_layout.hpp"
+
+namespace gp {
+
+using Block3 = std::array<double, 6>;  // symmetric 3x3: xx, yy, zz, xy, xz, yz
+using Bond = std::array<double, 4>;    // m_x, m_y, m_z, b: K = m m^T - b I
+
+// std::allocator whose resize() leaves arithmetic elements uninitialised, for arrays that a
+// parallel pass fills completely anyway (no serial zeroing pass first).
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+  using std::allocator<T>::allocator;
+  template <class U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+
+class HessianOperator {
+ public:
+  HessianOperator(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact,
+                  const std::vector<bool>& active);
+
+  // out = H u (both 3N). Deterministic for any thread count.
+  void apply(std::span<const double> u, std::span<double> out) const;
+  // out = H u, and returns u . H u from the same pass (CG's curvature). The sum runs over
+  // reduce_particles' fixed tree, so it has the bits of a separate particle-wise dot product.
+  double apply_and_dot(std::span<const double> u, std::span<double> out) const;
+  // The 3x3 diagonal block of particle i, sum_j K_ij (for block-Jacobi preconditioning).
+  const Block3& diagonal_block(std::size_t i) const { return diagonal_[i]; }
+  std::size_t dimension() const { return 3 * n_; }
+  std::size_t bonds() const { return entries_ / 2; }
+  // Row entries as stored, with the slices' padding (>= 2 bonds(); for memory accounting).
+  std::size_t stored_entries() const { return partner_.size(); }
+  const std::vector<bool>& active() const { return active_; }
+
+ private:
+  // Rows [C s, C s + C) of H u, written to hu[3 k + a] for row C s + k, component a (rows
+  // past the last particle: zero).
+  void slice_product(const double* u, std::size_t s, double* hu) const;
+
+  std::size_t n_ = 0, entries_ = 0;
+  std::vector<bool> active_;
+  std::vector<std::uint32_t> length_;  // entries of each row, padded to whole slices
+  std::vector<std::size_t> column_;    // first column of each slice (slices + 1, sliced_layout.hpp)
+  std::vector<std::uint32_t, UninitialisedAllocator<std::uint32_t>> partner_;  // [column][lane]
+  static constexpr std::size_t bond_components = std::tuple_size_v<Bond>;
+  std::vector<double, UninitialisedAllocator<double>> value_;  // Bond, [column][component][lane]
+  std::vector<Block3> diagonal_;
+};
+
+// Applies a symmetric block to a vector.
+inline Vec3 apply_block(const Block3& k, const Vec3& v) {
+  return {k[0] * v.x + k[3] * v.y + k[4] * v.z, k[3] * v.x + k[1] * v.y + k[5] * v.z,
+          k[4] * v.x + k[5] * v.y + k[2] * v.z};
+}
+
+}  // namespace gp

@@ -1,0 +1,33 @@
+#include "kernels/response/linear_response.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace gp {
+
+LinearResponse linear_response(const Packing& relaxed, const ResponseState& state, std::span<const double> rate,
+                               const HookeanContact& contact, const CgParams& cg) {
+  const ContactNetwork& net = state.network;
+  LinearResponse out;
+  for (std::size_t i = 0; i < relaxed.size(); ++i) {
+    out.rattlers += net.rattler[i];
+    if (rate[i] != 0 && net.rattler[i])
+      throw std::invalid_argument("source particle " + std::to_string(i) + " is a rattler (" +
+                                  std::to_string(net.degree[i]) + " contacts): nothing to perturb");
+  }
+  const std::vector<bool> active = state.active();
+  const HessianOperator h(relaxed, state.nlist, contact, active);
+  const std::vector<double> g = source_force(relaxed, state.nlist, contact, rate, active);
+  out.displacement_rate.assign(g.size(), 0.0);
+  out.solve = solve_cg(h, g, out.displacement_rate, cg);
+  out.stress_rate = stress_rate(relaxed, state.nlist, contact, out.displacement_rate, rate, active,
+                                volume_per_particle(relaxed));
+  return out;
+}
+
+LinearResponse linear_response(const Packing& relaxed, std::span<const double> rate, const HookeanContact& contact,
+                               const CgParams& cg) {
+  return linear_response(relaxed, response_state(relaxed), rate, contact, cg);
+}
+
+}  // namespace gp

@@ -1,0 +1,248 @@
+#include "kernels/stress/stress_maps.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "kernels/core/format.hpp"
+
+namespace gp {
+namespace {
+
+void require_sample(const StressSample& s) {
+  const double L = s.box.L;
+  if (!(std::isfinite(L) && L > 0))
+    throw std::invalid_argument("box side L = " + format_number(L) + " must be positive");
+  const std::size_t n = s.weights.size();
+  if (s.positions.size() != 3 * n)
+    throw std::invalid_argument("positions has " + std::to_string(s.positions.size()) +
+                                " entries, expected 3 x " + std::to_string(n) + " weights");
+  if (s.stress.size() != n)
+    throw std::invalid_argument("stress has " + std::to_string(s.stress.size()) +
+                                " tensors, expected one per weight (" + std::to_string(n) + ")");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(std::isfinite(s.weights[i]) && s.weights[i] >= 0))
+      throw std::invalid_argument("weight of particle " + std::to_string(i) + " = " + format_number(s.weights[i]) +
+                                  " must be finite and >= 0");
+    for (int a = 0; a < 3; ++a)
+      if (!std::isfinite(s.positions[3 * i + a]))
+        throw std::invalid_argument("position of particle " + std::to_string(i) + " is not finite");
+    for (double c : s.stress[i])
+      if (!std::isfinite(c))
+        throw std::invalid_argument("stress of particle " + std::to_string(i) + " is not finite");
+  }
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(s.source[a])) throw std::invalid_argument("source position is not finite");
+}
+
+void require_grid(const MapGrid& g, double L) {
+  if (!(g.pixel > 0)) throw std::invalid_argument("pixel " + format_number(g.pixel) + " must be positive");
+  if (g.pixel > L / 2) throw std::invalid_argument("pixel " + format_number(g.pixel) + " exceeds L/2 = " + format_number(L / 2));
+  if (!(g.slab > 0)) throw std::invalid_argument("slab " + format_number(g.slab) + " must be positive");
+  if (g.slab > L) throw std::invalid_argument("slab " + format_number(g.slab) + " exceeds L = " + format_number(L));
+  if (!(g.gaussian_width >= 0))
+    throw std::invalid_argument("gaussian_width " + format_number(g.gaussian_width) + " must be >= 0");
+  // Beyond L/2 a truncated Gaussian would reach one pixel through two periodic images.
+  if (gaussian_reach * g.gaussian_width > L / 2)
+    throw std::invalid_argument("gaussian_width " + format_number(g.gaussian_width) + ": its reach " +
+                                format_number(gaussian_reach) + " w exceeds L/2 = " + format_number(L / 2));
+}
+
+void require_depth(double depth, double L) {
+  if (!(depth >= 0)) throw std::invalid_argument("depth " + format_number(depth) + " must be >= 0");
+  if (depth > L / 2) throw std::invalid_argument("depth " + format_number(depth) + " exceeds L/2 = " + format_number(L / 2));
+}
+
+// Largest centre index: the smallest K with (K + 1/2) p > L/2, so the grid covers the box.
+std::ptrdiff_t half_count(double pixel, double L) {
+  return static_cast<std::ptrdiff_t>(std::floor(L / (2 * pixel) + 0.5));
+}
+
+struct Frame {
+  int normal;   // axis n of the face direction
+  double sign;  // s: +1 on the plus faces, -1 on the minus faces
+};
+
+Frame frame_of(Face face) {
+  switch (face) {
+    case Face::px: return {0, 1.0};
+    case Face::mx: return {0, -1.0};
+    case Face::py: return {1, 1.0};
+    case Face::my: return {1, -1.0};
+    case Face::pz: return {2, 1.0};
+    case Face::mz: return {2, -1.0};
+  }
+  throw std::invalid_argument("unknown face");
+}
+
+// A particle in a face frame: depth s r_n, in-plane (u, v) = s (r_{n+1}, r_{n+2}), and its
+// normal stress sigma^{nn} (SymTensor stores xx, yy, zz first).
+struct FramePoint {
+  double depth, u, v, weight, sigma;
+};
+
+FramePoint to_frame(const StressSample& s, std::size_t i, const Frame& f) {
+  const Vec3 r = s.box.minimum_image(load3(s.positions, i) - s.source);
+  const auto n = static_cast<std::size_t>(f.normal);
+  return {f.sign * r[n], f.sign * r[(n + 1) % 3], f.sign * r[(n + 2) % 3], s.weights[i], s.stress[i][n]};
+}
+
+// Weighted sums on a pixel grid. Offsets from pixel centres are minimum-imaged, so every
+// pixel sees the nearest periodic image of each particle: that is what fills the outermost
+// pixels, which reach past +-L/2, from both sides.
+class Accumulator {
+ public:
+  Accumulator(const PeriodicBox& box, const MapGrid& grid, std::ptrdiff_t first_u, std::size_t nu,
+              std::ptrdiff_t first_v, std::size_t nv)
+      : box_(box), grid_(grid) {
+    map_.nu = nu;
+    map_.nv = nv;
+    map_.pixel = grid.pixel;
+    map_.first_u = first_u;
+    map_.first_v = first_v;
+    map_.weight.assign(nu * nv, 0.0);
+    sum_wv_.assign(nu * nv, 0.0);
+  }
+
+  void add(double u, double v, double weight, double value) {
+    hits(u, map_.first_u, map_.nu, hu_);
+    hits(v, map_.first_v, map_.nv, hv_);
+    const double w = grid_.gaussian_width;
+    const double reach2 = (gaussian_reach * w) * (gaussian_reach * w);
+    // Pixel area times the normalised 2D Gaussian density: total spread weight ~ weight.
+    const double norm = w > 0 ? grid_.pixel * grid_.pixel / (2 * std::numbers::pi * w * w) : 1.0;
+    for (const Hit& b : hv_)
+      for (const Hit& a : hu_) {
+        double g = 1.0;
+        if (w > 0) {
+          const double r2 = a.offset * a.offset + b.offset * b.offset;
+          if (r2 > reach2) continue;
+          g = norm * std::exp(-r2 / (2 * w * w));
+        }
+        const std::size_t k = b.index * map_.nu + a.index;
+        map_.weight[k] += weight * g;
+        sum_wv_[k] += weight * g * value;
+      }
+  }
+
+  StressMap finish() && {
+    map_.value.resize(map_.weight.size());
+    for (std::size_t k = 0; k < map_.weight.size(); ++k)
+      map_.value[k] =
+          map_.weight[k] > 0 ? sum_wv_[k] / map_.weight[k] : std::numeric_limits<double>::quiet_NaN();
+    return std::move(map_);
+  }
+
+ private:
+  struct Hit {
+    std::size_t index;  // pixel index along the axis
+    double offset;      // pixel centre minus coordinate, minimum image
+  };
+
+  // Pixels along one axis that coordinate x reaches: its cell [c - p/2, c + p/2) for plain
+  // binning, every centre within the Gaussian's reach otherwise.
+  void hits(double x, std::ptrdiff_t first, std::size_t n, std::vector<Hit>& out) const {
+    out.clear();
+    const double p = grid_.pixel;
+    const double reach = gaussian_reach * grid_.gaussian_width;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double c = static_cast<double>(first + static_cast<std::ptrdiff_t>(k)) * p;
+      const double d = box_.minimum_image(c - x);
+      const bool in = grid_.gaussian_width > 0 ? std::abs(d) <= reach : (d > -p / 2 && d <= p / 2);
+      if (in) out.push_back({k, d});
+    }
+  }
+
+  PeriodicBox box_;
+  MapGrid grid_;
+  StressMap map_;
+  std::vector<double> sum_wv_;
+  std::vector<Hit> hu_, hv_;  // scratch, reused across particles
+};
+
+Accumulator face_accumulator(const StressSample& s, const MapGrid& grid) {
+  const std::ptrdiff_t K = half_count(grid.pixel, s.box.L);
+  const auto n = static_cast<std::size_t>(2 * K + 1);
+  return Accumulator(s.box, grid, -K, n, -K, n);
+}
+
+Accumulator side_accumulator(const StressSample& s, const MapGrid& grid) {
+  const std::ptrdiff_t K = half_count(grid.pixel, s.box.L);
+  return Accumulator(s.box, grid, -K, static_cast<std::size_t>(2 * K + 1), 0,
+                     static_cast<std::size_t>(K + 1));
+}
+
+void add_face(const StressSample& s, Face face, double depth, const MapGrid& grid, Accumulator& acc) {
+  const Frame f = frame_of(face);
+  for (std::size_t i = 0; i < s.weights.size(); ++i) {
+    const FramePoint q = to_frame(s, i, f);
+    // Periodic distance to the plane: a slab that crosses L/2 continues on the far side.
+    if (!(std::abs(s.box.minimum_image(q.depth - depth)) < grid.slab / 2)) continue;
+    acc.add(q.u, q.v, q.weight, q.sigma);
+  }
+}
+
+void add_side(const StressSample& s, Face face, SideAxis horizontal, const MapGrid& grid, Accumulator& acc) {
+  const Frame f = frame_of(face);
+  for (std::size_t i = 0; i < s.weights.size(); ++i) {
+    const FramePoint q = to_frame(s, i, f);
+    const double along = horizontal == SideAxis::u ? q.u : q.v;
+    const double across = horizontal == SideAxis::u ? q.v : q.u;
+    if (!(std::abs(across) < grid.slab / 2)) continue;
+    acc.add(along, q.depth, q.weight, q.sigma);
+  }
+}
+
+}  // namespace
+
+std::vector<double> volume_weights(const std::vector<double>& diameters) {
+  std::vector<double> w(diameters.size());
+  for (std::size_t i = 0; i < diameters.size(); ++i) {
+    const double d = diameters[i];
+    if (!(std::isfinite(d) && d > 0))
+      throw std::invalid_argument("diameter of particle " + std::to_string(i) + " = " + format_number(d) +
+                                  " must be positive");
+    w[i] = std::numbers::pi * d * d * d / 6;
+  }
+  return w;
+}
+
+StressMap face_map(const StressSample& sample, Face face, double depth, const MapGrid& grid) {
+  require_sample(sample);
+  require_grid(grid, sample.box.L);
+  require_depth(depth, sample.box.L);
+  Accumulator acc = face_accumulator(sample, grid);
+  add_face(sample, face, depth, grid, acc);
+  return std::move(acc).finish();
+}
+
+StressMap six_face_mean(const StressSample& sample, double depth, const MapGrid& grid) {
+  require_sample(sample);
+  require_grid(grid, sample.box.L);
+  require_depth(depth, sample.box.L);
+  Accumulator acc = face_accumulator(sample, grid);
+  for (Face face : all_faces) add_face(sample, face, depth, grid, acc);
+  return std::move(acc).finish();
+}
+
+StressMap side_view(const StressSample& sample, Face face, SideAxis horizontal, const MapGrid& grid) {
+  require_sample(sample);
+  require_grid(grid, sample.box.L);
+  Accumulator acc = side_accumulator(sample, grid);
+  add_side(sample, face, horizontal, grid, acc);
+  return std::move(acc).finish();
+}
+
+StressMap side_view(const StressSample& sample, const MapGrid& grid) {
+  require_sample(sample);
+  require_grid(grid, sample.box.L);
+  Accumulator acc = side_accumulator(sample, grid);
+  for (Face face : all_faces)
+    for (SideAxis horizontal : {SideAxis::u, SideAxis::v}) add_side(sample, face, horizontal, grid, acc);
+  return std::move(acc).finish();
+}
+
+}  // namespace gp
