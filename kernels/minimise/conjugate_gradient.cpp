@@ -28,16 +28,32 @@ std::string CgResult::describe(const CgParams& params) const {
     case CgStatus::max_iterations:
       s << "did not converge: relative residual " << rel_residual << " > " << params.rel_tol << " after "
         << iterations << " iterations";
+      if (rel_residual <= round_off_residual)
+        s << "; the residual is at round-off, and rel_tol lies below what double precision reaches";
       break;
     case CgStatus::breakdown:
+      if (rel_residual <= round_off_residual) {  // the tolerance is at fault, not the network
+        s << "lost curvature to round-off at iteration " << iterations << " with relative residual "
+          << rel_residual << ": rel_tol = " << params.rel_tol << " lies below what double precision reaches";
+        break;
+      }
       s << "broke down at iteration " << iterations << " (non-positive curvature or NaN: the contact "
         << "network is not rigid or the state is not a minimum), relative residual " << rel_residual;
+      break;
+    case CgStatus::round_off_floor:
+      s << "stopped at the round-off floor: relative residual " << rel_residual << " after " << iterations
+        << " iterations does not fall further, and rel_tol = " << params.rel_tol
+        << " lies below what double precision reaches";
+      break;
+    case CgStatus::cancelled:
+      s << "cancelled at iteration " << iterations;
       break;
   }
   return s.str();
 }
 
 void require_converged(const CgResult& result, const CgParams& params, const std::string& context) {
+  if (result.status == CgStatus::cancelled) throw Cancelled(context + ": cancelled");
   if (!result.converged()) throw SolverError(context + ": " + result.describe(params));
 }
 
@@ -184,10 +200,11 @@ CgResult solve_cg(const HessianOperator& h, std::span<const double> b_in, std::s
   // Three passes over the vectors per iteration: H d with d.Hd; the x and r updates with
   // z = M r and its sums; the new direction from the projected z.
   for (std::size_t it = 0; it < max_iter; ++it) {
+    if (cancel_requested(params.cancel)) return finish(CgStatus::cancelled);
     if (std::sqrt(rr) <= target) {
       rr = restart();
       if (std::sqrt(rr) <= target) return finish(CgStatus::converged);
-      if (++restarts > 5) return finish(CgStatus::max_iterations);  // round-off floor reached
+      if (++restarts > 5) return finish(CgStatus::round_off_floor);
     }
     const double curvature = h.apply_and_dot(d, hd);
     if (!(curvature > 0) || !std::isfinite(rz)) return finish(CgStatus::breakdown);

@@ -41,21 +41,33 @@ std::string FireResult::describe(const FireParams& params) const {
       if (newton.steps) s << " and " << newton.steps << " Newton steps";
       break;
     case FireStatus::max_steps:
+      // iterations counts MD steps; each hand-over to Newton took one of the max_steps too.
       s << "did not converge: max|F| = " << final.max_force << " > f_tol = " << params.f_tol
-        << " after " << iterations << " steps (max_steps)";
+        << " within max_steps = " << params.max_steps << " (" << iterations << " FIRE steps";
+      if (newton.handovers) s << ", " << newton.handovers << (newton.handovers == 1 ? " Newton hand-over" : " Newton hand-overs");
+      s << ")";
       break;
     case FireStatus::stalled:
       s << "stalled: " << params.max_uphill << " consecutive uphill steps at step " << iterations
         << ", max|F| = " << final.max_force;
       break;
+    case FireStatus::stagnated:
+      s << "stagnated: max|F| stopped decreasing at " << lowest_max_force << " (the floor reached), above f_tol = "
+        << params.f_tol << ": it did not halve in " << params.stagnation_window << " steps (at step " << iterations
+        << "); an f_tol below the round-off floor of this packing cannot be met";
+      break;
     case FireStatus::non_finite:
       s << "diverged: non-finite energy or forces at step " << iterations;
+      break;
+    case FireStatus::cancelled:
+      s << "cancelled at step " << iterations << ", max|F| = " << final.max_force;
       break;
   }
   return s.str();
 }
 
 void require_converged(const FireResult& result, const FireParams& params, const std::string& context) {
+  if (result.status == FireStatus::cancelled) throw Cancelled(context + ": cancelled");
   if (!result.converged()) throw ConvergenceError(context + ": " + result.describe(params));
 }
 
@@ -129,6 +141,7 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
     // Energy and virial of the result; the forces are recomputed by the same arithmetic, so
     // the residual is the one the convergence test saw.
     result.final = compute_forces(p, nlist, contact, f);
+    result.lowest_max_force = std::min(result.lowest_max_force, result.final.max_force);
     result.status = std::isfinite(result.final.energy) ? status : FireStatus::non_finite;
     result.neighbour_builds = nlist.builds();
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -136,6 +149,10 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
   };
 
   evaluate();
+  result.lowest_max_force = pw.max_force;
+  // Stagnation test (FireParams::stagnation_window): the lowest max|F| at the window's start.
+  double window_lowest = pw.max_force;
+  std::size_t window_start = 0;
   int n_positive = 0, n_negative = 0;
   double newton_below = params.newton.start_below;
   // An upper bound on every particle's displacement since the list's build, in d: the sum
@@ -154,8 +171,16 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
   for (std::size_t step = 0;; ++step) {
     if (!std::isfinite(pw.ff) || !std::isfinite(pw.vv)) return finish(FireStatus::non_finite);
     if (pw.max_force < params.f_tol) return finish(FireStatus::converged);
+    if (cancel_requested(params.cancel)) return finish(FireStatus::cancelled);
+    result.lowest_max_force = std::min(result.lowest_max_force, pw.max_force);
+    if (params.stagnation_window && step - window_start >= params.stagnation_window) {
+      if (!(result.lowest_max_force < 0.5 * window_lowest)) return finish(FireStatus::stagnated);
+      window_lowest = result.lowest_max_force;
+      window_start = step;
+    }
     if (pw.max_force < newton_below) {
-      const NewtonResult nr = polish_newton(p, nlist, contact, params.f_tol, pw.max_force, params.newton);
+      const NewtonResult nr =
+          polish_newton(p, nlist, contact, params.f_tol, pw.max_force, params.newton, params.cancel);
       NewtonTotals& t = result.newton;
       ++t.handovers;
       t.steps += nr.steps;
@@ -165,6 +190,7 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
       t.force_evals += evals;
       result.force_evals += evals;
       if (nr.converged) return finish(FireStatus::converged);
+      if (nr.cancelled) return finish(FireStatus::cancelled);
       newton_below = 0.1 * nr.max_force;
       check_list();
       if (nr.steps) {  // FIRE starts afresh from the Newton iterate

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "kernels/interaction/forces.hpp"
+#include "kernels/minimise/cancellation.hpp"
 #include "kernels/minimise/newton_polish.hpp"
 
 namespace gp {
@@ -36,18 +37,28 @@ struct FireParams {
   double alpha_start = 0.25;       // alpha0
   double f_alpha = 0.99;           // alphashrink
   int max_uphill = 2000;           // consecutive P <= 0 steps before declaring a stall
+  // Stagnation: every stagnation_window steps the lowest max|F| so far must have fallen below
+  // half of the lowest one stagnation_window steps before, else FIRE stops with status
+  // stagnated, so an f_tol below the packing's round-off floor (~1e-15 k d) fails in seconds
+  // instead of running all of max_steps. Relaxations do have plateaus: the longest measured
+  // (docs/stability.md) needed a window between 1600 and 3200 steps (C12, N = 10384), so the
+  // default leaves a factor 6. 0: never. A relaxation that converges within it is unchanged.
+  std::size_t stagnation_window = 20000;
   bool initial_delay = true;       // no dt shrink during the first n_delay steps
   bool half_step_back = true;      // x -= dt v / 2 on an uphill step
   double skin = 0.3;               // neighbour-list skin, d
   // The finish: Newton steps once max|F| < newton.start_below (newton_polish.hpp). A step
   // that does not pay is undone and FIRE goes on; it tries again a decade lower.
   NewtonParams newton;
+  // Read every step; once set, FIRE returns with status cancelled (cancellation.hpp). Not a
+  // parameter of the result, so not part of any cache key.
+  const CancelFlag* cancel = nullptr;
 
   // Throws std::invalid_argument naming the offending field.
   void validate() const;
 };
 
-enum class FireStatus { converged, max_steps, stalled, non_finite };
+enum class FireStatus { converged, max_steps, stalled, stagnated, non_finite, cancelled };
 
 struct NewtonTotals {
   std::size_t handovers = 0;       // times FIRE handed over to Newton
@@ -65,10 +76,12 @@ struct FireResult {
   std::size_t neighbour_builds = 0;
   NewtonTotals newton;             // the finish's share of the work
   ForceSummary final;              // energy, virial, residual max|F| at the returned state
+  double lowest_max_force = 0;     // the lowest max|F| of any evaluated state (the floor reached)
   double seconds = 0;              // wall time
 
   bool converged() const { return status == FireStatus::converged; }
-  // One line saying what happened, e.g. "did not converge: max|F| = 3e-9 > f_tol after 1000000 steps".
+  // One line saying what happened, e.g. "did not converge: max|F| = 3e-9 > f_tol = 1e-13 within
+  // max_steps = 1000000".
   std::string describe(const FireParams& params) const;
 };
 
@@ -78,7 +91,8 @@ struct FireResult {
 // realisation (see require_converged).
 FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FireParams& params);
 
-// Throws gp::ConvergenceError("<context>: <describe>") unless the result converged.
+// Throws gp::ConvergenceError("<context>: <describe>") unless the result converged, and
+// gp::Cancelled("<context>: cancelled") if it was cancelled.
 struct ConvergenceError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };

@@ -86,7 +86,7 @@ void NewtonParams::validate() const {
 }
 
 NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContact& contact, double f_tol,
-                           double max_force, const NewtonParams& params) {
+                           double max_force, const NewtonParams& params, const CancelFlag* cancel) {
   params.validate();
   NewtonResult out;
   out.max_force = max_force;
@@ -98,6 +98,11 @@ NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContac
       out.stopped = "Newton step limit";
       break;
     }
+    if (cancel_requested(cancel)) {
+      out.cancelled = true;
+      out.stopped = "cancelled";
+      break;
+    }
     const ContactNetwork network = contact_network(p, nlist);
     const HessianOperator h(p, nlist, contact, network.non_rattlers());
     remove_rattler_contacts(p, nlist, contact, network, f);
@@ -105,9 +110,15 @@ NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContac
     // last step, and a looser solve costs fewer iterations while the quadratic term dominates.
     CgParams cg;
     cg.rel_tol = std::clamp(0.3 * f_tol / out.max_force, params.min_cg_tol, 0.1);
+    cg.cancel = cancel;
     std::fill(dx.begin(), dx.end(), 0.0);
     const CgResult solve = solve_cg(h, f, dx, cg);
     out.cg_iterations += solve.iterations;
+    if (solve.status == CgStatus::cancelled) {  // p is unchanged: the step was not taken
+      out.cancelled = true;
+      out.stopped = "cancelled";
+      break;
+    }
     if (solve.status == CgStatus::breakdown) {
       out.stopped = "CG broke down (the Hessian is not positive on the contacts)";
       break;

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "kernels/interaction/hookean.hpp"
+#include "kernels/minimise/cancellation.hpp"
 #include "kernels/neighbours/neighbour_list.hpp"
 #include "kernels/core/packing.hpp"
 
@@ -35,13 +36,15 @@ struct NewtonResult {
   std::size_t rejected = 0;        // steps tried and undone (0 or 1)
   std::size_t cg_iterations = 0;   // over all steps, kept or not
   double max_force = 0;            // at the returned positions, k d
+  bool cancelled = false;          // `cancel` was set (p holds the steps kept before)
   std::string stopped;             // why it handed back, when it did not converge
 };
 
 // Newton steps from p (whose max|F| is `max_force`, evaluated with `nlist`) until
 // max|F| < f_tol, a step fails to decrease it enough, or max_steps. p keeps only the kept
-// steps; nlist stays valid for p (it is updated or rebuilt as the positions move).
+// steps; nlist stays valid for p (it is updated or rebuilt as the positions move). `cancel`
+// (cancellation.hpp) is read before each step and by the CG solves.
 NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContact& contact, double f_tol,
-                           double max_force, const NewtonParams& params);
+                           double max_force, const NewtonParams& params, const CancelFlag* cancel = nullptr);
 
 }  // namespace gp
