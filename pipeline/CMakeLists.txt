@@ -4,10 +4,16 @@ add_subdirectory(analysis)
 add_library(greenpack_pipeline STATIC
   stages/packing_stages.cpp
   stages/response_stage.cpp
+  io/atomic_file.cpp
+  io/bounded_read.cpp
+  io/file_lock.cpp
   io/hdf5_file.cpp
+  io/output_path.cpp
+  io/packing_checks.cpp
   io/packing_file.cpp
   io/response_file.cpp
   io/results_file.cpp
+  io/stale_temporaries.cpp
   figures/figures.cpp
   figures/figure_common.cpp
   figures/figure_schematic.cpp
@@ -24,6 +30,8 @@ add_library(greenpack_pipeline STATIC
   workflow/accuracy.cpp
   workflow/workflow.cpp
   run/stage_keys.cpp
+  run/stage_cache.cpp
+  run/interrupt.cpp
   run/progress.cpp
   run/ensemble.cpp
   run/run_workflow.cpp

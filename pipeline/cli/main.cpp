@@ -1,5 +1,5 @@
-// greenpack command-line entry point: global options, subcommands, and the error policy
-// (bad input exits 2 with one clear line; a failed computation exits 1).
+// greenpack command-line entry point: global options, subcommands, and the error policy: one
+// clear line and the exit status of docs/exit-codes.md (cli/exit_codes.hpp).
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <iostream>
@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tbb/global_control.h>
 
+#include "cli/exit_codes.hpp"
 #include "cli/inspect_command.hpp"
 #include "cli/packing_command.hpp"
 #include "cli/render_command.hpp"
@@ -15,9 +16,21 @@
 #include "greenpack/version.hpp"
 #include "io/hdf5_file.hpp"
 #include "kernels/core/heap_reuse.hpp"
+#include "run/interrupt.hpp"
+
+namespace {
+
+// One line on stderr, then the exit status.
+int report(const char* kind, const std::string& what, int status) {
+  std::cerr << "greenpack: " << kind << ": " << what << '\n';
+  return status;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   gp::retain_freed_memory();  // stages and realisations reuse their pages (kernels/core/heap_reuse.hpp)
+  gp::install_interrupt_handlers();  // SIGINT, SIGTERM: stop within an iteration, exit 130
   CLI::App app{"greenpack: Green's-function stress response of soft-sphere packings"};
   app.set_version_flag("--version", std::string("greenpack ") + gp::version_string);
   app.require_subcommand(1);
@@ -39,6 +52,7 @@ int main(int argc, char** argv) {
   gp::cli::add_inspect_command(app);
   gp::cli::add_render_command(app);
 
+  using namespace gp::cli;
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -47,16 +61,21 @@ int main(int argc, char** argv) {
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     app.exit(e);
-    return 2;
+    return exit_bad_input;
+  } catch (const gp::Cancelled& e) {
+    return report("interrupted", e.what(), exit_interrupted);
+  } catch (const gp::io::WriteError& e) {
+    return report("error", e.what(), exit_write_failed);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "greenpack: error: " << e.what() << '\n';
-    return 2;
+    return report("error", e.what(), exit_bad_input);
   } catch (const gp::io::FileError& e) {
-    std::cerr << "greenpack: error: " << e.what() << '\n';
-    return 2;
+    return report("error", e.what(), exit_bad_input);
+  } catch (const std::bad_alloc&) {
+    return report("failed", "out of memory", exit_failed);
   } catch (const std::exception& e) {
-    std::cerr << "greenpack: failed: " << e.what() << '\n';
-    return 1;
+    return report("failed", e.what(), exit_failed);
+  } catch (const H5::Exception& e) {  // every reader turns these into FileError; a last resort
+    return report("failed", "HDF5: " + e.getDetailMsg(), exit_failed);
   }
-  return 0;
+  return exit_done;
 }

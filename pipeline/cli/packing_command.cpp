@@ -5,7 +5,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/report.hpp"
+#include "io/output_path.hpp"
 #include "io/packing_file.hpp"
+#include "run/interrupt.hpp"
 
 namespace gp::cli {
 namespace {
@@ -43,8 +45,10 @@ nlohmann::json packing_json(const RelaxedPacking& rp, const std::string& out) {
           {"out", out}};
 }
 
-void run(const PackingOptions& o) {
+void run(PackingOptions& o) {
   o.spec.validate();
+  if (!o.out.empty()) io::check_output_path(o.out, {});
+  o.spec.fire.cancel = &interrupt_flag();
   const std::string context = "cells " + std::to_string(o.spec.cells) + ", remove " +
                               std::to_string(o.spec.remove) + ", seed " + std::to_string(o.spec.seed);
   const RelaxedPacking rp = make_relaxed_packing(o.spec, context);

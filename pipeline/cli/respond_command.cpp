@@ -4,12 +4,15 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "cli/report.hpp"
+#include "io/output_path.hpp"
 #include "io/packing_file.hpp"
 #include "io/response_file.hpp"
 #include "run/ensemble.hpp"
+#include "run/interrupt.hpp"
 #include "workflow/accuracy.hpp"
 
 namespace gp::cli {
@@ -21,6 +24,7 @@ struct RespondOptions {
   std::string method = "linear";
   double f_tol = 0;  // 0: the packing's own f_tol, or the preset's
   bool no_precondition = false;
+  bool relax = false;  // relax the packing (to the response's f_tol) before the response
   std::string accuracy;  // empty: no preset (workflow/accuracy.hpp)
   // Whether the solver flags were given: they win over a preset.
   const CLI::Option* cg_tol_flag = nullptr;
@@ -64,8 +68,33 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& out) {
   return {{"source", r.centre}, {"sources", r.sources.size()}, {"slab", r.slab}, {"runs", runs}, {"out", out}};
 }
 
+// The response starts from the packing's state, which must be relaxed to the response's f_tol:
+// with --relax it is relaxed there first, otherwise a packing relaxed less tightly is refused.
+void prepare_packing(RelaxedPacking& rp, const RespondOptions& o, const FireParams& fire) {
+  const double before = rp.relax.final.max_force;
+  if (o.relax) {
+    if (before < fire.f_tol) return;
+    PackingSpec spec = rp.spec;
+    spec.fire.f_tol = fire.f_tol;
+    spec.fire.cancel = fire.cancel;
+    rp = relax_packing(std::move(rp.packing), spec, o.packing + ", --relax");
+    std::cerr << "greenpack: relaxed " << o.packing << " first (--relax): max|F| " << before << " -> "
+              << rp.relax.final.max_force << " in " << rp.relax.iterations << " FIRE steps\n";
+    return;
+  }
+  if (before < fire.f_tol) return;
+  std::ostringstream s;
+  s << o.packing << ": the response's f_tol = " << fire.f_tol << " (--f-tol or --accuracy) is below the packing's"
+    << " measured max|F| = " << before << ", which meets its own f_tol = " << rp.spec.fire.f_tol
+    << ": the response cannot start from a state relaxed more tightly than the packing; pass --relax to relax"
+    << " it to " << fire.f_tol << " first, or a larger --f-tol";
+  throw std::invalid_argument(s.str());
+}
+
 void run(RespondOptions& o) {
-  const RelaxedPacking rp = io::read_packing_file(o.packing);
+  if (!o.out.empty()) io::check_output_path(o.out, {o.packing});
+  // Without --relax, a packing out of equilibrium at its own f_tol is refused (FileError, exit 2).
+  RelaxedPacking rp = io::read_packing_file(o.packing, {.require_equilibrium = !o.relax, .cache_key = {}});
   ResponseSpec& spec = o.spec;
   if (o.method == "linear")
     spec.methods = {ResponseMethod::linear};
@@ -83,6 +112,9 @@ void run(RespondOptions& o) {
     spec.fire.skin = preset.skin;
   }
   if (o.f_tol > 0) spec.fire.f_tol = o.f_tol;
+  spec.fire.cancel = &interrupt_flag();
+  spec.cg.cancel = &interrupt_flag();
+  prepare_packing(rp, o, spec.fire);
   const ResponseResult result = compute_response(rp, spec, o.packing);
   if (!o.out.empty()) io::write_response_file(o.out, result, spec, rp, o.packing);
   const nlohmann::json j = summary_json(result, o.out);
@@ -121,6 +153,8 @@ void add_respond_command(CLI::App& app) {
                   "Solver preset as in workflows (fast, default, reference); --cg-tol, --no-precondition, --f-tol win")
       ->check(CLI::IsMember(accuracy_names()));
   cmd->add_option("--f-tol", o->f_tol, "Nonlinear FIRE tolerance (default: the packing's)");
+  cmd->add_flag("--relax", o->relax,
+                "Relax the packing with FIRE to the response's f_tol first (else a packing out of equilibrium is refused)");
   cmd->add_option("--out", o->out, "Response file to write (HDF5)");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
   cmd->callback([o] { run(*o); });

@@ -1,11 +1,14 @@
 #include "cli/run_command.hpp"
 
-#include <csignal>
 #include <iostream>
 #include <memory>
 
+#include "cli/exit_codes.hpp"
 #include "figures/figures.hpp"
-#include "io/results_file.hpp"
+#include "io/file_lock.hpp"
+#include "io/output_path.hpp"
+#include "io/stale_temporaries.hpp"
+#include "run/interrupt.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_workflow.hpp"
 #include "workflow/accuracy.hpp"
@@ -22,9 +25,38 @@ struct RunCommandOptions {
   bool quiet = false;
 };
 
-extern "C" void on_signal(int) { request_interrupt(); }
+// The output folder's lock (docs/concurrency.md): one run at a time writes a folder; a second
+// one waits here, then finds every stage in the cache.
+io::FileLock lock_output(const std::filesystem::path& out) {
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw io::WriteError(out.string() + ": cannot create the output folder: " + ec.message());
+  return io::FileLock::take(out / ".greenpack.lock", &interrupt_flag(), [&] {
+    std::cerr << "greenpack: waiting for another greenpack run that writes " << out.string() << '\n';
+  });
+}
 
-// Exit status: 0 all realisations done, 1 some failed, 130 interrupted (rerun to resume).
+// Figures the workflow asks for; one the results cannot support (e.g. peaks without a
+// double-peaked depth) is noted and skipped, any other error fails the run. Stops between
+// figures once interrupted. Returns whether one failed.
+bool draw_figures(const Workflow& w, const RunReport& report, const RunOptions& ro, bool quiet) {
+  bool failed = false;
+  for (const std::string& name : w.figures) {
+    if (interrupt_requested()) break;
+    try {
+      for (const auto& path : figures::make_figure(name, report.results, ro.out_dir, ro.out_dir / "figures"))
+        if (!quiet) std::cerr << "greenpack: figure " << path.string() << '\n';
+    } catch (const figures::NothingToDraw& e) {
+      std::cerr << "greenpack: note: " << e.what() << '\n';
+    } catch (const std::exception& e) {
+      std::cerr << "greenpack: failed: figure " << name << ": " << e.what() << '\n';
+      failed = true;
+    }
+  }
+  return failed;
+}
+
+// Exit status: docs/exit-codes.md.
 int run(const RunCommandOptions& o) {
   // --accuracy replaces the file's preset; keys set explicitly still win over either.
   std::vector<std::string> overrides = o.overrides;
@@ -34,27 +66,24 @@ int run(const RunCommandOptions& o) {
   ro.out_dir = o.out.empty() ? std::filesystem::path("results") / w.name : std::filesystem::path(o.out);
   ro.cache_dir = o.cache.empty() ? ro.out_dir.parent_path() / "cache" : std::filesystem::path(o.cache);
   ro.quiet = o.quiet;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  for (const char* name : {"summary.json", "profiles.csv", "results.h5"})
+    io::check_output_path(ro.out_dir / name, {o.workflow});
+  const io::FileLock output_lock = lock_output(ro.out_dir);
+  std::size_t stale = 0;
+  for (const auto& folder : {ro.out_dir, ro.out_dir / "figures"}) stale += io::remove_stale_temporaries(folder, true);
+  if (stale && !o.quiet)
+    std::cerr << "greenpack: removed " << stale << " temporary files of ended runs from " << ro.out_dir.string() << '\n';
+
   const RunReport report = run_workflow(w, ro);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  write_summary(ro.out_dir / "summary.json", report);
-  write_profiles_csv(ro.out_dir / "profiles.csv", report.results);
-  io::write_results_file(ro.out_dir / "results.h5", report.results);
-  // Figures the workflow asks for; one the results cannot support (e.g. peaks without a
-  // double-peaked depth) is noted and skipped, any other error fails the run.
-  bool figure_failed = false;
-  for (const std::string& name : w.figures) {
-    try {
-      for (const auto& path : figures::make_figure(name, report.results, ro.out_dir, ro.out_dir / "figures"))
-        if (!o.quiet) std::cerr << "greenpack: figure " << path.string() << '\n';
-    } catch (const figures::NothingToDraw& e) {
-      std::cerr << "greenpack: note: " << e.what() << '\n';
-    } catch (const std::exception& e) {
-      std::cerr << "greenpack: failed: figure " << name << ": " << e.what() << '\n';
-      figure_failed = true;
-    }
+  if (report.interrupted) {  // the previous outputs, if any, stay as they were
+    std::cerr << "greenpack: interrupted; finished stages are kept, rerun the same command to resume\n";
+    return exit_interrupted;
+  }
+  write_run_outputs(ro.out_dir, report);
+  const bool figure_failed = draw_figures(w, report, ro, o.quiet);
+  if (interrupt_requested()) {
+    std::cerr << "greenpack: interrupted while drawing figures; rerun the same command to draw them\n";
+    return exit_interrupted;
   }
   if (!o.quiet) {
     std::cerr << "greenpack: " << w.name << ": " << report.results.configs.size() << " configurations x "
@@ -66,16 +95,12 @@ int run(const RunCommandOptions& o) {
       std::cerr << '\n';
     }
   }
-  if (report.interrupted) {
-    std::cerr << "greenpack: interrupted; finished stages are kept, rerun the same command to resume\n";
-    return 130;
-  }
   if (report.failed || figure_failed) {
     if (report.failed) std::cerr << "greenpack: " << report.failed << " realisation(s) failed:\n";
     for (const auto& f : report.results.failures) std::cerr << "  " << f << '\n';
-    return 1;
+    return exit_failed;
   }
-  return 0;
+  return exit_done;
 }
 
 }  // namespace
@@ -93,7 +118,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "No progress output");
   cmd->callback([o] {
     const int status = run(*o);
-    if (status != 0) throw CLI::RuntimeError(status);
+    if (status != exit_done) throw CLI::RuntimeError(status);
   });
 }
 

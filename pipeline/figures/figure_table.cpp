@@ -1,11 +1,10 @@
 // Table 1: the coordination table as Markdown (analysis::to_markdown) and as a PNG of the same
 // cells, typeset with FreeType.
 #include <algorithm>
-#include <fstream>
 #include <sstream>
 
 #include "figures/figure_common.hpp"
-#include "io/hdf5_file.hpp"
+#include "io/atomic_file.hpp"
 #include "render/text.hpp"
 
 namespace gp::figures::detail {
@@ -48,15 +47,12 @@ Paths table_figure(const EnsembleResults& results, const std::filesystem::path& 
   const std::string markdown = analysis::to_markdown(results.table);
   const std::filesystem::path md = out_dir / "table1.md";
   {
-    const std::filesystem::path tmp = md.string() + ".tmp";
-    std::ofstream f(tmp);
+    std::ostringstream f;
     f << "Coordination per configuration (workflow " << results.workflow_name << ", cells " << results.cells
       << ", phi " << results.phi << "): mean ± standard error over n realisations; z (paper) is the "
       << "paper's Table 1.\n\n"
       << markdown;
-    f.close();
-    if (!f) throw io::FileError(tmp.string() + ": cannot write");
-    std::filesystem::rename(tmp, md);
+    io::write_file_atomically(md, f.str());
   }
 
   const auto rows = cells_of(markdown);

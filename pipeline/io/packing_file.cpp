@@ -2,6 +2,7 @@
 
 #include "greenpack/version.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/packing_checks.hpp"
 
 namespace gp::io {
 namespace {
@@ -43,7 +44,7 @@ PackingSpec read_spec(const H5::Group& g) {
 
 }  // namespace
 
-void write_packing_file(const std::filesystem::path& path, const RelaxedPacking& rp) {
+void write_packing_file(const std::filesystem::path& path, const RelaxedPacking& rp, const std::string& cache_key) {
   write_atomically(path, [&](H5::H5File& file) {
     H5::Group g = file.createGroup("/packing");
     const std::size_t n = rp.packing.size();
@@ -68,47 +69,60 @@ void write_packing_file(const std::filesystem::path& path, const RelaxedPacking&
     set_attr(g, "f_av", rp.stats.f_av);
     set_attr(g, "mean_overlap", rp.stats.mean_overlap);
     set_attr(g, "max_overlap", rp.stats.max_overlap);
+    if (!cache_key.empty()) set_attr(g, "cache_key", cache_key);
   });
 }
 
-RelaxedPacking read_packing_file(const std::filesystem::path& path) {
+RelaxedPacking read_packing_file(const std::filesystem::path& path, const PackingReadOptions& options) {
   H5::H5File file = open_for_reading(path);
-  if (!file.nameExists("packing")) throw FileError(path.string() + ": no /packing group (not a packing file)");
-  const H5::Group g = file.openGroup("packing");
-  if (get_string(g, "format") != packing_format)
-    throw FileError(where(g) + ": format '" + get_string(g, "format") + "' is not " + packing_format);
-  RelaxedPacking rp;
-  rp.spec = read_spec(g);
-  rp.packing.box.L = get_double(g, "L");
-  std::size_t rows = 0, drows = 0;
-  rp.packing.positions = read_matrix(g, "positions", 3, &rows);
-  rp.packing.diameters = read_matrix(g, "diameters", 1, &drows);
-  if (rows != drows || static_cast<i64>(rows) != get_int(g, "N"))
-    throw FileError(where(g) + ": positions, diameters and N disagree on the particle count");
   try {
-    validate(rp.packing);
-  } catch (const std::invalid_argument& e) {
-    throw FileError(where(g) + ": " + e.what());
+    // A dangling link or a dataset named "packing" is not a packing group.
+    if (!has_group(file, "packing"))
+      throw FileError(path.string() + ": no /packing group (not a packing file)");
+    const H5::Group g = file.openGroup("packing");
+    if (get_string(g, "format") != packing_format)
+      throw FileError(where(g) + ": format '" + get_string(g, "format") + "' is not " + packing_format);
+    if (!options.cache_key.empty() &&
+        (!has_attr(g, "cache_key") || get_string(g, "cache_key") != options.cache_key))
+      throw CacheMismatch(where(g) + ": stored for other parameters (its cache_key differs)");
+    RelaxedPacking rp;
+    rp.spec = read_spec(g);
+    rp.packing.box.L = get_double(g, "L");
+    std::size_t rows = 0, drows = 0;
+    rp.packing.positions = read_matrix(g, "positions", 3, &rows);
+    rp.packing.diameters = read_matrix(g, "diameters", 1, &drows);
+    if (rows != drows || static_cast<i64>(rows) != get_int(g, "N"))
+      throw FileError(where(g) + ": positions, diameters and N disagree on the particle count");
+    try {
+      rp.spec.validate();
+      validate(rp.packing);
+    } catch (const std::invalid_argument& e) {
+      throw FileError(where(g) + ": " + e.what());
+    }
+    rp.relax.status = FireStatus::converged;
+    const double recorded = get_double(g, "residual");
+    rp.relax.final.energy = get_double(g, "energy");
+    rp.relax.iterations = static_cast<std::size_t>(get_int(g, "iterations"));
+    rp.relax.force_evals = static_cast<std::size_t>(get_int(g, "force_evals"));
+    if (has_attr(g, "newton_steps")) {
+      rp.relax.newton.steps = static_cast<std::size_t>(get_int(g, "newton_steps"));
+      rp.relax.newton.cg_iterations = static_cast<std::size_t>(get_int(g, "cg_iterations"));
+    }
+    rp.relax.seconds = get_double(g, "relax_seconds");
+    rp.stats.particles = rows;
+    rp.stats.contacts = static_cast<std::size_t>(get_int(g, "contacts"));
+    rp.stats.z = get_double(g, "z");
+    rp.stats.z_nr = get_double(g, "z_nr");
+    rp.stats.rattlers = static_cast<std::size_t>(get_int(g, "rattlers"));
+    rp.stats.f_av = get_double(g, "f_av");
+    rp.stats.mean_overlap = get_double(g, "mean_overlap");
+    rp.stats.max_overlap = get_double(g, "max_overlap");
+    rp.relax.final.max_force = measure_residual(rp, path.string());
+    if (options.require_equilibrium) require_equilibrium(rp, recorded, path.string());
+    return rp;
+  } catch (const H5::Exception& e) {
+    throw FileError(path.string() + ": malformed packing file: " + hdf5_error_text(e));
   }
-  rp.relax.status = FireStatus::converged;
-  rp.relax.final.max_force = get_double(g, "residual");
-  rp.relax.final.energy = get_double(g, "energy");
-  rp.relax.iterations = static_cast<std::size_t>(get_int(g, "iterations"));
-  rp.relax.force_evals = static_cast<std::size_t>(get_int(g, "force_evals"));
-  if (has_attr(g, "newton_steps")) {
-    rp.relax.newton.steps = static_cast<std::size_t>(get_int(g, "newton_steps"));
-    rp.relax.newton.cg_iterations = static_cast<std::size_t>(get_int(g, "cg_iterations"));
-  }
-  rp.relax.seconds = get_double(g, "relax_seconds");
-  rp.stats.particles = rows;
-  rp.stats.contacts = static_cast<std::size_t>(get_int(g, "contacts"));
-  rp.stats.z = get_double(g, "z");
-  rp.stats.z_nr = get_double(g, "z_nr");
-  rp.stats.rattlers = static_cast<std::size_t>(get_int(g, "rattlers"));
-  rp.stats.f_av = get_double(g, "f_av");
-  rp.stats.mean_overlap = get_double(g, "mean_overlap");
-  rp.stats.max_overlap = get_double(g, "max_overlap");
-  return rp;
 }
 
 }  // namespace gp::io

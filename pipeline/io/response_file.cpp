@@ -42,7 +42,7 @@ const char* face_names[6] = {"px", "mx", "py", "my", "pz", "mz"};
 
 void write_response_file(const std::filesystem::path& path, const ResponseResult& result,
                          const ResponseSpec& spec, const RelaxedPacking& rp,
-                         const std::string& packing_path) {
+                         const std::string& packing_path, const std::string& cache_key) {
   write_atomically(path, [&](H5::H5File& file) {
     H5::Group g = file.createGroup("/response");
     set_attr(g, "format", std::string(response_format));
@@ -59,6 +59,7 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
     set_attr(g, "cg_rel_tol", spec.cg.rel_tol);
     set_attr(g, "f_tol", spec.fire.f_tol);
     set_attr(g, "runs", static_cast<i64>(result.runs.size()));
+    if (!cache_key.empty()) set_attr(g, "cache_key", cache_key);
     std::vector<double> sources(result.sources.begin(), result.sources.end());
     write_matrix(g, "sources", sources, sources.size(), 1);
     write_matrix(g, "depths", spec.depths, spec.depths.size(), 1);
@@ -123,13 +124,15 @@ H5::Group open_child(const H5::Group& g, const std::string& name) {
 
 }  // namespace
 
-ResponseResult read_response_summary(const std::filesystem::path& path) {
+ResponseResult read_response_summary(const std::filesystem::path& path, const std::string& cache_key) {
   H5::H5File file = open_for_reading(path);
-  if (!file.nameExists("response")) throw FileError(path.string() + ": no /response group (not a response file)");
+  if (!has_group(file, "response")) throw FileError(path.string() + ": no /response group (not a response file)");
   try {
     const H5::Group g = file.openGroup("response");
     if (get_string(g, "format") != response_format)
       throw FileError(where(g) + ": format is not " + std::string(response_format));
+    if (!cache_key.empty() && (!has_attr(g, "cache_key") || get_string(g, "cache_key") != cache_key))
+      throw CacheMismatch(where(g) + ": stored for other parameters (its cache_key differs)");
     ResponseResult result;
     for (double s : read_matrix(g, "sources", 1, nullptr)) result.sources.push_back(static_cast<std::size_t>(s));
     result.centre = static_cast<std::size_t>(get_int(g, "source"));
@@ -163,7 +166,7 @@ ResponseResult read_response_summary(const std::filesystem::path& path) {
     }
     return result;
   } catch (const H5::Exception& e) {
-    throw FileError(path.string() + ": malformed response file: " + e.getDetailMsg());
+    throw FileError(path.string() + ": malformed response file: " + hdf5_error_text(e));
   }
 }
 

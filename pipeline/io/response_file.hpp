@@ -8,15 +8,17 @@ namespace gp::io {
 
 inline constexpr const char* response_format = "greenpack-response/1";
 
-// Atomic write. `packing_path` is recorded for provenance.
+// Atomic write. `packing_path` is recorded for provenance; a non-empty `cache_key` (the stage
+// key's text, run/stage_keys.hpp) is stored as the attribute `cache_key`.
 void write_response_file(const std::filesystem::path& path, const ResponseResult& result,
                          const ResponseSpec& spec, const RelaxedPacking& packing,
-                         const std::string& packing_path);
+                         const std::string& packing_path, const std::string& cache_key = {});
 
 // What the ensemble stage needs back from a cached response: sources, slab and, per run,
 // its figures, the six-face mean map, central cut and azimuthal mean of every depth and the
 // side view. Per-particle displacements and stresses and the single-face maps stay in the
-// file (left empty here). FileError naming what is missing.
-ResponseResult read_response_summary(const std::filesystem::path& path);
+// file (left empty here). FileError naming what is missing or damaged; CacheMismatch if
+// `cache_key` is non-empty and the file's is not exactly it.
+ResponseResult read_response_summary(const std::filesystem::path& path, const std::string& cache_key = {});
 
 }  // namespace gp::io

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "greenpack/version.hpp"
+#include "io/atomic_file.hpp"
 #include "io/hdf5_file.hpp"
 
 namespace gp::io {
@@ -33,7 +34,7 @@ std::vector<double> read_vector(const H5::Group& g, const std::string& name) {
 void write_ints(H5::Group& g, const std::string& name, const std::vector<i64>& v) {
   const hsize_t dims[1] = {v.size()};
   const H5::DataSpace space(1, dims);
-  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_INT64, space);
+  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_INT64, space, checked_layout(1, dims, sizeof(i64)));
   if (!v.empty()) ds.write(v.data(), H5::PredType::NATIVE_INT64);
 }
 
@@ -48,7 +49,7 @@ std::vector<i64> read_ints(const H5::Group& g, const std::string& name) {
     if (!v.empty()) ds.read(v.data(), H5::PredType::NATIVE_INT64);
     return v;
   } catch (const H5::Exception& e) {
-    fail(g, "cannot read dataset '" + name + "': " + e.getDetailMsg());
+    fail(g, "cannot read dataset '" + name + "': " + hdf5_error_text(e));
   }
 }
 
@@ -83,7 +84,7 @@ std::vector<std::string> read_strings(const H5::Group& g, const std::string& nam
     H5::DataSet::vlenReclaim(ptrs.data(), type, space);
     return out;
   } catch (const H5::Exception& e) {
-    fail(g, "cannot read dataset '" + name + "': " + e.getDetailMsg());
+    fail(g, "cannot read dataset '" + name + "': " + hdf5_error_text(e));
   }
 }
 
@@ -103,7 +104,7 @@ std::string read_text(const H5::Group& g, const std::string& name) {
     ds.read(text, ds.getStrType());
     return text;
   } catch (const H5::Exception& e) {
-    fail(g, "cannot read dataset '" + name + "': " + e.getDetailMsg());
+    fail(g, "cannot read dataset '" + name + "': " + hdf5_error_text(e));
   }
 }
 
@@ -113,7 +114,7 @@ H5::Group child(const H5::Group& g, const std::string& name) {
     if (g.childObjType(name) != H5O_TYPE_GROUP) fail(g, "'" + name + "' is not a group");
     return g.openGroup(name);
   } catch (const H5::Exception& e) {
-    fail(g, "cannot open group '" + name + "': " + e.getDetailMsg());
+    fail(g, "cannot open group '" + name + "': " + hdf5_error_text(e));
   }
 }
 
@@ -516,8 +517,13 @@ void check_config_names(const std::filesystem::path& path, const std::vector<Con
 }  // namespace
 
 void write_results_file(const std::filesystem::path& path, const EnsembleResults& r) {
+  require_replaceable(path);
+  write_file_atomically(path, results_file_image(path, r));
+}
+
+std::string results_file_image(const std::filesystem::path& path, const EnsembleResults& r) {
   check_config_names(path, r.configs);
-  write_atomically(path, [&](H5::H5File& file) {
+  return hdf5_image(path, [&](H5::H5File& file) {
     H5::Group g = file.createGroup("/results");
     set_attr(g, "format", std::string(results_format));
     set_attr(g, "version", std::string(version_string));
@@ -577,7 +583,7 @@ EnsembleResults read_results_file(const std::filesystem::path& path) {
     r.failures = read_strings(g, "failures");
     return r;
   } catch (const H5::Exception& e) {
-    throw FileError(path.string() + ": cannot read: " + e.getDetailMsg());
+    throw FileError(path.string() + ": cannot read: " + hdf5_error_text(e));
   }
 }
 

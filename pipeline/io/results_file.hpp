@@ -13,6 +13,9 @@ inline constexpr const char* results_format = "greenpack-results/1";
 // configuration name that cannot be an HDF5 group name (empty, '.', or containing '/'), or
 // two configurations with the same name.
 void write_results_file(const std::filesystem::path& path, const EnsembleResults& results);
+// The bytes write_results_file writes, for a caller that commits several files together
+// (run/run_outputs.hpp); `path` names the file in messages.
+std::string results_file_image(const std::filesystem::path& path, const EnsembleResults& results);
 
 // Reads every field back as written (NaN stays NaN, absent optionals stay absent). Throws
 // FileError naming the file, the group and the missing or malformed item; an empty or foreign

@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "io/file_lock.hpp"
 #include "results/ensemble_results.hpp"
 #include "run/stage_keys.hpp"
 
@@ -30,6 +32,17 @@ struct Realisation {
   std::map<std::string, double> seconds;        // per stage
   std::map<std::string, std::string> outcome;   // per stage: computed | cached | failed | skipped
   std::string failure;                          // empty unless a stage failed
+
+  // The earlier realisation with the same parameters (another configuration with the same M):
+  // this one is not computed but takes its results. Null for the first.
+  std::shared_ptr<const Realisation> same_as;
+  bool packing_loaded = false;                  // the relaxed packing came from the cache
+  // Cache entries this realisation is computing (run/stage_cache.hpp), held from the stage that
+  // computes an entry to the one that stores it.
+  std::optional<io::FileLock> packing_lock, response_lock;
+  // Non-empty: the stage at which it stopped because another process holds its entry's lock;
+  // it is resumed there once the lock is free.
+  std::string deferred;
 };
 
 using RealisationPtr = std::shared_ptr<Realisation>;

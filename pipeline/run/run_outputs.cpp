@@ -1,11 +1,10 @@
 #include "run/run_outputs.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
-#include <fstream>
 #include <sstream>
-#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+#include "io/results_file.hpp"
 
 namespace gp {
 namespace {
@@ -85,21 +84,7 @@ nlohmann::json summary_json(const RunReport& report) {
           {"interrupted", report.interrupted}};
 }
 
-void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error(path.string() + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);
-}
-
-void write_summary(const std::filesystem::path& path, const RunReport& report) {
-  write_text_atomically(path, summary_json(report).dump(2) + "\n");
-}
-
-void write_profiles_csv(const std::filesystem::path& path, const EnsembleResults& results) {
+std::string profiles_csv(const EnsembleResults& results) {
   std::ostringstream s;
   s.precision(17);
   s << "config,method,delta_d,profile,depth,x,value,error\n";
@@ -113,7 +98,19 @@ void write_profiles_csv(const std::filesystem::path& path, const EnsembleResults
             if (i < p->error.size()) s << p->error[i];
             s << '\n';
           }
-  write_text_atomically(path, s.str());
+  return s.str();
+}
+
+void write_run_outputs(const std::filesystem::path& dir, const RunReport& report) {
+  const std::filesystem::path results_path = dir / "results.h5";
+  const std::string results = io::results_file_image(results_path, report.results);
+  io::AtomicFile files[] = {io::AtomicFile(dir / "summary.json"), io::AtomicFile(dir / "profiles.csv"),
+                            io::AtomicFile(results_path)};
+  files[0].write(summary_json(report).dump(2) + "\n");
+  files[1].write(profiles_csv(report.results));
+  files[2].write(results);
+  for (io::AtomicFile& f : files) f.sync();
+  for (io::AtomicFile& f : files) f.commit();
 }
 
 }  // namespace gp

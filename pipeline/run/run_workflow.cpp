@@ -2,23 +2,31 @@
 
 #include <tbb/flow_graph.h>
 
-#include <atomic>
+#include <algorithm>
 #include <chrono>
+#include <functional>
+#include <map>
+#include <utility>
 
 #include "io/packing_file.hpp"
 #include "io/response_file.hpp"
+#include "io/stale_temporaries.hpp"
 #include "run/ensemble.hpp"
+#include "run/interrupt.hpp"
 #include "run/progress.hpp"
+#include "run/stage_cache.hpp"
 
 namespace gp {
 namespace {
 
-std::atomic<bool> interrupt_requested{false};
-
 const std::vector<std::string> stage_names = {"generate", "defect", "relax", "perturb", "stress", "fit"};
 
+// Every realisation in (config, index) order. Two configurations with the same M give their
+// realisations the same seeds, so the same packings and responses: each later one is marked
+// `same_as` the first and takes its results instead of computing them again.
 std::vector<RealisationPtr> plan(const Workflow& w, const RunOptions& o) {
   std::vector<RealisationPtr> out;
+  std::map<std::string, RealisationPtr> first_with_key;
   for (std::size_t c = 0; c < w.configs.size(); ++c)
     for (std::size_t r = 0; r < w.realisations; ++r) {
       auto u = std::make_shared<Realisation>();
@@ -27,6 +35,7 @@ std::vector<RealisationPtr> plan(const Workflow& w, const RunOptions& o) {
       u->spec = w.packing;
       u->spec.remove = w.configs[c].removed;
       u->spec.seed = realisation_seed(w.seed, w.configs[c].removed, r);
+      u->spec.fire.cancel = &interrupt_flag();
       u->label = w.configs[c].name + ", realisation " + std::to_string(r) + ", seed " + std::to_string(u->spec.seed);
       u->packing_key = packing_key(u->spec);
       u->packing_path = o.cache_dir / ("packing-" + u->packing_key.hash + ".h5");
@@ -34,29 +43,68 @@ std::vector<RealisationPtr> plan(const Workflow& w, const RunOptions& o) {
         u->response_key = response_key(u->packing_key, w.response);
         u->response_path = o.cache_dir / ("response-" + u->response_key.hash + ".h5");
       }
+      const auto [first, fresh] = first_with_key.emplace(u->packing_key.text, u);
+      if (!fresh) u->same_as = first->second;
       out.push_back(std::move(u));
     }
   return out;
+}
+
+// A copy takes its first's results; what the first computed counts as reused here.
+void take_results(Realisation& u) {
+  const Realisation& first = *u.same_as;
+  u.relaxed = first.relaxed;
+  u.response = first.response;
+  u.features = first.features;
+  u.seconds = first.seconds;
+  for (const auto& [stage, how] : first.outcome) u.outcome[stage] = how == "computed" ? "cached" : how;
+  if (!first.failure.empty()) u.failure = "as " + first.label + " (the same parameters): " + first.failure;
+}
+
+// Before a stage computes a cache entry: holds the entry's lock (taking it, unless a deferred
+// realisation comes back holding it), then looks for the file once more, since another process
+// may have stored it meanwhile. "deferred" if another process holds the lock, "cached" if the
+// entry can be read now, empty if it is to be computed.
+std::string claim_entry(StageCache& cache, Realisation& u, const std::string& stage, const std::filesystem::path& file,
+                        std::optional<io::FileLock>& lock,
+                        const std::function<void(const std::filesystem::path&)>& read) {
+  if (!lock) {
+    StageCache::Claim claim = cache.claim(file);
+    if (claim.busy) {
+      u.deferred = stage;
+      return "deferred";
+    }
+    lock = std::move(claim.lock);
+  }
+  if (!cache.load(file, read)) return {};
+  lock.reset();
+  return "cached";
 }
 
 class StageRunner {
  public:
   StageRunner(Progress& progress) : progress_(progress) {}
 
-  // Runs body (returning "computed" or "cached") unless the realisation already failed or
-  // the run was interrupted; records time and outcome; turns an exception into a failure.
+  // Runs body (returning "computed", "cached", "skipped" or "deferred") unless the realisation
+  // already failed, was deferred, or the run was interrupted; records time and outcome (not for
+  // "deferred": the stage runs again later); turns an exception into a failure and an
+  // interruption into "skipped", releasing the realisation's cache locks.
   template <class Body>
   void operator()(const std::string& stage, Realisation& u, Body&& body) {
+    if (!u.deferred.empty()) return;
     std::string how;
     const auto t0 = std::chrono::steady_clock::now();
     if (!u.failure.empty()) {
       how = "skipped";
-    } else if (interrupt_requested) {
+    } else if (interrupt_requested()) {
       how = "skipped";
       u.failure = stage + " (" + u.label + "): interrupted";
     } else {
       try {
         how = body();
+      } catch (const Cancelled&) {
+        how = "skipped";
+        u.failure = stage + " (" + u.label + "): interrupted";
       } catch (const std::exception& e) {
         how = "failed";
         u.failure = std::string(e.what()).find(u.label) != std::string::npos
@@ -64,6 +112,11 @@ class StageRunner {
                         : stage + " (" + u.label + "): " + e.what();
         progress_.message("greenpack: failed: " + u.failure);
       }
+    }
+    if (how == "deferred") return;
+    if (!u.failure.empty()) {  // nothing of it will be stored
+      u.packing_lock.reset();
+      u.response_lock.reset();
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     u.seconds[stage] += s;
@@ -77,23 +130,41 @@ class StageRunner {
 
 }  // namespace
 
-void request_interrupt() { interrupt_requested = true; }
-
 RunReport run_workflow(const Workflow& w, const RunOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  interrupt_requested = false;
-  std::filesystem::create_directories(o.cache_dir);
-  std::filesystem::create_directories(o.out_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) throw io::WriteError(o.out_dir.string() + ": cannot create the output folder: " + ec.message());
   std::vector<RealisationPtr> units = plan(w, o);
-  Progress progress(stage_names, units.size(), o.quiet);
+  std::vector<RealisationPtr> firsts;
+  for (const RealisationPtr& u : units)
+    if (!u->same_as) firsts.push_back(u);
+  Progress progress(stage_names, firsts.size(), o.quiet);
+  StageCache cache(o.cache_dir, [&](const std::string& line) { progress.message(line); });
+  const std::size_t stale = io::remove_stale_temporaries(o.cache_dir, false);
+  if (stale && !o.quiet)
+    progress.message("greenpack: removed " + std::to_string(stale) + " temporary files of ended runs from " +
+                     o.cache_dir.string());
+  // The solvers of every stage stop within an iteration of an interrupt (run/interrupt.hpp).
+  ResponseSpec response = w.response;
+  response.fire.cancel = &interrupt_flag();
+  response.cg.cancel = &interrupt_flag();
   StageRunner stage(progress);
-  auto cached = [](const std::filesystem::path& p) { return !p.empty() && std::filesystem::exists(p); };
+  auto read_packing = [](Realisation& u) {
+    return [&u](const std::filesystem::path& f) { u.relaxed = io::read_packing_file(f, {true, u.packing_key.text}); };
+  };
+  auto read_response = [](Realisation& u) {
+    return [&u](const std::filesystem::path& f) { u.response = io::read_response_summary(f, u.response_key.text); };
+  };
 
   using Node = tbb::flow::function_node<RealisationPtr, RealisationPtr>;
   tbb::flow::graph g;
   Node generate(g, tbb::flow::unlimited, [&](RealisationPtr u) {
     stage("generate", *u, [&]() -> std::string {
-      if (cached(u->packing_path)) return "cached";
+      if (cache.load(u->packing_path, read_packing(*u))) {
+        u->packing_loaded = true;
+        return "cached";
+      }
       u->lattice = generate_lattice(u->spec);
       return "computed";
     });
@@ -101,7 +172,7 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
   });
   Node defect(g, tbb::flow::unlimited, [&](RealisationPtr u) {
     stage("defect", *u, [&]() -> std::string {
-      if (cached(u->packing_path)) return "cached";
+      if (u->packing_loaded) return "cached";
       u->defected = add_defects(u->lattice, u->spec);
       u->lattice = Packing{};
       return "computed";
@@ -110,12 +181,13 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
   });
   Node relax(g, tbb::flow::unlimited, [&](RealisationPtr u) {
     stage("relax", *u, [&]() -> std::string {
-      if (cached(u->packing_path)) {
-        u->relaxed = io::read_packing_file(u->packing_path);
-        return "cached";
-      }
+      if (u->packing_loaded) return "cached";
+      const std::string claimed = claim_entry(cache, *u, "relax", u->packing_path, u->packing_lock, read_packing(*u));
+      if (claimed == "cached") u->defected = Packing{};
+      if (!claimed.empty()) return claimed;
       u->relaxed = relax_packing(std::move(u->defected), u->spec, u->label);
-      io::write_packing_file(u->packing_path, u->relaxed);
+      cache.store([&] { io::write_packing_file(u->packing_path, u->relaxed, u->packing_key.text); });
+      u->packing_lock.reset();
       return "computed";
     });
     return u;
@@ -123,11 +195,14 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
   Node perturb(g, tbb::flow::unlimited, [&](RealisationPtr u) {
     stage("perturb", *u, [&]() -> std::string {
       if (!w.respond) return "skipped";
-      if (cached(u->response_path)) {
-        u->response = io::read_response_summary(u->response_path);
+      if (cache.load(u->response_path, read_response(*u))) {
+        u->response_lock.reset();
         return "cached";
       }
-      u->response = perturb_packing(u->relaxed, w.response, u->label);
+      const std::string claimed =
+          claim_entry(cache, *u, "perturb", u->response_path, u->response_lock, read_response(*u));
+      if (!claimed.empty()) return claimed;
+      u->response = perturb_packing(u->relaxed, response, u->label);
       return "computed";
     });
     return u;
@@ -136,8 +211,12 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
     stage("stress", *u, [&]() -> std::string {
       if (!w.respond) return "skipped";
       if (u->outcome["perturb"] == "cached") return "cached";
-      map_response(u->response, u->relaxed, w.response);
-      io::write_response_file(u->response_path, u->response, w.response, u->relaxed, u->packing_path.string());
+      map_response(u->response, u->relaxed, response);
+      cache.store([&] {
+        io::write_response_file(u->response_path, u->response, response, u->relaxed, u->packing_path.string(),
+                                u->response_key.text);
+      });
+      u->response_lock.reset();
       for (ResponseRun& run : u->response.runs) {  // the ensemble needs the maps only
         run.displacement = {};
         run.stress = {};
@@ -160,17 +239,41 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
   });
   // The join: realisations arrive in any order; they are kept in their planned order.
   std::size_t arrived = 0;
-  tbb::flow::function_node<RealisationPtr> ensemble(g, tbb::flow::serial, [&](RealisationPtr) { ++arrived; });
+  tbb::flow::function_node<RealisationPtr> ensemble(g, tbb::flow::serial, [&](RealisationPtr u) {
+    if (u->deferred.empty()) ++arrived;
+  });
   tbb::flow::make_edge(generate, defect);
   tbb::flow::make_edge(defect, relax);
   tbb::flow::make_edge(relax, perturb);
   tbb::flow::make_edge(perturb, stress);
   tbb::flow::make_edge(stress, fit);
   tbb::flow::make_edge(fit, ensemble);
-  for (const RealisationPtr& u : units) generate.try_put(u);
+  for (const RealisationPtr& u : firsts) generate.try_put(u);
   g.wait_for_all();
+  // Realisations whose entry another process was computing, one at a time, each resumed once
+  // it holds the entry's lock. This waits with no lock held (every other realisation has
+  // finished), so two runs can never wait for each other.
+  while (true) {
+    const auto next = std::find_if(firsts.begin(), firsts.end(), [](const RealisationPtr& u) { return !u->deferred.empty(); });
+    if (next == firsts.end()) break;
+    const RealisationPtr u = *next;
+    const std::string at = std::exchange(u->deferred, {});
+    const bool packing = at == "relax";
+    const std::filesystem::path& file = packing ? u->packing_path : u->response_path;
+    try {
+      (packing ? u->packing_lock : u->response_lock) = cache.wait_for(file, &interrupt_flag(), [&] {
+        progress.message("greenpack: waiting for another greenpack run that is computing " + file.string());
+      });
+    } catch (const Cancelled&) {
+      // the stage sees the interrupt and records it
+    }
+    (packing ? relax : perturb).try_put(u);
+    g.wait_for_all();
+  }
   progress.finish();
-  if (arrived != units.size()) throw std::logic_error("run graph lost realisations");  // an invariant
+  if (arrived != firsts.size()) throw std::logic_error("run graph lost realisations");  // an invariant
+  for (const RealisationPtr& u : units)
+    if (u->same_as) take_results(*u);
 
   RunReport report;
   const auto t0 = std::chrono::steady_clock::now();
@@ -180,7 +283,7 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
     report.failed += !u->failure.empty();
     for (const auto& [s, how] : u->outcome) ++report.outcomes[s][how];
   }
-  report.interrupted = interrupt_requested;
+  report.interrupted = interrupt_requested();
   report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

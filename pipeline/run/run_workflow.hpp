@@ -10,9 +10,13 @@
 //
 // Caching and resume: the relax stage stores its packing, and the stress stage its response,
 // in the cache directory under a key of all parameters that determine them (stage_keys.hpp),
-// written atomically. A stage whose file exists is loaded instead of computed, so a rerun, an
+// written atomically and checked when read (stage_cache.hpp: a damaged or mismatched file is
+// computed again). A stage whose file is intact is loaded instead of computed, so a rerun, an
 // interrupted run (Ctrl-C, SIGTERM, kill -9) or another workflow sharing the packings resumes
-// where it stopped with the same results.
+// where it stopped with the same results; concurrent runs sharing the cache compute each entry
+// once (docs/concurrency.md). Two configurations with the same M are computed once.
+// An interrupt (run/interrupt.hpp) stops the solvers within an iteration; the stages it cut
+// short are not stored and are reported as interrupted.
 #include <cstddef>
 #include <filesystem>
 #include <map>
@@ -38,10 +42,9 @@ struct RunReport {
 };
 
 // Runs every realisation of the workflow and summarises them. Never throws for a failing
-// realisation: it is reported in results.failures and counted in `failed`.
+// realisation: it is reported in results.failures and counted in `failed`. Throws
+// io::WriteError if the output folder cannot be created; a cache that cannot be written is
+// only warned about (stage_cache.hpp).
 RunReport run_workflow(const Workflow& workflow, const RunOptions& options);
-
-// Asks a running run_workflow to stop starting new stages (from a signal handler).
-void request_interrupt();
 
 }  // namespace gp

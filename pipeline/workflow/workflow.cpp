@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <fstream>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "io/bounded_read.hpp"
 #include "kernels/core/format.hpp"
 #include "kernels/generation/lattice.hpp"
 #include "workflow/accuracy.hpp"
@@ -319,11 +319,13 @@ Workflow parse_workflow_text(const std::string& text, const std::string& source,
 }
 
 Workflow parse_workflow_file(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw WorkflowError(path.string() + ": cannot read the workflow file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_workflow_text(text.str(), path.string(), overrides);
+  std::string text;
+  try {
+    text = io::read_bounded_file(path, io::max_workflow_bytes);
+  } catch (const io::FileError& e) {
+    throw WorkflowError(std::string(e.what()) + " (the workflow file)");
+  }
+  return parse_workflow_text(text, path.string(), overrides);
 }
 
 std::uint64_t realisation_seed(std::uint64_t seed, std::size_t removed, std::size_t realisation) {

@@ -37,7 +37,8 @@ struct Workflow {
 };
 
 // Throws WorkflowError (file:line:column: key: problem) for malformed TOML, unknown keys,
-// wrong types and out-of-range values.
+// wrong types and out-of-range values, and (naming the file) for a file that is not a regular
+// file or is larger than 1 MiB (io/bounded_read.hpp).
 //
 // `overrides` are "section.key=value" strings (value in TOML syntax, e.g.
 // "packing.cells=6", "ensemble.realisations=1", "stress.depths=[2.0, 3.0]") applied on top of

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <limits>
 
 #include "io/hdf5_file.hpp"
 #include "io/packing_file.hpp"
@@ -76,6 +78,108 @@ TEST(PackingFile, MissingTruncatedAndForeignFilesGiveClearErrors) {
   expect_error(foreign, "no /packing group");
 
   for (const auto& p : {good, truncated, text, foreign}) std::filesystem::remove(p);
+}
+
+TEST(PackingFile, TheStoredResidualIsCheckedAgainstTheForcesOfTheStoredState) {
+  // A file whose positions were changed after relaxing, with its `residual` attribute still
+  // claiming equilibrium: the reader recomputes max|F| and refuses it, or reports the measured
+  // value when asked not to refuse.
+  RelaxedPacking rp = small_packing();
+  const double relaxed_residual = rp.relax.final.max_force;
+  rp.packing.positions[0] = rp.packing.box.wrap(rp.packing.positions[0] + 0.05);
+  const auto path = temp_path("unbalanced.h5");
+  io::write_packing_file(path, rp);
+  try {
+    io::read_packing_file(path);
+    ADD_FAILURE() << "an unbalanced packing was accepted";
+  } catch (const io::FileError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("not in equilibrium"), std::string::npos) << m;
+    EXPECT_NE(m.find("f_tol = 1e-13"), std::string::npos) << m;
+  }
+  const RelaxedPacking back = io::read_packing_file(path, {.require_equilibrium = false, .cache_key = {}});
+  EXPECT_GT(back.relax.final.max_force, 1e-3);  // ~ k times the 0.05 d shift
+  EXPECT_LT(relaxed_residual, 1e-13);
+  std::filesystem::remove(path);
+}
+
+TEST(PackingFile, CoincidentCentresAndBadRecordedParametersAreRefused) {
+  auto refused = [](RelaxedPacking rp, const std::string& fragment) {
+    const auto path = temp_path("refused.h5");
+    io::write_packing_file(path, rp);
+    try {
+      io::read_packing_file(path, {.require_equilibrium = false, .cache_key = {}});
+      ADD_FAILURE() << "accepted, expected " << fragment;
+    } catch (const io::FileError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(path);
+  };
+  const RelaxedPacking good = small_packing();
+  RelaxedPacking p = good;
+  for (int c = 0; c < 3; ++c) p.packing.positions[3 + c] = p.packing.positions[c];
+  p.packing.positions[3] = p.packing.box.wrap(p.packing.positions[0] + 1e-9);
+  refused(p, "coincident centres");
+  p = good;
+  p.spec.k = -1;
+  refused(p, "k must be finite and positive");
+  p = good;
+  p.spec.k = std::numeric_limits<double>::quiet_NaN();
+  refused(p, "k must be finite and positive");
+}
+
+TEST(PackingFile, AStageFileIsUsedOnlyUnderItsOwnCacheKey) {
+  const auto path = temp_path("keyed.h5");
+  io::write_packing_file(path, small_packing(), "packing/3 seed=42");
+  EXPECT_NO_THROW(io::read_packing_file(path, {.require_equilibrium = true, .cache_key = "packing/3 seed=42"}));
+  EXPECT_THROW(io::read_packing_file(path, {.require_equilibrium = true, .cache_key = "packing/3 seed=43"}),
+               io::CacheMismatch);
+  io::write_packing_file(path, small_packing());  // no key: not a stage file
+  EXPECT_THROW(io::read_packing_file(path, {.require_equilibrium = true, .cache_key = "packing/3 seed=42"}),
+               io::CacheMismatch);
+  EXPECT_NO_THROW(io::read_packing_file(path));
+  std::filesystem::remove(path);
+}
+
+TEST(PackingFile, AFlippedBitInTheStoredNumbersIsDetected) {
+  // The positions are stored as written (little-endian float64) in one checksummed chunk: a
+  // flip inside them fails the read. A flip anywhere else in the file either fails the read
+  // too (checksummed metadata) or lands in bytes that hold nothing (every number reads back).
+  const RelaxedPacking rp = small_packing();
+  const auto path = temp_path("flipped.h5");
+  io::write_packing_file(path, rp);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string raw(reinterpret_cast<const char*>(rp.packing.positions.data()), 8 * rp.packing.positions.size());
+  const std::size_t data_at = bytes.find(raw);
+  ASSERT_NE(data_at, std::string::npos);
+  auto read_flipped = [&](std::size_t offset) {
+    std::string damaged = bytes;
+    damaged[offset] = static_cast<char>(damaged[offset] ^ 0x20);
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << damaged;
+    return io::read_packing_file(path, {.require_equilibrium = false, .cache_key = {}});
+  };
+  for (std::size_t offset = data_at; offset < data_at + raw.size(); offset += 97)
+    EXPECT_THROW(read_flipped(offset), io::FileError) << "offset " << offset;
+  std::size_t detected = 0;
+  for (std::size_t offset = 0; offset < bytes.size(); offset += 61) {
+    try {
+      const RelaxedPacking back = read_flipped(offset);
+      EXPECT_EQ(back.packing.positions, rp.packing.positions) << "offset " << offset;
+      EXPECT_EQ(back.packing.diameters, rp.packing.diameters) << "offset " << offset;
+      EXPECT_EQ(back.packing.box.L, rp.packing.box.L) << "offset " << offset;
+      EXPECT_EQ(back.spec.seed, rp.spec.seed) << "offset " << offset;
+      EXPECT_EQ(back.spec.k, rp.spec.k) << "offset " << offset;
+      EXPECT_EQ(back.stats.z, rp.stats.z) << "offset " << offset;
+    } catch (const io::FileError&) {
+      ++detected;
+    }
+  }
+  EXPECT_GT(detected, 0u);
+  std::filesystem::remove(path);
 }
 
 TEST(PackingSpec, OutOfRangeParametersNameTheParameter) {
