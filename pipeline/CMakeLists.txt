@@ -8,6 +8,7 @@ add_library(greenpack_pipeline STATIC
   io/packing_file.cpp
   io/response_file.cpp
   io/results_file.cpp
+  io/parameter_record.cpp
   figures/figures.cpp
   figures/figure_common.cpp
   figures/figure_schematic.cpp
@@ -16,13 +17,20 @@ add_library(greenpack_pipeline STATIC
   figures/figure_fits.cpp
   figures/figure_table.cpp
   cli/render_command.cpp
+  cli/common_options.cpp
+  cli/parameter_flags.cpp
   cli/report.cpp
   cli/packing_command.cpp
   cli/respond_command.cpp
   cli/run_command.cpp
   cli/inspect_command.cpp
   workflow/accuracy.cpp
+  workflow/derived_sizes.cpp
+  workflow/names.cpp
+  workflow/parameters.cpp
+  workflow/tolerances.cpp
   workflow/workflow.cpp
+  run/cache_dir.cpp
   run/stage_keys.cpp
   run/progress.cpp
   run/ensemble.cpp

@@ -33,6 +33,7 @@
 #include "io/packing_file.hpp"
 #include "lammps_io.hpp"
 #include "stages/packing_stages.hpp"
+#include "workflow/parameters.hpp"
 
 namespace {
 
@@ -73,7 +74,9 @@ int main(int argc, char** argv) {
       ->excludes(from);
   CLI11_PARSE(app, argc, argv);
   try {
-    spec.validate();
+    gp::Workflow checked;
+    checked.packing = spec;
+    gp::check_stage_parameters(gp::Stage::packing, checked, {.sites = spec.sites()});
     if (!(r_lo > 0 && r_lo < 1)) throw std::invalid_argument("table-rlo must lie in (0, 1)");
     if (table_n < 3) throw std::invalid_argument("table-n must be at least 3");
     if (data.empty() && table.empty()) throw std::invalid_argument("nothing to do: give --data and/or --table");

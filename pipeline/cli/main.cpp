@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tbb/global_control.h>
 
+#include "cli/common_options.hpp"
 #include "cli/inspect_command.hpp"
 #include "cli/packing_command.hpp"
 #include "cli/render_command.hpp"
@@ -22,8 +23,6 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("greenpack ") + gp::version_string);
   app.require_subcommand(1);
   int threads = 0;
-  app.add_option("--threads", threads, "Worker threads for the whole process (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
   std::unique_ptr<tbb::global_control> thread_cap;
   app.parse_complete_callback([&] {
     if (threads > 0) {
@@ -38,6 +37,7 @@ int main(int argc, char** argv) {
   gp::cli::add_run_command(app);
   gp::cli::add_inspect_command(app);
   gp::cli::add_render_command(app);
+  gp::cli::add_global_options(app, threads);
 
   try {
     app.parse(argc, argv);

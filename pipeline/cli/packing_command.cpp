@@ -4,6 +4,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "cli/common_options.hpp"
+#include "cli/parameter_flags.hpp"
 #include "cli/report.hpp"
 #include "io/packing_file.hpp"
 
@@ -11,9 +13,9 @@ namespace gp::cli {
 namespace {
 
 struct PackingOptions {
-  PackingSpec spec;
   std::string out;
   bool json = false;
+  std::unique_ptr<ParameterFlags> flags;  // the packing parameters (workflow/parameters.hpp)
 };
 
 nlohmann::json packing_json(const RelaxedPacking& rp, const std::string& out) {
@@ -44,10 +46,15 @@ nlohmann::json packing_json(const RelaxedPacking& rp, const std::string& out) {
 }
 
 void run(const PackingOptions& o) {
-  o.spec.validate();
-  const std::string context = "cells " + std::to_string(o.spec.cells) + ", remove " +
-                              std::to_string(o.spec.remove) + ", seed " + std::to_string(o.spec.seed);
-  const RelaxedPacking rp = make_relaxed_packing(o.spec, context);
+  Workflow w;
+  BoxContext box;
+  o.flags->apply(w, *accuracy_preset(w.accuracy), box);  // cells first: --remove's bound is N
+  box.sites = w.packing.sites();
+  o.flags->apply(w, *accuracy_preset(w.accuracy), box);
+  const PackingSpec& spec = w.packing;
+  const std::string context = "cells " + std::to_string(spec.cells) + ", remove " + std::to_string(spec.remove) +
+                              ", seed " + std::to_string(spec.seed);
+  const RelaxedPacking rp = make_relaxed_packing(spec, context);
   if (!o.out.empty()) io::write_packing_file(o.out, rp);
   const nlohmann::json j = packing_json(rp, o.out);
   if (o.json)
@@ -61,19 +68,8 @@ void run(const PackingOptions& o) {
 void add_packing_command(CLI::App& app) {
   auto opts = std::make_shared<PackingOptions>();
   CLI::App* cmd = app.add_subcommand("packing", "Generate, defect and relax one packing");
-  // Ranges are checked by PackingSpec::validate, which names the parameter in its message.
-  auto& s = opts->spec;
-  cmd->add_option("--cells", s.cells, "FCC cells a side (N = 4 cells^3)")->capture_default_str();
-  cmd->add_option("--phi", s.phi, "Volume fraction")->capture_default_str();
-  cmd->add_option("--k", s.k, "Spring stiffness")->capture_default_str();
-  cmd->add_option("--remove", s.remove, "Sites removed at random (M)")->capture_default_str();
-  cmd->add_option("--seed", s.seed, "Seed for the removed sites")->capture_default_str();
-  cmd->add_option("--f-tol", s.fire.f_tol, "FIRE tolerance on max|F|, k d")->capture_default_str();
-  cmd->add_option("--max-steps", s.fire.max_steps, "FIRE step limit")->capture_default_str();
-  cmd->add_option("--skin", s.fire.skin, "Neighbour-list skin, d")->capture_default_str();
-  cmd->add_option("--newton-below", s.fire.newton.start_below,
-                  "Newton steps once max|F| is below this, k d (0: FIRE alone)")->capture_default_str();
-  cmd->add_option("--out", opts->out, "Packing file to write (HDF5)");
+  opts->flags = std::make_unique<ParameterFlags>(*cmd, packing_command);
+  cmd->add_option("--out", opts->out, "Packing file to write (HDF5; default: none)")->check(non_empty_path());
   cmd->add_flag("--json", opts->json, "Print the statistics as one JSON object");
   cmd->callback([opts] { run(*opts); });
 }

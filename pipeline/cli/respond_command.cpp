@@ -6,11 +6,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "cli/common_options.hpp"
+#include "cli/parameter_flags.hpp"
 #include "cli/report.hpp"
 #include "io/packing_file.hpp"
 #include "io/response_file.hpp"
 #include "run/ensemble.hpp"
-#include "workflow/accuracy.hpp"
+#include "workflow/derived_sizes.hpp"
+#include "workflow/tolerances.hpp"
 
 namespace gp::cli {
 namespace {
@@ -18,15 +21,8 @@ namespace {
 struct RespondOptions {
   std::string packing;
   std::string out;
-  std::string method = "linear";
-  double f_tol = 0;  // 0: the packing's own f_tol, or the preset's
-  bool no_precondition = false;
-  std::string accuracy;  // empty: no preset (workflow/accuracy.hpp)
-  // Whether the solver flags were given: they win over a preset.
-  const CLI::Option* cg_tol_flag = nullptr;
-  const CLI::Option* precondition_flag = nullptr;
   bool json = false;
-  ResponseSpec spec;
+  std::unique_ptr<ParameterFlags> flags;  // the response parameters (workflow/parameters.hpp)
 };
 
 nlohmann::json peaks_json(const Profile1D& cut) {
@@ -66,23 +62,27 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& out) {
 
 void run(RespondOptions& o) {
   const RelaxedPacking rp = io::read_packing_file(o.packing);
-  ResponseSpec& spec = o.spec;
-  if (o.method == "linear")
-    spec.methods = {ResponseMethod::linear};
-  else if (o.method == "nonlinear")
-    spec.methods = {ResponseMethod::nonlinear};
-  else
-    spec.methods = {ResponseMethod::linear, ResponseMethod::nonlinear};
-  spec.fire = rp.spec.fire;
-  spec.cg.precondition = !o.no_precondition;
-  if (!o.accuracy.empty()) {  // as in a workflow: the preset fills what the flags leave open
-    const AccuracyPreset preset = *accuracy_preset(o.accuracy);
-    if (o.cg_tol_flag->count() == 0) spec.cg.rel_tol = preset.cg_tol;
-    if (o.precondition_flag->count() == 0) spec.cg.precondition = preset.precondition;
-    spec.fire.f_tol = std::max(spec.fire.f_tol, preset.f_tol);  // never below the packing's own
-    spec.fire.skin = preset.skin;
-  }
-  if (o.f_tol > 0) spec.fire.f_tol = o.f_tol;
+  // The response parameters by the rules of a workflow's (workflows/README.md): flags as given,
+  // the others from the preset (--accuracy, default "default") or their defaults, ranges
+  // relative to this packing's box, the re-relaxation tolerance by the one rule of `run`.
+  Workflow w;
+  w.packing = rp.spec;
+  if (const auto a = o.flags->value("accuracy")) w.accuracy = std::get<std::string>(*a);
+  const ParameterSpec& accuracy = *find_parameter("accuracy");
+  check_range(accuracy, w.accuracy, {}, o.flags->origin("accuracy"));
+  const AccuracyPreset preset = *accuracy_preset(w.accuracy);
+  BoxContext box;
+  box.L = rp.packing.box.L;
+  box.L_of = "the packing's box";
+  box.sites = rp.spec.sites();
+  o.flags->apply(w, preset, box);
+  w.response.fire = rp.spec.fire;
+  w.response.fire.skin = std::get<double>(default_value(*find_parameter("relax.skin"), preset));
+  ToleranceInputs tolerances{std::nullopt, o.flags->origin("perturb.f_tol"), {o.packing, "f_tol"}, "the packing's f_tol"};
+  if (const auto f = o.flags->value("perturb.f_tol")) tolerances.rerelax = std::get<double>(*f);
+  resolve_response_tolerances(w, preset, tolerances);
+  check_response_sizes(w.response, {rp.packing.box.L}, [&](std::string_view key) { return o.flags->origin(key); });
+  const ResponseSpec& spec = w.response;
   const ResponseResult result = compute_response(rp, spec, o.packing);
   if (!o.out.empty()) io::write_response_file(o.out, result, spec, rp, o.packing);
   const nlohmann::json j = summary_json(result, o.out);
@@ -105,23 +105,8 @@ void add_respond_command(CLI::App& app) {
   auto o = std::make_shared<RespondOptions>();
   CLI::App* cmd = app.add_subcommand("respond", "Stress response of a relaxed packing file");
   cmd->add_option("packing", o->packing, "Packing file (from `greenpack packing --out`)")->required();
-  cmd->add_option("--delta-d", o->spec.delta_d, "Source inflations, comma separated")->delimiter(',')->capture_default_str();
-  cmd->add_option("--method", o->method, "linear | nonlinear | both")
-      ->check(CLI::IsMember({"linear", "nonlinear", "both"}))
-      ->capture_default_str();
-  cmd->add_option("--depths", o->spec.depths, "Map depths h, d, comma separated")->delimiter(',');
-  cmd->add_option("--radius", o->spec.radius, "Source radius, d (0: the central particle)")->capture_default_str();
-  cmd->add_option("--pixel", o->spec.pixel, "Map pixel, d")->capture_default_str();
-  cmd->add_option("--strip", o->spec.strip, "Central-cut strip width, d")->capture_default_str();
-  cmd->add_option("--slab", o->spec.slab, "Slab thickness, d (0: a/2 for lattices, 1 otherwise)")->capture_default_str();
-  cmd->add_option("--gaussian", o->spec.gaussian_width, "Gaussian coarse-graining width, d (0: none)")->capture_default_str();
-  o->cg_tol_flag = cmd->add_option("--cg-tol", o->spec.cg.rel_tol, "Linear solve relative residual")->capture_default_str();
-  o->precondition_flag = cmd->add_flag("--no-precondition", o->no_precondition, "Plain CG instead of block-Jacobi");
-  cmd->add_option("--accuracy", o->accuracy,
-                  "Solver preset as in workflows (fast, default, reference); --cg-tol, --no-precondition, --f-tol win")
-      ->check(CLI::IsMember(accuracy_names()));
-  cmd->add_option("--f-tol", o->f_tol, "Nonlinear FIRE tolerance (default: the packing's)");
-  cmd->add_option("--out", o->out, "Response file to write (HDF5)");
+  o->flags = std::make_unique<ParameterFlags>(*cmd, respond_command);
+  cmd->add_option("--out", o->out, "Response file to write (HDF5; default: none)")->check(non_empty_path());
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
   cmd->callback([o] { run(*o); });
 }

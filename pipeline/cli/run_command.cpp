@@ -4,11 +4,13 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/common_options.hpp"
+#include "cli/parameter_flags.hpp"
 #include "figures/figures.hpp"
 #include "io/results_file.hpp"
+#include "run/cache_dir.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_workflow.hpp"
-#include "workflow/accuracy.hpp"
 
 namespace gp::cli {
 namespace {
@@ -16,9 +18,9 @@ namespace {
 struct RunCommandOptions {
   std::string workflow;
   std::string out;    // default results/<name>
-  std::string cache;  // default <parent of out>/cache
+  std::string cache;  // default default_cache_dir()
   std::vector<std::string> overrides;
-  std::string accuracy;  // empty: the workflow's own (workflow/accuracy.hpp)
+  std::unique_ptr<ParameterFlags> flags;  // workflow keys as flags (--accuracy), applied as overrides
   bool quiet = false;
 };
 
@@ -26,13 +28,13 @@ extern "C" void on_signal(int) { request_interrupt(); }
 
 // Exit status: 0 all realisations done, 1 some failed, 130 interrupted (rerun to resume).
 int run(const RunCommandOptions& o) {
-  // --accuracy replaces the file's preset; keys set explicitly still win over either.
+  // A flag such as --accuracy replaces the file's value; keys set explicitly still win over a preset.
   std::vector<std::string> overrides = o.overrides;
-  if (!o.accuracy.empty()) overrides.push_back("accuracy=\"" + o.accuracy + "\"");
+  for (const std::string& f : o.flags->overrides()) overrides.push_back(f);
   const Workflow w = parse_workflow_file(o.workflow, overrides);
   RunOptions ro;
   ro.out_dir = o.out.empty() ? std::filesystem::path("results") / w.name : std::filesystem::path(o.out);
-  ro.cache_dir = o.cache.empty() ? ro.out_dir.parent_path() / "cache" : std::filesystem::path(o.cache);
+  ro.cache_dir = o.cache.empty() ? default_cache_dir() : std::filesystem::path(o.cache);
   ro.quiet = o.quiet;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -84,12 +86,14 @@ void add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunCommandOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run a workflow file (ensembles, caching, resumable)");
   cmd->add_option("workflow", o->workflow, "Workflow file (TOML, see workflows/README.md)")->required();
-  cmd->add_option("--out", o->out, "Output directory (default results/<name>)");
-  cmd->add_option("--cache", o->cache, "Stage cache shared between workflows (default <out>/../cache)");
-  cmd->add_option("--set", o->overrides, "Override a workflow value: section.key=value (repeatable)")
-      ->take_all();
-  cmd->add_option("--accuracy", o->accuracy, "Solver preset, overriding the workflow's: fast, default, reference")
-      ->check(CLI::IsMember(accuracy_names()));
+  cmd->add_option("--out", o->out, "Output directory")->default_str("results/<name>")->check(non_empty_path());
+  cmd->add_option("--cache", o->cache, std::string("Stage cache, shared by every workflow (") + default_cache_rule + ")")
+      ->default_str(default_cache_dir().string())
+      ->check(non_empty_path());
+  cmd->add_option("--set", o->overrides,
+                  "Override a workflow key: section.key=value, value in TOML syntax (repeat for more)")
+      ->allow_extra_args(false);
+  o->flags = std::make_unique<ParameterFlags>(*cmd, run_command);
   cmd->add_flag("--quiet", o->quiet, "No progress output");
   cmd->callback([o] {
     const int status = run(*o);

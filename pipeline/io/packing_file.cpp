@@ -2,6 +2,7 @@
 
 #include "greenpack/version.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/parameter_record.hpp"
 
 namespace gp::io {
 namespace {
@@ -9,36 +10,18 @@ namespace {
 using i64 = std::int64_t;
 
 void write_spec(H5::Group& g, const PackingSpec& s) {
-  set_attr(g, "cells", i64{s.cells});
-  set_attr(g, "phi", s.phi);
-  set_attr(g, "k", s.k);
-  set_attr(g, "removed", static_cast<i64>(s.remove));
-  set_attr(g, "seed", static_cast<i64>(s.seed));
-  set_attr(g, "f_tol", s.fire.f_tol);
-  set_attr(g, "max_steps", static_cast<i64>(s.fire.max_steps));
-  set_attr(g, "dt_start", s.fire.dt_start);
-  set_attr(g, "dt_max", s.fire.dt_max);
-  set_attr(g, "dt_min", s.fire.dt_min);
-  set_attr(g, "skin", s.fire.skin);
-  set_attr(g, "newton_below", s.fire.newton.start_below);
+  Workflow w;
+  w.packing = s;
+  write_parameter_record(g, Stage::packing, w);
 }
 
 PackingSpec read_spec(const H5::Group& g) {
-  PackingSpec s;
-  s.cells = static_cast<int>(get_int(g, "cells"));
-  s.phi = get_double(g, "phi");
-  s.k = get_double(g, "k");
-  s.remove = static_cast<std::size_t>(get_int(g, "removed"));
-  s.seed = static_cast<std::uint64_t>(get_int(g, "seed"));
-  s.fire.f_tol = get_double(g, "f_tol");
-  s.fire.max_steps = static_cast<std::size_t>(get_int(g, "max_steps"));
-  s.fire.dt_start = get_double(g, "dt_start");
-  s.fire.dt_max = get_double(g, "dt_max");
-  s.fire.dt_min = get_double(g, "dt_min");
-  s.fire.skin = get_double(g, "skin");
+  Workflow w;
   // Files written before the Newton finish were relaxed by FIRE alone.
-  s.fire.newton.start_below = has_attr(g, "newton_below") ? get_double(g, "newton_below") : 0.0;
-  return s;
+  w.packing.fire.newton.start_below = 0.0;
+  read_parameter_record(g, Stage::packing, w,
+                        {"cells", "phi", "k", "removed", "seed", "f_tol", "max_steps", "dt_start", "dt_max", "dt_min", "skin"});
+  return w.packing;
 }
 
 }  // namespace

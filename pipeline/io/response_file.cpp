@@ -2,6 +2,7 @@
 
 #include "greenpack/version.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/parameter_record.hpp"
 
 namespace gp::io {
 namespace {
@@ -51,17 +52,13 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
     set_attr(g, "N", static_cast<i64>(rp.packing.size()));
     set_attr(g, "L", rp.packing.box.L);
     set_attr(g, "source", static_cast<i64>(result.centre));
-    set_attr(g, "radius", spec.radius);
     set_attr(g, "slab", result.slab);
-    set_attr(g, "pixel", spec.pixel);
-    set_attr(g, "strip", spec.strip);
-    set_attr(g, "gaussian_width", spec.gaussian_width);
-    set_attr(g, "cg_rel_tol", spec.cg.rel_tol);
-    set_attr(g, "f_tol", spec.fire.f_tol);
+    Workflow parameters;
+    parameters.response = spec;
+    write_parameter_record(g, Stage::response, parameters);
     set_attr(g, "runs", static_cast<i64>(result.runs.size()));
     std::vector<double> sources(result.sources.begin(), result.sources.end());
     write_matrix(g, "sources", sources, sources.size(), 1);
-    write_matrix(g, "depths", spec.depths, spec.depths.size(), 1);
     for (std::size_t r = 0; r < result.runs.size(); ++r) {
       const ResponseRun& run = result.runs[r];
       H5::Group rg = g.createGroup("run_" + std::to_string(r));

@@ -7,10 +7,36 @@
 #include <sstream>
 
 namespace gp {
+namespace {
+
+// "12 s", "3 min 05 s".
+std::string duration(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  if (s < 60)
+    std::snprintf(buf, sizeof buf, "%ld s", s);
+  else
+    std::snprintf(buf, sizeof buf, "%ld min %02ld s", s / 60, s % 60);
+  return buf;
+}
+
+// "elapsed 12 s, ETA 30 s" (no ETA before the first or after the last item).
+std::string timing(double elapsed, std::size_t done, std::size_t total) {
+  std::string out = "elapsed " + duration(elapsed);
+  if (done > 0 && done < total)
+    out += ", ETA " + duration(elapsed * static_cast<double>(total - done) / static_cast<double>(done));
+  return out;
+}
+
+}  // namespace
 
 Progress::Progress(std::vector<std::string> stages, std::size_t total, bool quiet)
     : stages_(std::move(stages)), total_(total), quiet_(quiet), live_(!quiet && ::isatty(STDERR_FILENO)),
       start_(std::chrono::steady_clock::now()) {}
+
+double Progress::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
 
 void Progress::done(const std::string& stage, const std::string& unit, const std::string& how, double seconds) {
   const std::lock_guard lock(mutex_);
@@ -22,21 +48,45 @@ void Progress::done(const std::string& stage, const std::string& unit, const std
   }
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.2f s", seconds);
-  std::cerr << "[" << stage << "] " << unit << ": " << how << " (" << buf << "), " << done_[stage] << "/" << total_ << '\n';
+  std::cerr << "[" << stage << "] " << unit << ": " << how << " (" << buf << "), " << done_[stage] << "/" << total_
+            << ", elapsed " << duration(elapsed()) << '\n';
+}
+
+void Progress::figures(std::size_t done, std::size_t total) {
+  const std::lock_guard lock(mutex_);
+  if (done == 0 || figures_total_ != total) {
+    figures_start_ = std::chrono::steady_clock::now();
+    figures_logged_ = 0;
+  }
+  figures_done_ = done;
+  figures_total_ = total;
+  if (quiet_) return;
+  if (live_) {
+    redraw();
+    return;
+  }
+  // A log line at the start, when a further tenth is done and at the end: at most 11 lines
+  // however many figures there are.
+  if (total == 0) return;
+  const std::size_t tenth = done * 10 / total;
+  if (done != 0 && done != total && tenth <= figures_logged_) return;
+  figures_logged_ = tenth;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - figures_start_).count();
+  std::cerr << "[figures] " << done << "/" << total << ", " << timing(seconds, done, total) << '\n';
 }
 
 void Progress::redraw() {
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::ostringstream line;
-  std::size_t completed = 0;
-  for (const auto& s : stages_) {
-    line << s << " " << done_[s] << "/" << total_ << "  ";
-    completed += done_[s];
-  }
-  const std::size_t all = stages_.size() * total_;
-  if (completed > 0 && completed < all) {
-    const double eta = elapsed * static_cast<double>(all - completed) / static_cast<double>(completed);
-    line << "ETA " << static_cast<long>(eta) << " s";
+  if (figures_total_ > 0) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - figures_start_).count();
+    line << "figures " << figures_done_ << "/" << figures_total_ << "  " << timing(seconds, figures_done_, figures_total_);
+  } else {
+    std::size_t completed = 0;
+    for (const auto& s : stages_) {
+      line << s << " " << done_[s] << "/" << total_ << "  ";
+      completed += done_[s];
+    }
+    line << timing(elapsed(), completed, stages_.size() * total_);
   }
   std::cerr << "\r\033[K" << line.str() << std::flush;
 }

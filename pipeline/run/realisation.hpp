@@ -17,7 +17,7 @@ namespace gp {
 struct Realisation {
   std::size_t config = 0;        // index into Workflow::configs
   std::size_t index = 0;         // realisation number within the config
-  std::string label;             // "C2, realisation 3, seed 1234" for messages
+  std::string label;             // "C2, realisation 3" for messages (the seed is in the packing file)
   PackingSpec spec;              // with remove and seed set
   StageKey packing_key, response_key;
   std::filesystem::path packing_path, response_path;  // in the cache

@@ -27,7 +27,7 @@ std::vector<RealisationPtr> plan(const Workflow& w, const RunOptions& o) {
       u->spec = w.packing;
       u->spec.remove = w.configs[c].removed;
       u->spec.seed = realisation_seed(w.seed, w.configs[c].removed, r);
-      u->label = w.configs[c].name + ", realisation " + std::to_string(r) + ", seed " + std::to_string(u->spec.seed);
+      u->label = w.configs[c].name + ", realisation " + std::to_string(r);
       u->packing_key = packing_key(u->spec);
       u->packing_path = o.cache_dir / ("packing-" + u->packing_key.hash + ".h5");
       if (w.respond) {

@@ -1,16 +1,23 @@
 #include "run/stage_keys.hpp"
 
 #include <cstdio>
-#include <sstream>
 
+#include "workflow/parameters.hpp"
 
 namespace gp {
 namespace {
 
-std::string hex(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%a", v);
-  return buf;
+// "tag name=value name=value ...": every parameter of the stage in the parameter table's
+// order, so that a parameter keys its stage by being declared for it.
+std::string key_text(const std::string& tag, Stage stage, const Workflow& w) {
+  std::string text = tag;
+  for (const auto& [name, value] : stage_record(stage, w)) {
+    text += ' ';
+    text += name;
+    text += '=';
+    text += canonical_text(value);
+  }
+  return text;
 }
 
 StageKey finish(const std::string& text) {
@@ -27,30 +34,20 @@ StageKey finish(const std::string& text) {
 }  // namespace
 
 StageKey packing_key(const PackingSpec& s) {
-  std::ostringstream t;
+  Workflow w;
+  w.packing = s;
   // The major version: a change of kernels that alters results bumps it (docs/ARCHITECTURE.md);
   // 2: FIRE mixes with |v| before the kick; 3: the Newton finish.
-  t << "packing/3 cells=" << s.cells << " phi=" << hex(s.phi) << " k=" << hex(s.k) << " remove=" << s.remove
-    << " seed=" << s.seed << " f_tol=" << hex(s.fire.f_tol) << " max_steps=" << s.fire.max_steps
-    << " dt=" << hex(s.fire.dt_start) << "," << hex(s.fire.dt_max) << "," << hex(s.fire.dt_min)
-    << " skin=" << hex(s.fire.skin) << " newton_below=" << hex(s.fire.newton.start_below);
-  return finish(t.str());
+  return finish(key_text("packing/3", Stage::packing, w));
 }
 
 StageKey response_key(const StageKey& packing, const ResponseSpec& s) {
-  std::ostringstream t;
-  t << "response/3 [" << packing.text << "] delta_d=";
-  for (double d : s.delta_d) t << hex(d) << ",";
-  t << " methods=";
-  for (ResponseMethod m : s.methods) t << to_string(m) << ",";
-  t << " radius=" << hex(s.radius) << " depths=";
-  for (double h : s.depths) t << hex(h) << ",";
-  t << " pixel=" << hex(s.pixel) << " strip=" << hex(s.strip) << " slab=" << hex(s.slab)
-    << " gaussian=" << hex(s.gaussian_width) << " radial_bin=" << hex(s.radial_bin)
-    << " cg=" << hex(s.cg.rel_tol) << "," << s.cg.precondition << "," << s.cg.max_iterations
-    << " f_tol=" << hex(s.fire.f_tol) << " max_steps=" << s.fire.max_steps << " skin=" << hex(s.fire.skin)
-    << " newton_below=" << hex(s.fire.newton.start_below);
-  return finish(t.str());
+  Workflow w;
+  w.response = s;
+  std::string tag = "response/3 [";
+  tag += packing.text;
+  tag += ']';
+  return finish(key_text(tag, Stage::response, w));
 }
 
 }  // namespace gp

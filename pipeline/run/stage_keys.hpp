@@ -1,8 +1,9 @@
 #pragma once
 // Cache keys: a stage's result is stored under a key derived from every parameter that
-// determines it, so a rerun or another workflow with the same parameters reuses it. The key is
-// a 64-bit FNV-1a hash of a canonical text (doubles in hexadecimal, so no rounding), and the
-// text itself is stored in the file for inspection.
+// determines it, so a rerun or another workflow with the same parameters reuses it. "Every"
+// by construction: the key text lists each parameter the table (workflow/parameters.hpp)
+// declares for the stage, built-in solver settings included. The key is a 64-bit FNV-1a hash
+// of that canonical text (doubles in hexadecimal, so no rounding).
 #include <cstdint>
 #include <string>
 
@@ -11,7 +12,7 @@
 namespace gp {
 
 struct StageKey {
-  std::string text;   // canonical parameters, e.g. "packing/2 cells=16 phi=0x1.7be76c8b43958p-1 ..."
+  std::string text;   // canonical parameters, e.g. "packing/3 cells=16 phi=0x1.7be76c8b43958p-1 ..."
   std::string hash;   // 16 hex digits of FNV-1a(text)
 };
 

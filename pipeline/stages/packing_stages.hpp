@@ -1,6 +1,6 @@
 #pragma once
 // The first three pipeline stages: generate (FCC) -> defect (remove sites, rescale) -> relax
-// (FIRE 2.0), with the parameters that determine them in one validated struct.
+// (FIRE 2.0), with the parameters that determine them in one struct.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -20,8 +20,8 @@ struct PackingSpec {
   FireParams fire;         // relaxation; fire.f_tol is the packing's f_tol
 
   std::size_t sites() const { return 4 * static_cast<std::size_t>(cells) * cells * cells; }
-  // Throws std::invalid_argument naming the parameter, e.g. "phi = 1.2 must lie in (0, 1)".
-  void validate() const;
+  // Ranges are the parameter table's (workflow/parameters.hpp), checked where the values are
+  // read; the kernels guard what they need themselves.
 };
 
 struct RelaxedPacking {

@@ -5,33 +5,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "kernels/core/format.hpp"
 #include "kernels/response/linear_response.hpp"
 
 namespace gp {
 
 std::string to_string(ResponseMethod m) { return m == ResponseMethod::linear ? "linear" : "nonlinear"; }
-
-void ResponseSpec::validate(const Packing& p) const {
-  auto bad = [](const std::string& what) { throw std::invalid_argument(what); };
-  if (delta_d.empty()) bad("delta_d: at least one value is needed");
-  for (double dd : delta_d)
-    if (!(dd >= 1e-6 && dd <= 5e-2)) bad("delta_d = " + format_number(dd) + " must lie in [1e-6, 5e-2]");
-  if (methods.empty()) bad("method: at least one of linear, nonlinear is needed");
-  if (depths.empty()) bad("depths: at least one depth is needed");
-  for (double h : depths)
-    if (!(h > 0 && h <= p.box.L / 2))
-      bad("depth " + format_number(h) + " must lie in (0, L/2 = " + format_number(p.box.L / 2) + "]");
-  if (!(pixel > 0 && pixel <= p.box.L / 2)) bad("pixel = " + format_number(pixel) + " must lie in (0, L/2]");
-  if (!(strip > 0 && strip <= p.box.L)) bad("strip = " + format_number(strip) + " must lie in (0, L]");
-  if (!(slab >= 0 && slab <= p.box.L)) bad("slab = " + format_number(slab) + " must lie in [0, L] (0: automatic)");
-  if (!(gaussian_width >= 0 && gaussian_width * gaussian_reach <= p.box.L / 2))
-    bad("gaussian_width = " + format_number(gaussian_width) + " must lie in [0, L / (2 * " + format_number(gaussian_reach) + ")]");
-  if (!(radial_bin > 0)) bad("radial_bin must be positive");
-  if (!(radius >= 0 && radius < p.box.L / 2)) bad("radius = " + format_number(radius) + " must lie in [0, L/2)");
-  cg.validate();
-  fire.validate();
-}
 
 double slab_for(const ResponseSpec& spec, const RelaxedPacking& rp) {
   if (spec.slab > 0) return spec.slab;
@@ -69,7 +47,6 @@ void map_run(ResponseRun& run, const Packing& p, std::size_t source, const Respo
 
 ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spec, const std::string& context) {
   const Packing& p = rp.packing;
-  spec.validate(p);
   if (!(rp.relax.final.max_force < spec.fire.f_tol)) {
     std::ostringstream s;
     s << "the packing is not relaxed: residual max|F| = " << rp.relax.final.max_force

@@ -18,7 +18,7 @@ enum class ResponseMethod { linear, nonlinear };
 std::string to_string(ResponseMethod m);
 
 struct ResponseSpec {
-  std::vector<double> delta_d{1e-4};           // source inflations, each in [1e-6, 5e-2]
+  std::vector<double> delta_d{1e-4};           // source inflations, d
   std::vector<ResponseMethod> methods{ResponseMethod::linear};
   double radius = 0;                           // 0: the single central particle
   std::vector<double> depths{2.8284271247461903, 4.242640687119285, 7.0710678118654755};
@@ -29,9 +29,8 @@ struct ResponseSpec {
   double radial_bin = 0.5;                     // azimuthal-mean bin, d
   CgParams cg;                                 // linear solve
   FireParams fire;                             // nonlinear relaxation (its f_tol as the packing's)
-
-  // Throws std::invalid_argument naming the parameter; needs the packing for L.
-  void validate(const Packing& p) const;
+  // Ranges are the parameter table's (workflow/parameters.hpp), checked where the values are
+  // read (those relative to L against the packing's box); the kernels guard what they need.
 };
 
 // The slab thickness the spec asks for: slab if set, else a/2 (a = L/cells, one (001) layer)
@@ -71,8 +70,7 @@ struct ResponseResult {
 };
 
 // The perturb stage: sources, then per method and delta_d the displacement and per-particle
-// stress change (runs without maps). Throws std::invalid_argument for bad parameters or an
-// unrelaxed packing, and ConvergenceError / SolverError naming `context` if a solve fails.
+// stress change (runs without maps). Throws std::invalid_argument for an unrelaxed packing, and ConvergenceError / SolverError naming `context` if a solve fails.
 ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spec, const std::string& context);
 // The stress stage: face maps, six-face means, side views and profiles of every run.
 void map_response(ResponseResult& result, const RelaxedPacking& rp, const ResponseSpec& spec);

@@ -3,277 +3,267 @@
 #include <algorithm>
 #include <cstdint>
 #include <fstream>
+#include <map>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "kernels/core/format.hpp"
 #include "kernels/generation/lattice.hpp"
-#include "workflow/accuracy.hpp"
+#include "workflow/derived_sizes.hpp"
+#include "workflow/names.hpp"
+#include "workflow/parameters.hpp"
+#include "workflow/tolerances.hpp"
 
 namespace gp {
 namespace {
 
-// Known figure names; render/figures checks them again when drawing.
-const std::set<std::string> known_figures = {"schematic", "maps", "side", "profiles", "peaks", "cw", "boussinesq", "table"};
+using T = ParameterType;
 
+const char* type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string: return "string";
+    case toml::node_type::integer: return "integer";
+    case toml::node_type::floating_point: return "float";
+    case toml::node_type::boolean: return "boolean";
+    case toml::node_type::array: return "array";
+    case toml::node_type::table: return "table";
+    default: return "date/time";
+  }
+}
+
+// A key for a message: as it is when it is a safe name, else quoted.
+std::string shown_key(std::string_view key) { return name_problem(key).empty() ? std::string(key) : quote_text(key); }
+
+// Reads the values of a workflow's TOML through the parameter table, remembering where each
+// was given for the messages.
 class Reader {
  public:
-  Reader(const toml::table& root, std::string source) : root_(root), source_(std::move(source)) {}
+  // `overridden`: section.key -> the --set assignment that gave it.
+  Reader(const toml::table& root, std::string source, std::map<std::string, std::string> overridden)
+      : root_(root), source_(std::move(source)), overridden_(std::move(overridden)) {}
 
-  [[noreturn]] void fail(const toml::node* at, const std::string& key, const std::string& what) const {
+  Origin origin(const toml::node* at, std::string name) const {
+    for (const auto& [key, assignment] : overridden_)  // the key itself, or an element of it
+      if (name == key || name.starts_with(key + "[") || name.starts_with(key + "."))
+        return {"--set " + (name_problem(key).empty() && assignment.size() <= 80 ? assignment : quote_text(assignment)),
+                std::move(name)};
     std::ostringstream s;
     s << source_;
     if (at && at->source().begin.line) s << ":" << at->source().begin.line << ":" << at->source().begin.column;
-    s << ": " << key << ": " << what;
-    throw WorkflowError(s.str());
+    return {s.str(), std::move(name)};
   }
 
-  // Rejects keys of `table` not in `allowed`.
-  void only(const toml::table& table, const std::string& prefix, std::initializer_list<const char*> allowed) const {
-    for (const auto& [k, v] : table) {
-      const std::string key(k.str());
-      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
-        std::string list;
-        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        fail(&v, prefix + key, "unknown key (expected one of: " + list + ")");
+  // Where `p` was given (the file's line or the --set), or the file when it takes its default.
+  Origin origin_of(const ParameterSpec& p) const { return origin(node(p), std::string(p.name)); }
+
+  // The node of a parameter, or nullptr.
+  const toml::node* node(const ParameterSpec& p) const {
+    if (p.section().empty()) return root_.get(p.key());
+    const toml::node* s = root_.get(p.section());
+    return s && s->is_table() ? s->as_table()->get(p.key()) : nullptr;
+  }
+
+  // Rejects sections that are not tables and keys the table does not declare.
+  void check_keys() const {
+    std::map<std::string_view, std::vector<std::string_view>> keys;  // section -> keys ("" top level)
+    for (const ParameterSpec& p : parameters())
+      if (p.workflow_key) {
+        keys[p.section()].push_back(p.key());
+        if (!p.section().empty()) keys[""].push_back(p.section());
+      }
+    auto list = [](std::vector<std::string_view> names) {
+      std::sort(names.begin(), names.end());
+      names.erase(std::unique(names.begin(), names.end()), names.end());
+      std::string out;
+      for (std::string_view n : names) out += (out.empty() ? "" : ", ") + std::string(n);
+      return out;
+    };
+    for (const auto& [k, v] : root_) {
+      const std::string_view key = k.str();
+      if (keys.count(key) && !key.empty()) {
+        if (!v.is_table()) origin(&v, std::string(key)).fail("must be a table [" + std::string(key) + "]");
+        for (const auto& [sk, sv] : *v.as_table())
+          if (!std::count(keys[key].begin(), keys[key].end(), sk.str()))
+            origin(&sv, std::string(key) + "." + shown_key(sk.str()))
+                .fail("unknown key (expected one of: " + list(keys[key]) + ")");
+      } else if (!std::count(keys[""].begin(), keys[""].end(), key)) {
+        origin(&v, shown_key(key)).fail("unknown key (expected one of: " + list(keys[""]) + ")");
       }
     }
   }
 
-  const toml::table* section(const char* name, bool required = false) const {
-    const toml::node* n = root_.get(name);
-    if (!n) {
-      if (required) fail(nullptr, name, "missing section [" + std::string(name) + "]");
-      return nullptr;
+  // The value of a given node, type-checked (ranges come later, when the box is known).
+  ParameterValue value(const ParameterSpec& p, const toml::node& n) const {
+    const Origin at = origin(&n, std::string(p.name));
+    switch (p.type) {
+      case T::integer: return integer(n, at);
+      case T::number: return number(n, at);
+      case T::boolean: {
+        const auto b = n.value_exact<bool>();
+        if (!b) at.fail(std::string("must be true or false, not a ") + type_name(n));
+        return *b;
+      }
+      case T::choice:
+      case T::word: return string(n, at);
+      case T::numbers: {
+        if (!n.is_array()) return std::vector<double>{number(n, at)};
+        std::vector<double> out;
+        for (const toml::node& e : *n.as_array()) out.push_back(number(e, element(&e, at, out.size())));
+        return out;
+      }
+      case T::choices: {
+        if (!n.is_array()) at.fail(std::string("must be an array of strings, not a ") + type_name(n));
+        std::vector<std::string> out;
+        for (const toml::node& e : *n.as_array()) out.push_back(string(e, element(&e, at, out.size())));
+        return out;
+      }
+      case T::word_table: {
+        if (!n.is_table()) at.fail("must be a table of name = sites removed, e.g. { C2 = 1000 }");
+        std::vector<ConfigSpec> out;
+        for (const auto& [k, v] : *n.as_table()) {
+          const Origin e = origin(&v, std::string(p.name) + "." + shown_key(k.str()));
+          const std::string problem = name_problem(k.str());
+          if (!problem.empty()) e.fail("configuration name " + problem);
+          const std::int64_t removed = integer(v, e);
+          ParameterSpec element = p;  // the lower bound now: a negative count has no size_t
+          element.type = T::integer;
+          check_range(element, removed, {}, e);
+          out.push_back({std::string(k.str()), static_cast<std::size_t>(removed)});
+        }
+        return out;
+      }
     }
-    if (!n->is_table()) fail(n, name, "must be a table [" + std::string(name) + "]");
-    return n->as_table();
+    return {};
   }
 
-  double number(const toml::table* t, const std::string& sec, const char* key, double fallback, double lo, double hi,
-                bool open_lo = false) const {
-    const toml::node* n = t ? t->get(key) : nullptr;
-    if (!n) return fallback;
-    return check_number(n, sec + "." + key, lo, hi, open_lo);
+  // The origin of element `element` ("[1]", ".C2") of a given node, for a range problem.
+  Origin element_origin(const ParameterSpec& p, const std::string& element) const {
+    const toml::node* n = node(p);
+    if (n && n->is_array() && element.size() > 2 && element.front() == '[') {
+      const std::size_t i = std::stoul(element.substr(1));
+      if (const toml::node* e = n->as_array()->get(i)) return origin(e, std::string(p.name));
+    }
+    if (n && n->is_table() && element.size() > 1 && element.front() == '.')
+      if (const toml::node* e = n->as_table()->get(element.substr(1))) return origin(e, std::string(p.name));
+    return origin_of(p);
   }
 
-  double check_number(const toml::node* n, const std::string& key, double lo, double hi, bool open_lo) const {
-    double v;
-    if (auto f = n->value_exact<double>())
-      v = *f;
-    else if (auto i = n->value_exact<std::int64_t>())
-      v = static_cast<double>(*i);
-    else
-      fail(n, key, std::string("must be a number, not a ") + type_name(*n));
-    if (!(open_lo ? v > lo : v >= lo) || !(v <= hi))
-      fail(n, key, "= " + format_number(v) + " must lie in " + (open_lo ? "(" : "[") + format_number(lo) + ", " +
-                       format_number(hi) + "]");
-    return v;
+ private:
+  Origin element(const toml::node* e, const Origin& whole, std::size_t index) const {
+    return origin(e, whole.name + "[" + std::to_string(index) + "]");
   }
 
-  std::int64_t integer(const toml::table* t, const std::string& sec, const char* key, std::int64_t fallback,
-                       std::int64_t lo, std::int64_t hi) const {
-    const toml::node* n = t ? t->get(key) : nullptr;
-    if (!n) return fallback;
-    return check_integer(n, sec + "." + key, lo, hi);
-  }
-
-  std::int64_t check_integer(const toml::node* n, const std::string& key, std::int64_t lo, std::int64_t hi) const {
-    auto i = n->value_exact<std::int64_t>();
-    if (!i) fail(n, key, std::string("must be an integer, not a ") + type_name(*n));
-    if (*i < lo || *i > hi)
-      fail(n, key, "= " + std::to_string(*i) + " must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  static std::int64_t integer(const toml::node& n, const Origin& at) {
+    const auto i = n.value_exact<std::int64_t>();
+    if (!i) at.fail(std::string("must be an integer, not a ") + type_name(n));
     return *i;
   }
 
-  std::string string(const toml::table* t, const std::string& sec, const char* key, const std::string& fallback) const {
-    const toml::node* n = t ? t->get(key) : nullptr;
-    if (!n) return fallback;
-    auto s = n->value_exact<std::string>();
-    if (!s) fail(n, sec + "." + key, std::string("must be a string, not a ") + type_name(*n));
+  static double number(const toml::node& n, const Origin& at) {
+    if (const auto f = n.value_exact<double>()) return *f;
+    if (const auto i = n.value_exact<std::int64_t>()) return static_cast<double>(*i);
+    at.fail(std::string("must be a number, not a ") + type_name(n));
+  }
+
+  static std::string string(const toml::node& n, const Origin& at) {
+    const auto s = n.value_exact<std::string>();
+    if (!s) at.fail(std::string("must be a string, not a ") + type_name(n));
     return *s;
-  }
-
-  bool boolean(const toml::table* t, const std::string& sec, const char* key, bool fallback) const {
-    const toml::node* n = t ? t->get(key) : nullptr;
-    if (!n) return fallback;
-    auto b = n->value_exact<bool>();
-    if (!b) fail(n, sec + "." + key, std::string("must be true or false, not a ") + type_name(*n));
-    return *b;
-  }
-
-  // A number or an array of numbers.
-  std::vector<double> numbers(const toml::table* t, const std::string& sec, const char* key,
-                              const std::vector<double>& fallback, double lo, double hi, bool open_lo) const {
-    const toml::node* n = t ? t->get(key) : nullptr;
-    if (!n) return fallback;
-    const std::string full = sec + "." + key;
-    if (!n->is_array()) return {check_number(n, full, lo, hi, open_lo)};
-    std::vector<double> out;
-    std::size_t idx = 0;
-    for (const toml::node& e : *n->as_array())
-      out.push_back(check_number(&e, full + "[" + std::to_string(idx++) + "]", lo, hi, open_lo));
-    if (out.empty()) fail(n, full, "must not be empty");
-    return out;
-  }
-
-  const toml::node* node(const toml::table* t, const char* key) const { return t ? t->get(key) : nullptr; }
-
- private:
-  static const char* type_name(const toml::node& n) {
-    switch (n.type()) {
-      case toml::node_type::string: return "string";
-      case toml::node_type::integer: return "integer";
-      case toml::node_type::floating_point: return "float";
-      case toml::node_type::boolean: return "boolean";
-      case toml::node_type::array: return "array";
-      case toml::node_type::table: return "table";
-      default: return "date/time";
-    }
   }
 
   const toml::table& root_;
   std::string source_;
+  std::map<std::string, std::string> overridden_;
 };
 
-// The FIRE re-relaxation tolerance: perturb.f_tol if set, else the preset's when the nonlinear
-// method runs; a linear-only run keeps the packing's f_tol, which the perturb stage then only
-// uses to check that the packing is relaxed. It may not be tighter than relax.f_tol, since the
-// re-relaxation starts from the packing and the stage refuses one whose residual is above it.
-void read_rerelax_tolerance(const Reader& r, Workflow& w, const AccuracyPreset& preset, const toml::table* relax,
-                           const toml::table* perturb) {
-  const ResponseSpec& rs = w.response;
-  const bool nonlinear = std::find(rs.methods.begin(), rs.methods.end(), ResponseMethod::nonlinear) != rs.methods.end();
-  const toml::node* explicit_tol = r.node(perturb, "f_tol");
-  double& f_tol = w.response.fire.f_tol;
-  if (explicit_tol)
-    f_tol = r.check_number(explicit_tol, "perturb.f_tol", 0.0, 1.0, true);
-  else if (w.respond && nonlinear)
-    f_tol = preset.f_tol;
-  const double relax_tol = w.packing.fire.f_tol;
-  if (f_tol >= relax_tol) return;
-  if (explicit_tol)
-    r.fail(explicit_tol, "perturb.f_tol", "= " + format_number(f_tol) + " must not be below relax.f_tol = " +
-                                              format_number(relax_tol) + " (the re-relaxation starts from the packing)");
-  r.fail(r.node(relax, "f_tol"), "relax.f_tol",
-         "= " + format_number(relax_tol) + " is looser than the re-relaxation f_tol " + format_number(f_tol) +
-             " of accuracy = \"" + w.accuracy + "\"; tighten relax.f_tol or set perturb.f_tol >= " + format_number(relax_tol));
+// Whether a parameter matters for this workflow: the response's only when it computes one.
+bool in_scope(const ParameterSpec& p, bool respond) {
+  return respond || (p.section() != "perturb" && p.section() != "stress");
 }
 
-Workflow read(const toml::table& root, const std::string& source, const std::string& text) {
-  const Reader r(root, source);
-  r.only(root, "", {"name", "accuracy", "packing", "ensemble", "relax", "perturb", "stress", "output"});
+Workflow read(const toml::table& root, const std::string& source, const std::string& text,
+              std::map<std::string, std::string> overridden) {
+  const Reader r(root, source, std::move(overridden));
+  r.check_keys();
   Workflow w;
   w.source = source;
   w.text = text;
-  const toml::node* name = root.get("name");
-  if (!name) r.fail(nullptr, "name", "missing (every workflow needs a name)");
-  w.name = r.string(&root, "", "name", "");
-  if (w.name.empty() || w.name.find_first_of("/\\ ") != std::string::npos)
-    r.fail(name, "name", "must be a non-empty word without '/', '\\' or spaces (it names the output folder)");
+  w.respond = root.contains("perturb");
 
-  // The preset first: it supplies the fallbacks of the solver keys read below.
-  std::string names;
-  for (const std::string& n : accuracy_names()) names += (names.empty() ? "\"" : ", \"") + n + "\"";
-  const toml::node* accuracy = root.get("accuracy");
-  if (accuracy && !accuracy->is_string()) r.fail(accuracy, "accuracy", "must be a string, one of " + names);
-  if (accuracy) w.accuracy = *accuracy->value_exact<std::string>();
-  const std::optional<AccuracyPreset> preset = accuracy_preset(w.accuracy);
-  if (!preset) r.fail(accuracy, "accuracy", "= \"" + w.accuracy + "\" must be one of " + names);
-
-  const toml::table* packing = r.section("packing", true);
-  r.only(*packing, "packing.", {"cells", "phi", "k", "configs"});
-  PackingSpec& ps = w.packing;
-  ps.cells = static_cast<int>(r.integer(packing, "packing", "cells", 16, 1, 128));
-  ps.phi = r.number(packing, "packing", "phi", 0.742, 0.0, 0.99, true);
-  ps.k = r.number(packing, "packing", "k", 1.0, 0.0, 1e12, true);
-  const toml::node* configs = r.node(packing, "configs");
-  if (!configs) r.fail(packing, "packing.configs", "missing (e.g. configs = { C2 = 1000 })");
-  if (!configs->is_table()) r.fail(configs, "packing.configs", "must be a table of name = sites removed");
-  for (const auto& [k, v] : *configs->as_table()) {
-    const std::string key = "packing.configs." + std::string(k.str());
-    const auto m = r.check_integer(&v, key, 0, static_cast<std::int64_t>(ps.sites()) - 1);
-    w.configs.push_back({std::string(k.str()), static_cast<std::size_t>(m)});
+  // Values as given (type-checked), then the preset, which supplies the fallbacks of the
+  // solver keys, then every key set: given, or its default.
+  std::map<std::string_view, ParameterValue> given;
+  for (const ParameterSpec& p : parameters())
+    if (p.workflow_key)
+      if (const toml::node* n = r.node(p)) given[p.name] = r.value(p, *n);
+  // Fixed bounds of the values as given (before they are set: a choice such as perturb.method
+  // is not kept as text in its struct).
+  for (const auto& [name, value] : given) {
+    const ParameterSpec& p = *find_parameter(name);
+    if (const auto q = range_problem(p, value, {})) r.element_origin(p, q->element).fail(q->problem, q->element);
   }
-  if (w.configs.empty()) r.fail(configs, "packing.configs", "must name at least one configuration");
+  const ParameterSpec& accuracy = *find_parameter("accuracy");
+  const std::string preset_name =
+      given.count(accuracy.name) ? std::get<std::string>(given[accuracy.name]) : std::string(w.accuracy);
+  const AccuracyPreset preset = *accuracy_preset(preset_name);
+  for (const ParameterSpec& p : parameters()) {
+    if (!p.workflow_key) continue;
+    if (const auto g = given.find(p.name); g != given.end())
+      p.set(w, g->second);
+    else if (p.fallback.kind == ParameterDefault::Kind::required)
+      r.origin_of(p).fail("missing (required)");
+    else if (p.fallback.kind != ParameterDefault::Kind::rule)
+      p.set(w, default_value(p, preset));
+  }
   std::stable_sort(w.configs.begin(), w.configs.end(),
                    [](const ConfigSpec& a, const ConfigSpec& b) { return a.removed < b.removed; });
 
-  const toml::table* ensemble = r.section("ensemble");
-  if (ensemble) r.only(*ensemble, "ensemble.", {"realisations", "seed"});
-  w.realisations = static_cast<std::size_t>(r.integer(ensemble, "ensemble", "realisations", 1, 1, 100000));
-  w.seed = static_cast<std::uint64_t>(r.integer(ensemble, "ensemble", "seed", 1, 0, INT64_MAX));
-
-  const toml::table* relax = r.section("relax");
-  if (relax) r.only(*relax, "relax.", {"f_tol", "max_steps", "skin", "newton_below"});
-  ps.fire.f_tol = r.number(relax, "relax", "f_tol", 1e-13, 0.0, 1.0, true);
-  ps.fire.max_steps = static_cast<std::size_t>(r.integer(relax, "relax", "max_steps", 1000000, 1, 1000000000));
-  ps.fire.skin = r.number(relax, "relax", "skin", preset->skin, 0.0, 1.0, true);
-  ps.fire.newton.start_below = r.number(relax, "relax", "newton_below", ps.fire.newton.start_below, 0.0, 1.0);
-
-  ResponseSpec& rs = w.response;
-  const toml::table* perturb = r.section("perturb");
-  w.respond = perturb != nullptr;
-  if (perturb) {
-    r.only(*perturb, "perturb.", {"delta_d", "method", "radius", "cg_tol", "precondition", "f_tol"});
-    rs.delta_d = r.numbers(perturb, "perturb", "delta_d", {1e-4}, 1e-6, 5e-2, false);
-    const std::string method = r.string(perturb, "perturb", "method", "linear");
-    if (method == "linear")
-      rs.methods = {ResponseMethod::linear};
-    else if (method == "nonlinear")
-      rs.methods = {ResponseMethod::nonlinear};
-    else if (method == "both")
-      rs.methods = {ResponseMethod::linear, ResponseMethod::nonlinear};
-    else
-      r.fail(r.node(perturb, "method"), "perturb.method", "= \"" + method + "\" must be \"linear\", \"nonlinear\" or \"both\"");
-    rs.radius = r.number(perturb, "perturb", "radius", 0.0, 0.0, 1e9, false);
-    rs.cg.rel_tol = r.number(perturb, "perturb", "cg_tol", preset->cg_tol, 0.0, 0.1, true);
-    rs.cg.precondition = r.boolean(perturb, "perturb", "precondition", preset->precondition);
-  }
-  const toml::table* stress = r.section("stress");
-  if (stress) r.only(*stress, "stress.", {"depths", "pixel", "strip", "slab", "gaussian_width", "radial_bin"});
-  rs.depths = r.numbers(stress, "stress", "depths", rs.depths, 0.0, 1e9, true);
-  rs.pixel = r.number(stress, "stress", "pixel", 0.5, 0.0, 1e9, true);
-  rs.strip = r.number(stress, "stress", "strip", 1.0, 0.0, 1e9, true);
-  rs.slab = r.number(stress, "stress", "slab", 0.0, 0.0, 1e9, false);
-  rs.gaussian_width = r.number(stress, "stress", "gaussian_width", 0.0, 0.0, 1e9, false);
-  rs.radial_bin = r.number(stress, "stress", "radial_bin", 0.5, 0.0, 1e9, true);
-  rs.fire = ps.fire;
-  read_rerelax_tolerance(r, w, *preset, relax, perturb);
-
-  // Checks that need the box: depths against L/2 of the smallest box (most sites removed).
-  const std::size_t most_removed = w.configs.back().removed;
-  const double smallest_L = box_side_for(ps.sites() - most_removed, ps.phi);
-  const toml::node* depths = r.node(stress, "depths");
-  for (double h : rs.depths)
-    if (h > smallest_L / 2)
-      r.fail(depths, "stress.depths", "depth " + format_number(h) + " exceeds L/2 = " + format_number(smallest_L / 2) +
-                                          " of configuration " + w.configs.back().name);
-  if (rs.radius >= smallest_L / 2) r.fail(r.node(perturb, "radius"), "perturb.radius", "must be below L/2");
-
-  const toml::table* output = r.section("output");
-  if (output) r.only(*output, "output.", {"figures"});
-  if (const toml::node* figs = r.node(output, "figures")) {
-    if (!figs->is_array()) r.fail(figs, "output.figures", "must be an array of figure names");
-    for (const toml::node& f : *figs->as_array()) {
-      auto s = f.value_exact<std::string>();
-      if (!s || !known_figures.count(*s)) {
-        std::string list;
-        for (const auto& k : known_figures) list += (list.empty() ? "" : ", ") + k;
-        r.fail(&f, "output.figures", "unknown figure " + (s ? "'" + *s + "'" : std::string("(not a string)")) +
-                                         " (known: " + list + ")");
-      }
-      w.figures.push_back(*s);
+  // Then every value in scope, once more with the bounds relative to the smallest box (most
+  // sites removed); the fixed bounds first, so that cells, phi and the configurations are sane
+  // when the box is computed. A default that does not fit is reported as such. A packings-only
+  // workflow has no response, so its [perturb] and [stress] defaults do not apply.
+  auto check_all = [&](const BoxContext& box) {
+    for (const ParameterSpec& p : parameters()) {
+      if (!p.workflow_key || p.fallback.kind == ParameterDefault::Kind::rule) continue;
+      const bool is_given = given.count(p.name) > 0;
+      if (!in_scope(p, w.respond) && !is_given) continue;
+      const auto q = range_problem(p, p.get(w), in_scope(p, w.respond) ? box : BoxContext{});
+      if (!q) continue;
+      if (is_given) r.element_origin(p, q->element).fail(q->problem, q->element);
+      r.origin_of(p).fail("the default " + display_text(p.get(w)) + " does not fit: " + q->problem + "; set " +
+                              std::string(p.name),
+                          q->element);
     }
-  }
+  };
+  check_all({});
+  BoxContext box;
+  box.sites = w.packing.sites();
+  const ConfigSpec& smallest = w.configs.back();
+  box.L = box_side_for(w.packing.sites() - std::min(smallest.removed, w.packing.sites() - 1), w.packing.phi);
+  box.L_of = "configuration " + smallest.name + ", the smallest box";
+  check_all(box);
+
+  // The minimum image needs L > 2 d_max (the largest diameter after the inflation).
+  const double d_max = 1 + (w.respond ? *std::max_element(w.response.delta_d.begin(), w.response.delta_d.end()) : 0);
+  if (!(*box.L > 2 * d_max))
+    r.origin_of(*find_parameter("packing.cells"))
+        .fail("= " + std::to_string(w.packing.cells) + " gives configuration " + smallest.name + " a box of L = " +
+              format_number(*box.L) + " d, too small for the minimum image (L > 2 d_max = " +
+              format_number(2 * d_max) + " d); use more cells or remove fewer sites");
+
+  w.response.fire = w.packing.fire;  // the re-relaxation runs with the relaxation's FIRE settings
+  if (!w.respond) return w;
+  const ParameterSpec& rerelax = *find_parameter("perturb.f_tol");
+  ToleranceInputs tolerances{std::nullopt, r.origin_of(rerelax), r.origin_of(*find_parameter("relax.f_tol")), "relax.f_tol"};
+  if (given.count(rerelax.name)) tolerances.rerelax = std::get<double>(given[rerelax.name]);
+  resolve_response_tolerances(w, preset, tolerances);
+  std::vector<double> box_sides;
+  for (const ConfigSpec& c : w.configs)
+    box_sides.insert(box_sides.end(), w.realisations, box_side_for(w.packing.sites() - c.removed, w.packing.phi));
+  check_response_sizes(w.response, box_sides, [&](std::string_view key) { return r.origin_of(*find_parameter(key)); });
   return w;
 }
-
-}  // namespace
-
-namespace {
 
 toml::table parse_toml(const std::string& text, const std::string& source) {
   try {
@@ -285,11 +275,11 @@ toml::table parse_toml(const std::string& text, const std::string& source) {
   }
 }
 
-// Sets root[section][key] (or root[key]) from "section.key=value".
-void apply_override(toml::table& root, const std::string& assignment) {
+// Sets root[section][key] (or root[key]) from "section.key=value"; returns "section.key".
+std::string apply_override(toml::table& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw WorkflowError("--set " + assignment + ": expected section.key=value");
+    throw WorkflowError("--set " + quote_text(assignment) + ": expected section.key=value");
   const std::string path = assignment.substr(0, eq);
   const toml::table parsed = parse_toml("value = " + assignment.substr(eq + 1), "--set " + path);
   const auto dot = path.find('.');
@@ -303,6 +293,7 @@ void apply_override(toml::table& root, const std::string& assignment) {
     if (!target) throw WorkflowError("--set " + path + ": '" + section + "' is not a section");
   }
   target->insert_or_assign(key, *parsed.get("value"));
+  return path;
 }
 
 }  // namespace
@@ -311,11 +302,12 @@ Workflow parse_workflow_text(const std::string& text, const std::string& source,
                              const std::vector<std::string>& overrides) {
   toml::table root = parse_toml(text, source);
   std::string effective = text;
+  std::map<std::string, std::string> overridden;
   for (const std::string& o : overrides) {
-    apply_override(root, o);
+    overridden[apply_override(root, o)] = o;
     effective += "\n# --set " + o;
   }
-  return read(root, source, effective);
+  return read(root, source, effective, std::move(overridden));
 }
 
 Workflow parse_workflow_file(const std::filesystem::path& path, const std::vector<std::string>& overrides) {

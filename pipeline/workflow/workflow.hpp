@@ -1,7 +1,10 @@
 #pragma once
-// Workflow files: one TOML file describes an ensemble study (schema: workflows/README.md).
-// Parsing validates everything before any work starts; every error names the file, the line
-// and the key, e.g. "workflows/c2.toml:7:1: packing.phi = 1.2 must lie in (0, 1)".
+// Workflow files: one TOML file describes an ensemble study. Its keys are the parameter table's
+// (workflow/parameters.hpp; the schema in workflows/README.md is generated from it). Parsing
+// validates everything before any work starts: types, ranges (those relative to the box in
+// the smallest box), names, the tolerances against the source force and the sizes of the maps.
+// Every error names the file, the line and the key, e.g.
+// "workflows/c2.toml:7:7: packing.phi: = 1.2 must lie in (0, 0.99]".
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -18,12 +21,13 @@ struct WorkflowError : std::invalid_argument {
 };
 
 struct ConfigSpec {
-  std::string name;         // e.g. "C2"
+  std::string name;         // e.g. "C2": a safe name (workflow/names.hpp)
   std::size_t removed = 0;  // M sites removed
+  bool operator==(const ConfigSpec&) const = default;
 };
 
 struct Workflow {
-  std::string name;
+  std::string name;              // a safe name (workflow/names.hpp): the output folder results/<name>
   std::string source;            // file name (for messages)
   std::string text;              // the TOML as read
   std::string accuracy = "default";  // the solver preset (workflow/accuracy.hpp)
@@ -37,7 +41,8 @@ struct Workflow {
 };
 
 // Throws WorkflowError (file:line:column: key: problem) for malformed TOML, unknown keys,
-// wrong types and out-of-range values.
+// wrong types, unsafe names, out-of-range values, tolerances not far below the source force
+// and maps beyond the size limits (workflow/derived_sizes.hpp).
 //
 // `overrides` are "section.key=value" strings (value in TOML syntax, e.g.
 // "packing.cells=6", "ensemble.realisations=1", "stress.depths=[2.0, 3.0]") applied on top of

@@ -3,6 +3,8 @@ greenpack_add_test(test_pipeline
   test_cli.cpp
   test_response_stage.cpp
   test_workflow.cpp
+  test_parameters.cpp
+  test_progress.cpp
   test_run.cpp
   test_results_file.cpp
   test_figures.cpp

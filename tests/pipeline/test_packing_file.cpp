@@ -78,27 +78,4 @@ TEST(PackingFile, MissingTruncatedAndForeignFilesGiveClearErrors) {
   for (const auto& p : {good, truncated, text, foreign}) std::filesystem::remove(p);
 }
 
-TEST(PackingSpec, OutOfRangeParametersNameTheParameter) {
-  auto message = [](PackingSpec s) {
-    try {
-      s.validate();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  PackingSpec s;
-  s.phi = 1.2;
-  EXPECT_NE(message(s).find("phi"), std::string::npos);
-  s = PackingSpec{};
-  s.remove = s.sites();
-  EXPECT_NE(message(s).find("remove"), std::string::npos);
-  s = PackingSpec{};
-  s.fire.f_tol = -1;
-  EXPECT_NE(message(s).find("f_tol"), std::string::npos);
-  s = PackingSpec{};
-  s.k = 0;
-  EXPECT_NE(message(s).find("k "), std::string::npos);
-}
-
 }  // namespace gp

@@ -92,16 +92,9 @@ TEST(ResponseStage, SharedStateGivesTheBitsOfSeparateCalls) {
   }
 }
 
-TEST(ResponseStage, BadParametersAndUnrelaxedPackingsAreRejected) {
-  ResponseSpec spec = small_spec();
-  spec.depths = {small_c().packing.box.L};  // beyond L/2
-  EXPECT_NE(message_of(small_c(), spec).find("depth"), std::string::npos);
-  spec = small_spec();
-  spec.delta_d = {0.0};
-  EXPECT_NE(message_of(small_c(), spec).find("delta_d"), std::string::npos);
-  spec = small_spec();
-  spec.delta_d = {-1e-4};
-  EXPECT_NE(message_of(small_c(), spec).find("delta_d"), std::string::npos);
+// Parameter ranges are the parameter table's (test_parameters.cpp); the stage itself refuses a
+// packing that is not relaxed to its f_tol.
+TEST(ResponseStage, UnrelaxedPackingsAreRejected) {
   RelaxedPacking unrelaxed = small_c();
   unrelaxed.relax.final.max_force = 1e-6;
   EXPECT_NE(message_of(unrelaxed, small_spec()).find("not relaxed"), std::string::npos);

@@ -93,7 +93,7 @@ TEST(Run, ASecondRunReusesEveryStoredStage) {
 
 TEST(Run, AFailingRealisationDoesNotStopTheOthers) {
   // The perfect crystal (FCC) is in equilibrium from the start; the defected ones cannot
-  // relax in 3 steps and fail, each named with its stage, config and seed.
+  // relax in 3 steps and fail, each named with its stage, config and realisation index.
   Workflow w = parse_workflow_text(R"(name = "fail"
 [packing]
 cells = 4
@@ -112,7 +112,7 @@ depths = [2.0]
   const RunReport r = run_in(dir, w, 2);
   EXPECT_EQ(r.failed, 2u);
   ASSERT_EQ(r.results.failures.size(), 2u);
-  EXPECT_NE(r.results.failures[0].find("relax (C, realisation 0, seed "), std::string::npos) << r.results.failures[0];
+  EXPECT_NE(r.results.failures[0].find("relax (C, realisation 0)"), std::string::npos) << r.results.failures[0];
   EXPECT_NE(r.results.failures[0].find("did not converge"), std::string::npos);
   EXPECT_EQ(r.results.configs[0].realisations_ok, 2u);
   EXPECT_EQ(r.results.configs[0].responses.size(), 1u);
@@ -136,10 +136,11 @@ delta_d = 1e-4
 depths = [2.0, 3.0]
 )";
   auto start = [&](const std::filesystem::path& out) {
+    const std::string cache = (out.parent_path() / "cache").string();
     const pid_t pid = ::fork();
     if (pid == 0) {
-      ::execl(GREENPACK_BINARY, GREENPACK_BINARY, "--threads", "2", "run", wf.c_str(), "--out", out.c_str(), "--quiet",
-              static_cast<char*>(nullptr));
+      ::execl(GREENPACK_BINARY, GREENPACK_BINARY, "--threads", "2", "run", wf.c_str(), "--out", out.c_str(), "--cache",
+              cache.c_str(), "--quiet", static_cast<char*>(nullptr));
       ::_exit(127);
     }
     return pid;

@@ -75,9 +75,11 @@ TEST(Workflow, ErrorsNameFileLineAndKey) {
             std::string::npos);
   EXPECT_NE(error_for("delta_d = [1e-4, 1e-3]", "delta_d = [1e-4, -1]").find("perturb.delta_d[1]"), std::string::npos);
   EXPECT_NE(error_for("C2 = 54", "C2 = 864").find("packing.configs.C2"), std::string::npos);
-  EXPECT_NE(error_for("depths = [2.0, 3.0]", "depths = [2.0, 9.0]").find("exceeds L/2"), std::string::npos);
+  EXPECT_NE(error_for("depths = [2.0, 3.0]", "depths = [2.0, 9.0]").find("stress.depths[1]: = 9 must lie in (0, L/2 = "),
+            std::string::npos);
   EXPECT_NE(error_for("method = \"both\"", "method = \"fast\"").find("perturb.method"), std::string::npos);
-  EXPECT_NE(error_for("[\"maps\", \"profiles\"]", "[\"mpas\"]").find("unknown figure 'mpas'"), std::string::npos);
+  EXPECT_NE(error_for("[\"maps\", \"profiles\"]", "[\"mpas\"]").find("output.figures[0]: = \"mpas\" must be one of"),
+            std::string::npos);
   EXPECT_NE(error_for("name = \"t\"", "").find("name: missing"), std::string::npos);
   // Malformed TOML.
   EXPECT_EQ(error_for("[stress]", "[stress").rfind("w.toml:12:", 0), 0u) << error_for("[stress]", "[stress");
