@@ -17,32 +17,33 @@ std::string gib(double bytes) {
 
 }  // namespace
 
+MapSizes map_sizes(double pixel, double radial_bin, double L) {
+  const double K = std::floor(L / (2 * pixel) + 0.5);  // stress_maps.cpp: half_count
+  return {(2 * K + 1) * (2 * K + 1), (2 * K + 1) * (K + 1), std::floor((K + 0.5) * pixel / radial_bin)};
+}
+
 void check_response_sizes(const ResponseSpec& spec, const std::vector<double>& box_sides,
                           const std::function<Origin(std::string_view key)>& origin_of) {
   if (box_sides.empty()) return;
   const double largest_L = *std::max_element(box_sides.begin(), box_sides.end());
-  // In doubles: an absurd pixel must not overflow the count it is checked by.
-  auto half_count = [&](double L) { return std::floor(L / (2 * spec.pixel) + 0.5); };
-  const double K = half_count(largest_L);
-  const double face_pixels = (2 * K + 1) * (2 * K + 1);
-  if (face_pixels > max_map_pixels)
+  const MapSizes largest = map_sizes(spec.pixel, spec.radial_bin, largest_L);
+  if (largest.face_pixels > max_map_pixels)
     origin_of("stress.pixel")
-        .fail("= " + format_number(spec.pixel) + " gives face maps of " + format_number(face_pixels) +
+        .fail("= " + format_number(spec.pixel) + " gives face maps of " + format_number(largest.face_pixels) +
               " pixels (L = " + format_number(largest_L) + "), above the limit of " + format_number(max_map_pixels) +
               " per map");
-  const double rings = std::floor((K + 0.5) * spec.pixel / spec.radial_bin);
-  if (rings > max_profile_points)
+  if (largest.radial_bins > max_profile_points)
     origin_of("stress.radial_bin")
-        .fail("= " + format_number(spec.radial_bin) + " gives azimuthal profiles of " + format_number(rings) +
-              " bins (L = " + format_number(largest_L) + "), above the limit of " + format_number(max_profile_points));
+        .fail("= " + format_number(spec.radial_bin) + " gives azimuthal profiles of " +
+              format_number(largest.radial_bins) + " bins (L = " + format_number(largest_L) +
+              "), above the limit of " + format_number(max_profile_points));
 
   const double runs = static_cast<double>(spec.methods.size() * spec.delta_d.size());
   const double maps_per_run = 7.0 * static_cast<double>(spec.depths.size());
   double bytes = 0;
   for (double L : box_sides) {
-    const double k = half_count(L);
-    const double face = (2 * k + 1) * (2 * k + 1), side = (2 * k + 1) * (k + 1);
-    bytes += runs * (maps_per_run * face + side) * 2 * sizeof(double);
+    const MapSizes m = map_sizes(spec.pixel, spec.radial_bin, L);
+    bytes += runs * (maps_per_run * m.face_pixels + m.side_pixels) * 2 * sizeof(double);
   }
   if (bytes > map_memory_budget)
     origin_of("stress.pixel")

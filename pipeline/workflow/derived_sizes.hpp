@@ -17,6 +17,15 @@ inline constexpr double max_map_pixels = 1e8;      // per face map
 inline constexpr double max_profile_points = 1e8;  // per profile
 inline constexpr double map_memory_budget = 8.0 * 1024 * 1024 * 1024;  // bytes, all realisations' maps
 
+// What the map and profile kernels allocate for one packing of box side L (in doubles, so that
+// an absurd pixel cannot overflow the count that rejects it).
+struct MapSizes {
+  double face_pixels = 0;  // (2K + 1)^2 per face map
+  double side_pixels = 0;  // (2K + 1)(K + 1) per side view
+  double radial_bins = 0;  // floor((K + 1/2) pixel / radial_bin) per azimuthal profile
+};
+MapSizes map_sizes(double pixel, double radial_bin, double L);
+
 // Checks the response of `spec` for packings of the given box sides (one per realisation);
 // `origin_of(key)` says where a key was given, for the message. Throws WorkflowError.
 void check_response_sizes(const ResponseSpec& spec, const std::vector<double>& box_sides,

@@ -288,12 +288,15 @@ TEST(Parameters, DerivedSizesMatchTheKernelsAndAreBounded) {
   s.weights = {1, 1};
   s.stress = {SymTensor{1, 1, 1, 0, 0, 0}, SymTensor{1, 1, 1, 0, 0, 0}};
   s.source = {1, 1, 1};
-  for (double pixel : {0.5, 0.37, 1.1}) {
-    const StressMap m = face_map(s, Face::pz, 1.0, {pixel, 1.0, 0.0});
-    const double K = std::floor(7.3 / (2 * pixel) + 0.5);
-    EXPECT_EQ(static_cast<double>(m.nu * m.nv), (2 * K + 1) * (2 * K + 1)) << pixel;
-    for (double bin : {0.5, 0.3})
-      EXPECT_EQ(static_cast<double>(azimuthal_mean(m, bin).x.size()), std::floor((K + 0.5) * pixel / bin)) << bin;
+  for (double pixel : {0.5, 0.37, 1.1, 0.05}) {
+    const StressMap face = face_map(s, Face::pz, 1.0, {pixel, 1.0, 0.0});
+    const StressMap side = side_view(s, {pixel, 1.0, 0.0});
+    for (double bin : {0.5, 0.3, 0.05}) {
+      const MapSizes predicted = map_sizes(pixel, bin, s.box.L);
+      EXPECT_EQ(static_cast<double>(face.nu * face.nv), predicted.face_pixels) << pixel;
+      EXPECT_EQ(static_cast<double>(side.nu * side.nv), predicted.side_pixels) << pixel;
+      EXPECT_EQ(static_cast<double>(azimuthal_mean(face, bin).x.size()), predicted.radial_bins) << pixel << " " << bin;
+    }
   }
   const std::string fine = error_of({"stress.pixel=1e-4"});
   EXPECT_NE(fine.find("stress.pixel: = 0.0001 gives face maps of "), std::string::npos) << fine;
