@@ -11,6 +11,7 @@ add_library(greenpack_pipeline STATIC
   io/output_path.cpp
   io/packing_checks.cpp
   io/packing_file.cpp
+  io/parameter_record.cpp
   io/response_file.cpp
   io/results_file.cpp
   io/stale_temporaries.cpp
@@ -22,13 +23,20 @@ add_library(greenpack_pipeline STATIC
   figures/figure_fits.cpp
   figures/figure_table.cpp
   cli/render_command.cpp
+  cli/common_options.cpp
+  cli/parameter_flags.cpp
   cli/report.cpp
   cli/packing_command.cpp
   cli/respond_command.cpp
   cli/run_command.cpp
   cli/inspect_command.cpp
   workflow/accuracy.cpp
+  workflow/derived_sizes.cpp
+  workflow/names.cpp
+  workflow/parameters.cpp
+  workflow/tolerances.cpp
   workflow/workflow.cpp
+  run/cache_dir.cpp
   run/stage_keys.cpp
   run/stage_cache.cpp
   run/interrupt.cpp

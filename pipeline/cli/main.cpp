@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tbb/global_control.h>
 
+#include "cli/common_options.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/inspect_command.hpp"
 #include "cli/packing_command.hpp"
@@ -35,8 +36,6 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("greenpack ") + gp::version_string);
   app.require_subcommand(1);
   int threads = 0;
-  app.add_option("--threads", threads, "Worker threads for the whole process (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
   std::unique_ptr<tbb::global_control> thread_cap;
   app.parse_complete_callback([&] {
     if (threads > 0) {
@@ -51,6 +50,7 @@ int main(int argc, char** argv) {
   gp::cli::add_run_command(app);
   gp::cli::add_inspect_command(app);
   gp::cli::add_render_command(app);
+  gp::cli::add_global_options(app, threads);
 
   using namespace gp::cli;
   try {

@@ -11,8 +11,8 @@ struct FileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A stage file (run/stage_cache.hpp) that is intact but was stored for other parameters: its
-// `cache_key` attribute is not the key it was looked up with.
+// A stage file (run/stage_cache.hpp) that is intact but was stored for other parameters: the
+// key recomputed from its parameter record is not the key it was looked up under.
 struct CacheMismatch : FileError {
   using FileError::FileError;
 };

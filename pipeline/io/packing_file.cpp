@@ -3,6 +3,7 @@
 #include "greenpack/version.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/packing_checks.hpp"
+#include "io/parameter_record.hpp"
 
 namespace gp::io {
 namespace {
@@ -10,41 +11,23 @@ namespace {
 using i64 = std::int64_t;
 
 void write_spec(H5::Group& g, const PackingSpec& s) {
-  set_attr(g, "cells", i64{s.cells});
-  set_attr(g, "phi", s.phi);
-  set_attr(g, "k", s.k);
-  set_attr(g, "removed", static_cast<i64>(s.remove));
-  set_attr(g, "seed", static_cast<i64>(s.seed));
-  set_attr(g, "f_tol", s.fire.f_tol);
-  set_attr(g, "max_steps", static_cast<i64>(s.fire.max_steps));
-  set_attr(g, "dt_start", s.fire.dt_start);
-  set_attr(g, "dt_max", s.fire.dt_max);
-  set_attr(g, "dt_min", s.fire.dt_min);
-  set_attr(g, "skin", s.fire.skin);
-  set_attr(g, "newton_below", s.fire.newton.start_below);
+  Workflow w;
+  w.packing = s;
+  write_parameter_record(g, Stage::packing, w);
 }
 
 PackingSpec read_spec(const H5::Group& g) {
-  PackingSpec s;
-  s.cells = static_cast<int>(get_int(g, "cells"));
-  s.phi = get_double(g, "phi");
-  s.k = get_double(g, "k");
-  s.remove = static_cast<std::size_t>(get_int(g, "removed"));
-  s.seed = static_cast<std::uint64_t>(get_int(g, "seed"));
-  s.fire.f_tol = get_double(g, "f_tol");
-  s.fire.max_steps = static_cast<std::size_t>(get_int(g, "max_steps"));
-  s.fire.dt_start = get_double(g, "dt_start");
-  s.fire.dt_max = get_double(g, "dt_max");
-  s.fire.dt_min = get_double(g, "dt_min");
-  s.fire.skin = get_double(g, "skin");
+  Workflow w;
   // Files written before the Newton finish were relaxed by FIRE alone.
-  s.fire.newton.start_below = has_attr(g, "newton_below") ? get_double(g, "newton_below") : 0.0;
-  return s;
+  w.packing.fire.newton.start_below = 0.0;
+  read_parameter_record(g, Stage::packing, w,
+                        {"cells", "phi", "k", "removed", "seed", "f_tol", "max_steps", "dt_start", "dt_max", "dt_min", "skin"});
+  return w.packing;
 }
 
 }  // namespace
 
-void write_packing_file(const std::filesystem::path& path, const RelaxedPacking& rp, const std::string& cache_key) {
+void write_packing_file(const std::filesystem::path& path, const RelaxedPacking& rp) {
   write_atomically(path, [&](H5::H5File& file) {
     H5::Group g = file.createGroup("/packing");
     const std::size_t n = rp.packing.size();
@@ -69,7 +52,6 @@ void write_packing_file(const std::filesystem::path& path, const RelaxedPacking&
     set_attr(g, "f_av", rp.stats.f_av);
     set_attr(g, "mean_overlap", rp.stats.mean_overlap);
     set_attr(g, "max_overlap", rp.stats.max_overlap);
-    if (!cache_key.empty()) set_attr(g, "cache_key", cache_key);
   });
 }
 
@@ -82,9 +64,6 @@ RelaxedPacking read_packing_file(const std::filesystem::path& path, const Packin
     const H5::Group g = file.openGroup("packing");
     if (get_string(g, "format") != packing_format)
       throw FileError(where(g) + ": format '" + get_string(g, "format") + "' is not " + packing_format);
-    if (!options.cache_key.empty() &&
-        (!has_attr(g, "cache_key") || get_string(g, "cache_key") != options.cache_key))
-      throw CacheMismatch(where(g) + ": stored for other parameters (its cache_key differs)");
     RelaxedPacking rp;
     rp.spec = read_spec(g);
     rp.packing.box.L = get_double(g, "L");
@@ -93,8 +72,16 @@ RelaxedPacking read_packing_file(const std::filesystem::path& path, const Packin
     rp.packing.diameters = read_matrix(g, "diameters", 1, &drows);
     if (rows != drows || static_cast<i64>(rows) != get_int(g, "N"))
       throw FileError(where(g) + ": positions, diameters and N disagree on the particle count");
+    // The recorded parameters the checks below use: the forces (k, skin) and the equilibrium
+    // test (f_tol). A NaN or negative k would otherwise read as "not rigid" or "not relaxed".
+    Workflow parameters;
+    parameters.packing = rp.spec;
+    for (const char* name : {"packing.k", "relax.f_tol", "relax.skin"}) {
+      const ParameterSpec& p = *find_parameter(name);
+      const std::optional<RangeProblem> bad = range_problem(p, p.get(parameters), {});
+      if (bad) throw FileError(where(g) + ": " + std::string(p.attribute) + bad->element + ": " + bad->problem);
+    }
     try {
-      rp.spec.validate();
       validate(rp.packing);
     } catch (const std::invalid_argument& e) {
       throw FileError(where(g) + ": " + e.what());

@@ -9,16 +9,13 @@ namespace gp::io {
 
 inline constexpr const char* packing_format = "greenpack-packing/1";
 
-// Atomic write (atomic_file.hpp). A non-empty `cache_key` (the stage key's text,
-// run/stage_keys.hpp) is stored as the attribute `cache_key`, for the stage cache.
-void write_packing_file(const std::filesystem::path& path, const RelaxedPacking& packing,
-                        const std::string& cache_key = {});
+// Atomic write (atomic_file.hpp), with the packing stage's parameter record
+// (io/parameter_record.hpp), from which the stage cache recomputes the file's key.
+void write_packing_file(const std::filesystem::path& path, const RelaxedPacking& packing);
 
 struct PackingReadOptions {
   // Refuse a packing whose measured max|F| is not below its own f_tol (packing_checks.hpp).
   bool require_equilibrium = true;
-  // Non-empty: the file's `cache_key` must be exactly this (CacheMismatch otherwise).
-  std::string cache_key;
 };
 
 // Reads and checks a packing file: format, types (float64), shapes, the recorded parameters

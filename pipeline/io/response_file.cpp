@@ -2,6 +2,7 @@
 
 #include "greenpack/version.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/parameter_record.hpp"
 
 namespace gp::io {
 namespace {
@@ -42,7 +43,7 @@ const char* face_names[6] = {"px", "mx", "py", "my", "pz", "mz"};
 
 void write_response_file(const std::filesystem::path& path, const ResponseResult& result,
                          const ResponseSpec& spec, const RelaxedPacking& rp,
-                         const std::string& packing_path, const std::string& cache_key) {
+                         const std::string& packing_path) {
   write_atomically(path, [&](H5::H5File& file) {
     H5::Group g = file.createGroup("/response");
     set_attr(g, "format", std::string(response_format));
@@ -51,18 +52,16 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
     set_attr(g, "N", static_cast<i64>(rp.packing.size()));
     set_attr(g, "L", rp.packing.box.L);
     set_attr(g, "source", static_cast<i64>(result.centre));
-    set_attr(g, "radius", spec.radius);
     set_attr(g, "slab", result.slab);
-    set_attr(g, "pixel", spec.pixel);
-    set_attr(g, "strip", spec.strip);
-    set_attr(g, "gaussian_width", spec.gaussian_width);
-    set_attr(g, "cg_rel_tol", spec.cg.rel_tol);
-    set_attr(g, "f_tol", spec.fire.f_tol);
+    Workflow parameters;
+    parameters.response = spec;
+    write_parameter_record(g, Stage::response, parameters);
     set_attr(g, "runs", static_cast<i64>(result.runs.size()));
-    if (!cache_key.empty()) set_attr(g, "cache_key", cache_key);
+    parameters.packing = rp.spec;
+    H5::Group packing = g.createGroup("packing");
+    write_parameter_record(packing, Stage::packing, parameters);
     std::vector<double> sources(result.sources.begin(), result.sources.end());
     write_matrix(g, "sources", sources, sources.size(), 1);
-    write_matrix(g, "depths", spec.depths, spec.depths.size(), 1);
     for (std::size_t r = 0; r < result.runs.size(); ++r) {
       const ResponseRun& run = result.runs[r];
       H5::Group rg = g.createGroup("run_" + std::to_string(r));
@@ -124,15 +123,17 @@ H5::Group open_child(const H5::Group& g, const std::string& name) {
 
 }  // namespace
 
-ResponseResult read_response_summary(const std::filesystem::path& path, const std::string& cache_key) {
+ResponseResult read_response_summary(const std::filesystem::path& path, Workflow* parameters) {
   H5::H5File file = open_for_reading(path);
   if (!has_group(file, "response")) throw FileError(path.string() + ": no /response group (not a response file)");
   try {
     const H5::Group g = file.openGroup("response");
     if (get_string(g, "format") != response_format)
       throw FileError(where(g) + ": format is not " + std::string(response_format));
-    if (!cache_key.empty() && (!has_attr(g, "cache_key") || get_string(g, "cache_key") != cache_key))
-      throw CacheMismatch(where(g) + ": stored for other parameters (its cache_key differs)");
+    if (parameters) {
+      read_parameter_record(g, Stage::response, *parameters, {});
+      if (has_group(g, "packing")) read_parameter_record(g.openGroup("packing"), Stage::packing, *parameters, {});
+    }
     ResponseResult result;
     for (double s : read_matrix(g, "sources", 1, nullptr)) result.sources.push_back(static_cast<std::size_t>(s));
     result.centre = static_cast<std::size_t>(get_int(g, "source"));

@@ -36,7 +36,7 @@ std::vector<RealisationPtr> plan(const Workflow& w, const RunOptions& o) {
       u->spec.remove = w.configs[c].removed;
       u->spec.seed = realisation_seed(w.seed, w.configs[c].removed, r);
       u->spec.fire.cancel = &interrupt_flag();
-      u->label = w.configs[c].name + ", realisation " + std::to_string(r) + ", seed " + std::to_string(u->spec.seed);
+      u->label = w.configs[c].name + ", realisation " + std::to_string(r);
       u->packing_key = packing_key(u->spec);
       u->packing_path = o.cache_dir / ("packing-" + u->packing_key.hash + ".h5");
       if (w.respond) {
@@ -151,10 +151,19 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
   response.cg.cancel = &interrupt_flag();
   StageRunner stage(progress);
   auto read_packing = [](Realisation& u) {
-    return [&u](const std::filesystem::path& f) { u.relaxed = io::read_packing_file(f, {true, u.packing_key.text}); };
+    return [&u](const std::filesystem::path& f) {
+      RelaxedPacking rp = io::read_packing_file(f);
+      require_same_key(f, packing_key(rp.spec), u.packing_key);
+      u.relaxed = std::move(rp);
+    };
   };
   auto read_response = [](Realisation& u) {
-    return [&u](const std::filesystem::path& f) { u.response = io::read_response_summary(f, u.response_key.text); };
+    return [&u](const std::filesystem::path& f) {
+      Workflow stored;
+      ResponseResult r = io::read_response_summary(f, &stored);
+      require_same_key(f, response_key(packing_key(stored.packing), stored.response), u.response_key);
+      u.response = std::move(r);
+    };
   };
 
   using Node = tbb::flow::function_node<RealisationPtr, RealisationPtr>;
@@ -186,7 +195,7 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
       if (claimed == "cached") u->defected = Packing{};
       if (!claimed.empty()) return claimed;
       u->relaxed = relax_packing(std::move(u->defected), u->spec, u->label);
-      cache.store([&] { io::write_packing_file(u->packing_path, u->relaxed, u->packing_key.text); });
+      cache.store([&] { io::write_packing_file(u->packing_path, u->relaxed); });
       u->packing_lock.reset();
       return "computed";
     });
@@ -213,8 +222,7 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
       if (u->outcome["perturb"] == "cached") return "cached";
       map_response(u->response, u->relaxed, response);
       cache.store([&] {
-        io::write_response_file(u->response_path, u->response, response, u->relaxed, u->packing_path.string(),
-                                u->response_key.text);
+        io::write_response_file(u->response_path, u->response, response, u->relaxed, u->packing_path.string());
       });
       u->response_lock.reset();
       for (ResponseRun& run : u->response.runs) {  // the ensemble needs the maps only

@@ -1,5 +1,8 @@
 #include "run/stage_cache.hpp"
 
+#include <sstream>
+#include <vector>
+
 #include "io/file_errors.hpp"
 
 namespace gp {
@@ -7,7 +10,27 @@ namespace {
 
 std::filesystem::path lock_path(const std::filesystem::path& file) { return file.string() + ".lock"; }
 
+// The space-separated words of a key's text ("name=value"), for the first that differs.
+std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
 }  // namespace
+
+void require_same_key(const std::filesystem::path& file, const StageKey& stored, const StageKey& expected) {
+  if (stored.text == expected.text) return;
+  const std::vector<std::string> a = words(stored.text), b = words(expected.text);
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  std::string detail;
+  if (i < a.size() && i < b.size())
+    detail = ": the file has " + a[i] + ", this run " + b[i];
+  throw io::CacheMismatch(file.string() + ": stored for other parameters (its parameter record gives the key " +
+                          stored.hash + ", not " + expected.hash + detail + ")");
+}
 
 StageCache::StageCache(std::filesystem::path folder, Warn warn) : folder_(std::move(folder)), warn_(std::move(warn)) {
   std::error_code ec;

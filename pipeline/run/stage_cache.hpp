@@ -3,9 +3,9 @@
 // folder under their keys (stage_keys.hpp), shared by reruns, resumed runs, other workflows
 // and concurrent runs (docs/concurrency.md).
 //
-// - Integrity. Each file stores its key's text (`cache_key`); a file is used only if it reads
-//   back intact (HDF5 checksums and the readers' checks, a packing's equilibrium included) and
-//   was stored under the same key. Otherwise one warning names the file and the stage is
+// - Integrity. A file is used only if it reads back intact (HDF5 checksums and the readers'
+//   checks, a packing's equilibrium included) and the key recomputed from its parameter record
+//   (io/parameter_record.hpp) is the one it was looked up under (require_same_key). Otherwise one warning names the file and the stage is
 //   computed again, replacing it. Truncated, empty and foreign files are treated alike.
 // - Concurrency. A process computes an entry only while it holds the entry's lock
 //   (io/file_lock.hpp, FILE.lock beside it), and looks for the file again once it has the lock,
@@ -20,8 +20,13 @@
 #include <string>
 
 #include "io/file_lock.hpp"
+#include "run/stage_keys.hpp"
 
 namespace gp {
+
+// Throws io::CacheMismatch naming `file` and the first parameter that differs unless the key
+// recomputed from the file's parameter record (`stored`) is `expected`.
+void require_same_key(const std::filesystem::path& file, const StageKey& stored, const StageKey& expected);
 
 class StageCache {
  public:

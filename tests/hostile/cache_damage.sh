@@ -4,7 +4,7 @@
 # Covered: flipped bits across each cached packing and response (HDF5 checksums), a packing
 # of another seed under this seed's name, truncated, empty and foreign files. Two threads,
 # so workers read the files: no HDF5 error stack may reach stderr.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 
 tiny_workflow w.toml
 run() {  # NAME: rerun over cache/, expecting success
@@ -45,7 +45,8 @@ done
 restore
 cp "${packings[1]}" "${packings[0]}"
 run swapped
-expect_err swapped "cache_key differs"
+expect_err swapped "stored for other parameters"
+expect_err swapped "seed="
 damaged_and_replaced swapped "${packings[0]}"
 
 # Truncated, empty and foreign files, each recomputed and replaced.

@@ -3,7 +3,7 @@
 # finds every stage cached), or into two folders sharing a cache (each cache entry is computed
 # by whichever run takes its lock first). Either way each packing and response is computed
 # once, both runs succeed with the same results, and no temporary file is left.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 
 tiny_workflow w.toml
 sed -i 's/cells = 3/cells = 7/; s/configs = .*/configs = { C2 = 70, C6 = 280 }/; s/realisations = 2/realisations = 3/' w.toml

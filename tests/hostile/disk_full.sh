@@ -4,7 +4,7 @@
 # and no crash (the HDF5 writer used to segfault while unwinding). The size limit (ulimit -f,
 # EFBIG) needs no privileges; the full disk (ENOSPC, "No space left on device") needs a tmpfs,
 # mounted when this runs as root and allowed to.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 
 tiny_workflow w.toml
 gp first run w.toml --out out --cache cache --quiet

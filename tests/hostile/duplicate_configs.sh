@@ -2,7 +2,7 @@
 # Two configurations with the same M are the same work (the same seeds, packings and
 # responses): it is done once, the second configuration takes the first's results, and no
 # two writers share a temporary file. Several runs, since a collision used to be random.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 
 tiny_workflow w.toml
 sed -i 's/configs = .*/configs = { A = 20, B = 20 }/; s/realisations = 2/realisations = 3/' w.toml

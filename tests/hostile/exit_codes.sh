@@ -2,7 +2,7 @@
 # docs/exit-codes.md is the one table of exit statuses: it lists exactly the codes of
 # pipeline/cli/exit_codes.hpp, and each code is what greenpack returns in a case of its row,
 # for `packing` and for `run` alike.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 
 doc=$(grep -E '^\| [0-9]+ \|' "$SOURCE_DIR/docs/exit-codes.md" | cut -d'|' -f2 | tr -d ' ' | sort -n | xargs)
 code=$(grep -oE '= [0-9]+,' "$SOURCE_DIR/pipeline/cli/exit_codes.hpp" | tr -dc '0-9\n' | sort -n | xargs)

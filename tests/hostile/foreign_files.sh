@@ -2,7 +2,7 @@
 # Every foreign or odd input file is a clear error (exit 2 naming the file), never an abort, a
 # crash, a hang or an HDF5 error stack: /packing a dataset or a dangling link, text, an empty
 # file, a directory, a FIFO, a missing file.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 need_tool
 
 "$HOSTILE_H5" packing-as-dataset dataset.h5 || fail "hostile_h5 packing-as-dataset"

@@ -33,7 +33,7 @@ int usage() {
 }
 
 void tamper(const std::string& in, const std::string& out, const std::string& what, double value) {
-  gp::RelaxedPacking rp = gp::io::read_packing_file(in, {.require_equilibrium = false, .cache_key = {}});
+  gp::RelaxedPacking rp = gp::io::read_packing_file(in, {.require_equilibrium = false});
   gp::Packing& p = rp.packing;
   const double L = p.box.L;
   if (what == "noise") {

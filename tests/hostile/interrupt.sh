@@ -2,7 +2,7 @@
 # SIGINT and SIGTERM stop a run within about a second even in the middle of a long relaxation
 # (the solvers read a cancellation flag every step), exit 130, store nothing unfinished, and
 # leave no temporary file; in the figure phase too.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 
 # stop_after SECONDS: waits for $pid, killing it (and failing) if it runs longer.
 stop_after() {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # An output path that resolves to an input is refused (exit 2) before any work, and the input
 # is left as it was: the same name, another spelling of it, a symlink to it, a hard link to it.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 
 tiny_packing in.h5
 before=$(sha256sum < in.h5)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # greenpack never replaces anything that is not a regular file: --out onto a symlink (even to a
 # regular file), a FIFO, a directory or a device node is refused with exit 2 and left as it was.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 
 tiny_packing in.h5
 echo "precious" > target.txt

@@ -3,7 +3,7 @@
 # file whose stored `residual` claims equilibrium while its positions, box or diameters say
 # otherwise is refused (exit 2, the measured residual and the tolerance), as are coincident
 # centres, float32 positions and a negative or NaN k; --relax relaxes it first instead.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 need_tool
 
 tiny_packing good.h5
@@ -39,7 +39,8 @@ for k in -1 nan; do
   "$HOSTILE_H5" set-attr "k$k.h5" k "$k" || fail "hostile_h5 set-attr k $k"
   gp "k$k" respond "k$k.h5" --depths 1.5
   expect_status "k$k" 2
-  expect_err "k$k" "k must be finite and positive"
+  expect_err "k$k" ": k: = "
+  expect_err "k$k" "must lie in"
   reject_err "k$k" "not rigid"
 done
 

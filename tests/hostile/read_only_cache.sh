@@ -2,7 +2,7 @@
 # A cache that cannot be written is used as it is: stages found there are read, the others are
 # computed, and nothing is thrown away: the run succeeds with one warning. As root the cache is
 # a read-only bind mount (root ignores file modes); otherwise its modes are read-only.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 
 tiny_workflow w.toml
 gp first run w.toml --out first --cache cache --quiet

@@ -2,7 +2,7 @@
 # An f_tol below the round-off floor cannot be met: FIRE notices that max|F| stopped
 # decreasing and fails (exit 1) within a few stagnation windows, naming the floor reached and
 # the f_tol, instead of running all of its 1000000 max_steps.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 
 export GP_TIMEOUT=150
 gp floor packing --cells 4 --remove 20 --f-tol 1e-20

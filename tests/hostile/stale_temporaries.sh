@@ -2,7 +2,7 @@
 # Temporary files of writers that died (kill -9) are removed by the next run, in the output
 # folder, its figures/ and the cache; those of a live process and files that only look alike
 # (a user's notes.tmp) are kept.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 
 tiny_workflow w.toml
 gp first run w.toml --out out --cache cache --quiet

@@ -2,7 +2,7 @@
 # A workflow path that is not a small regular file is refused at once (exit 2 naming it):
 # /dev/zero and a FIFO are never read (no hang, no memory exhausted), a directory is not a
 # file, and a file over the 1 MiB limit is refused without being parsed.
-source "$(dirname "$0")/lib.bash" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 
 export GP_TIMEOUT=10
 ulimit -v 4000000  # a reader that does not stop is cut off here rather than by the machine

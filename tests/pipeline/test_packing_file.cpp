@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -7,6 +8,7 @@
 
 #include "io/hdf5_file.hpp"
 #include "io/packing_file.hpp"
+#include "run/stage_cache.hpp"
 
 namespace gp {
 namespace {
@@ -97,7 +99,7 @@ TEST(PackingFile, TheStoredResidualIsCheckedAgainstTheForcesOfTheStoredState) {
     EXPECT_NE(m.find("not in equilibrium"), std::string::npos) << m;
     EXPECT_NE(m.find("f_tol = 1e-13"), std::string::npos) << m;
   }
-  const RelaxedPacking back = io::read_packing_file(path, {.require_equilibrium = false, .cache_key = {}});
+  const RelaxedPacking back = io::read_packing_file(path, {.require_equilibrium = false});
   EXPECT_GT(back.relax.final.max_force, 1e-3);  // ~ k times the 0.05 d shift
   EXPECT_LT(relaxed_residual, 1e-13);
   std::filesystem::remove(path);
@@ -108,7 +110,7 @@ TEST(PackingFile, CoincidentCentresAndBadRecordedParametersAreRefused) {
     const auto path = temp_path("refused.h5");
     io::write_packing_file(path, rp);
     try {
-      io::read_packing_file(path, {.require_equilibrium = false, .cache_key = {}});
+      io::read_packing_file(path, {.require_equilibrium = false});
       ADD_FAILURE() << "accepted, expected " << fragment;
     } catch (const io::FileError& e) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
@@ -122,22 +124,31 @@ TEST(PackingFile, CoincidentCentresAndBadRecordedParametersAreRefused) {
   refused(p, "coincident centres");
   p = good;
   p.spec.k = -1;
-  refused(p, "k must be finite and positive");
+  refused(p, ": k: = ");
   p = good;
   p.spec.k = std::numeric_limits<double>::quiet_NaN();
-  refused(p, "k must be finite and positive");
+  refused(p, ": k: = ");
 }
 
-TEST(PackingFile, AStageFileIsUsedOnlyUnderItsOwnCacheKey) {
+TEST(PackingFile, AStageFileIsUsedOnlyUnderTheKeyOfItsOwnParameterRecord) {
+  // The stage cache recomputes a file's key from its parameter record: it must give back the
+  // key of the parameters the file was written with, bit for bit, and no other.
   const auto path = temp_path("keyed.h5");
-  io::write_packing_file(path, small_packing(), "packing/3 seed=42");
-  EXPECT_NO_THROW(io::read_packing_file(path, {.require_equilibrium = true, .cache_key = "packing/3 seed=42"}));
-  EXPECT_THROW(io::read_packing_file(path, {.require_equilibrium = true, .cache_key = "packing/3 seed=43"}),
-               io::CacheMismatch);
-  io::write_packing_file(path, small_packing());  // no key: not a stage file
-  EXPECT_THROW(io::read_packing_file(path, {.require_equilibrium = true, .cache_key = "packing/3 seed=42"}),
-               io::CacheMismatch);
-  EXPECT_NO_THROW(io::read_packing_file(path));
+  const RelaxedPacking rp = small_packing();
+  io::write_packing_file(path, rp);
+  const StageKey stored = packing_key(io::read_packing_file(path).spec);
+  EXPECT_NO_THROW(require_same_key(path, stored, packing_key(rp.spec)));
+  PackingSpec other = rp.spec;
+  other.seed += 1;
+  try {
+    require_same_key(path, stored, packing_key(other));
+    ADD_FAILURE() << "another seed's key was accepted";
+  } catch (const io::CacheMismatch& e) {
+    EXPECT_NE(std::string(e.what()).find("seed="), std::string::npos) << e.what();
+  }
+  other = rp.spec;
+  other.fire.f_tol = std::nextafter(other.fire.f_tol, 1.0);  // one ulp: still another key
+  EXPECT_THROW(require_same_key(path, stored, packing_key(other)), io::CacheMismatch);
   std::filesystem::remove(path);
 }
 
@@ -160,7 +171,7 @@ TEST(PackingFile, AFlippedBitInTheStoredNumbersIsDetected) {
     std::string damaged = bytes;
     damaged[offset] = static_cast<char>(damaged[offset] ^ 0x20);
     std::ofstream(path, std::ios::binary | std::ios::trunc) << damaged;
-    return io::read_packing_file(path, {.require_equilibrium = false, .cache_key = {}});
+    return io::read_packing_file(path, {.require_equilibrium = false});
   };
   for (std::size_t offset = data_at; offset < data_at + raw.size(); offset += 97)
     EXPECT_THROW(read_flipped(offset), io::FileError) << "offset " << offset;
@@ -180,29 +191,6 @@ TEST(PackingFile, AFlippedBitInTheStoredNumbersIsDetected) {
   }
   EXPECT_GT(detected, 0u);
   std::filesystem::remove(path);
-}
-
-TEST(PackingSpec, OutOfRangeParametersNameTheParameter) {
-  auto message = [](PackingSpec s) {
-    try {
-      s.validate();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  PackingSpec s;
-  s.phi = 1.2;
-  EXPECT_NE(message(s).find("phi"), std::string::npos);
-  s = PackingSpec{};
-  s.remove = s.sites();
-  EXPECT_NE(message(s).find("remove"), std::string::npos);
-  s = PackingSpec{};
-  s.fire.f_tol = -1;
-  EXPECT_NE(message(s).find("f_tol"), std::string::npos);
-  s = PackingSpec{};
-  s.k = 0;
-  EXPECT_NE(message(s).find("k "), std::string::npos);
 }
 
 }  // namespace gp

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 
+#include "io/file_errors.hpp"
 #include "io/response_file.hpp"
+#include "run/stage_cache.hpp"
 #include "kernels/response/linear_response.hpp"
 #include "stages/response_stage.hpp"
 
@@ -92,16 +94,9 @@ TEST(ResponseStage, SharedStateGivesTheBitsOfSeparateCalls) {
   }
 }
 
-TEST(ResponseStage, BadParametersAndUnrelaxedPackingsAreRejected) {
-  ResponseSpec spec = small_spec();
-  spec.depths = {small_c().packing.box.L};  // beyond L/2
-  EXPECT_NE(message_of(small_c(), spec).find("depth"), std::string::npos);
-  spec = small_spec();
-  spec.delta_d = {0.0};
-  EXPECT_NE(message_of(small_c(), spec).find("delta_d"), std::string::npos);
-  spec = small_spec();
-  spec.delta_d = {-1e-4};
-  EXPECT_NE(message_of(small_c(), spec).find("delta_d"), std::string::npos);
+// Parameter ranges are the parameter table's (test_parameters.cpp); the stage itself refuses a
+// packing that is not relaxed to its f_tol.
+TEST(ResponseStage, UnrelaxedPackingsAreRejected) {
   RelaxedPacking unrelaxed = small_c();
   unrelaxed.relax.final.max_force = 1e-6;
   EXPECT_NE(message_of(unrelaxed, small_spec()).find("not relaxed"), std::string::npos);
@@ -114,7 +109,15 @@ TEST(ResponseFile, StoresRunsAndReadsTheSummaryBack) {
   const ResponseResult r = compute_response(small_c(), spec, "test");
   const auto path = std::filesystem::temp_directory_path() / ("greenpack-resp-" + std::to_string(::getpid()) + ".h5");
   io::write_response_file(path, r, spec, small_c(), "packing.h5");
-  const ResponseResult back = io::read_response_summary(path);
+  Workflow stored;
+  const ResponseResult back = io::read_response_summary(path, &stored);
+  // The two parameter records give back the stage key of what was computed (the stage cache's
+  // integrity check), and a response of another packing has another key.
+  const StageKey key = response_key(packing_key(small_c().spec), spec);
+  EXPECT_NO_THROW(require_same_key(path, response_key(packing_key(stored.packing), stored.response), key));
+  PackingSpec other = small_c().spec;
+  other.seed += 1;
+  EXPECT_THROW(require_same_key(path, response_key(packing_key(other), stored.response), key), io::CacheMismatch);
   ASSERT_EQ(back.runs.size(), 1u);
   EXPECT_EQ(back.sources, r.sources);
   EXPECT_EQ(back.centre, r.centre);

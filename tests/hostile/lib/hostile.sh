@@ -1,12 +1,23 @@
-# Helpers shared by the hostile cases (CMakeLists.txt here says how they are run). Sourced as
-#   source "$(dirname "$0")/lib.bash" "$@"
-# with the case's arguments GREENPACK_BINARY SCRATCH_DIR; it enters an emptied SCRATCH_DIR.
+# Helpers shared by every hostile case (../CMakeLists.txt says how they are run). Sourced as
+#   source "$(dirname "$0")/lib/hostile.sh" "$@"
+# with the case's arguments GREENPACK_BINARY SCRATCH_DIR. It enters an emptied SCRATCH_DIR,
+# keeps the default stage cache inside it ($XDG_CACHE_HOME), and caps the address space so that
+# a greenpack that tries to allocate an absurd size fails at once instead of swapping.
+# Variables: GP (alias G) the binary, SCRATCH (alias S), SOURCE_DIR the repository, WORKFLOWS
+# its workflows/, HOSTILE_H5 the hostile_h5 tool. Two styles of check, use either:
+#   gp NAME ARGS... then expect_status NAME CODE, expect_err NAME TEXT, reject_err NAME TEXT;
+#   expect CODE CMD... then says TEXT (on the last command's output), absent PATH...
 set -uo pipefail
 GP=$(realpath "$1")
 SCRATCH=$2
-SOURCE_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+G=$GP
+S=$SCRATCH
+SOURCE_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
+WORKFLOWS=$SOURCE_DIR/workflows
 HOSTILE_H5=${GREENPACK_HOSTILE_H5:-}
 rm -rf "$SCRATCH" && mkdir -p "$SCRATCH" && cd "$SCRATCH" || exit 1
+export XDG_CACHE_HOME=$SCRATCH/xdg-cache
+ulimit -v 8000000
 
 fail() { echo "hostile: FAIL: $*" >&2; exit 1; }
 skip() { echo "hostile: skipped: $*" >&2; exit 77; }
@@ -23,6 +34,22 @@ gp() {
 # expect_status NAME CODE: the last gp NAME exited with CODE.
 expect_status() {
   [[ $status == "$2" ]] || fail "$1: exit status $status, expected $2; stderr: $(head -c 1500 "$1.err")"
+}
+# expect CODE CMD...: runs CMD (stdout and stderr in $LOG), fails unless it exits with CODE.
+LOG=$SCRATCH/.command-output
+expect() {
+  local want=$1
+  shift
+  "$@" > "$LOG" 2>&1
+  local got=$?
+  [[ $got == "$want" ]] || fail "exit $got, not $want: $* ($(head -c 600 "$LOG"))"
+}
+# says TEXT: the output of the last `expect` contains TEXT.
+says() { grep -qF -- "$1" "$LOG" || fail "output lacks '$1': $(head -c 600 "$LOG")"; }
+# absent PATH...: none of the paths exists.
+absent() {
+  local p
+  for p in "$@"; do [[ ! -e $p ]] || fail "$p was written"; done
 }
 # expect_err NAME TEXT / reject_err NAME TEXT: stderr of NAME has / lacks TEXT (any case).
 expect_err() { grep -qiF -- "$2" "$1.err" || fail "$1: stderr lacks '$2': $(head -c 1500 "$1.err")"; }
