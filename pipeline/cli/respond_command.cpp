@@ -9,9 +9,11 @@
 #include "cli/common_options.hpp"
 #include "cli/parameter_flags.hpp"
 #include "cli/report.hpp"
+#include "io/output_path.hpp"
 #include "io/packing_file.hpp"
 #include "io/response_file.hpp"
 #include "run/ensemble.hpp"
+#include "run/interrupt.hpp"
 #include "workflow/derived_sizes.hpp"
 #include "workflow/tolerances.hpp"
 
@@ -21,6 +23,7 @@ namespace {
 struct RespondOptions {
   std::string packing;
   std::string out;
+  bool relax = false;  // relax the packing (to its f_tol, or a tighter --f-tol) before the response
   bool json = false;
   std::unique_ptr<ParameterFlags> flags;  // the response parameters (workflow/parameters.hpp)
 };
@@ -60,8 +63,21 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& out) {
   return {{"source", r.centre}, {"sources", r.sources.size()}, {"slab", r.slab}, {"runs", runs}, {"out", out}};
 }
 
+// --relax: the packing is relaxed with FIRE to `target`'s f_tol unless it meets it already.
+void relax_first(RelaxedPacking& rp, const PackingSpec& target, const std::string& path) {
+  const double before = rp.relax.final.max_force;
+  if (before < target.fire.f_tol) return;
+  PackingSpec spec = target;
+  spec.fire.cancel = &interrupt_flag();
+  rp = relax_packing(std::move(rp.packing), spec, path + ", --relax");
+  std::cerr << "greenpack: relaxed " << path << " first (--relax): max|F| " << before << " -> "
+            << rp.relax.final.max_force << " in " << rp.relax.iterations << " FIRE steps\n";
+}
+
 void run(RespondOptions& o) {
-  const RelaxedPacking rp = io::read_packing_file(o.packing);
+  if (!o.out.empty()) io::check_output_path(o.out, {o.packing});
+  // Without --relax, a packing out of equilibrium at its own f_tol is refused (FileError, exit 2).
+  RelaxedPacking rp = io::read_packing_file(o.packing, {.require_equilibrium = !o.relax});
   // The response parameters by the rules of a workflow's (workflows/README.md): flags as given,
   // the others from the preset (--accuracy, default "default") or their defaults, ranges
   // relative to this packing's box, the re-relaxation tolerance by the one rule of `run`.
@@ -76,13 +92,18 @@ void run(RespondOptions& o) {
   box.L_of = "the packing's box";
   box.sites = rp.spec.sites();
   o.flags->apply(w, preset, box);
-  w.response.fire = rp.spec.fire;
-  w.response.fire.skin = std::get<double>(default_value(*find_parameter("relax.skin"), preset));
   ToleranceInputs tolerances{std::nullopt, o.flags->origin("perturb.f_tol"), {o.packing, "f_tol"}, "the packing's f_tol"};
   if (const auto f = o.flags->value("perturb.f_tol")) tolerances.rerelax = std::get<double>(*f);
+  // --relax relaxes the packing to a tighter --f-tol too, which then is the packing's f_tol.
+  if (o.relax && tolerances.rerelax) w.packing.fire.f_tol = std::min(w.packing.fire.f_tol, *tolerances.rerelax);
+  w.response.fire = w.packing.fire;
+  w.response.fire.skin = std::get<double>(default_value(*find_parameter("relax.skin"), preset));
   resolve_response_tolerances(w, preset, tolerances);
   check_response_sizes(w.response, {rp.packing.box.L}, [&](std::string_view key) { return o.flags->origin(key); });
-  const ResponseSpec& spec = w.response;
+  if (o.relax) relax_first(rp, w.packing, o.packing);
+  ResponseSpec& spec = w.response;
+  spec.fire.cancel = &interrupt_flag();
+  spec.cg.cancel = &interrupt_flag();
   const ResponseResult result = compute_response(rp, spec, o.packing);
   if (!o.out.empty()) io::write_response_file(o.out, result, spec, rp, o.packing);
   const nlohmann::json j = summary_json(result, o.out);
@@ -107,6 +128,9 @@ void add_respond_command(CLI::App& app) {
   cmd->add_option("packing", o->packing, "Packing file (from `greenpack packing --out`)")->required();
   o->flags = std::make_unique<ParameterFlags>(*cmd, respond_command);
   cmd->add_option("--out", o->out, "Response file to write (HDF5; default: none)")->check(non_empty_path());
+  cmd->add_flag("--relax", o->relax,
+                "Relax the packing with FIRE to its f_tol (or a tighter --f-tol) first; without it a packing out of "
+                "equilibrium is refused");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
   cmd->callback([o] { run(*o); });
 }

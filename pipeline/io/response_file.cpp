@@ -57,6 +57,9 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
     parameters.response = spec;
     write_parameter_record(g, Stage::response, parameters);
     set_attr(g, "runs", static_cast<i64>(result.runs.size()));
+    parameters.packing = rp.spec;
+    H5::Group packing = g.createGroup("packing");
+    write_parameter_record(packing, Stage::packing, parameters);
     std::vector<double> sources(result.sources.begin(), result.sources.end());
     write_matrix(g, "sources", sources, sources.size(), 1);
     for (std::size_t r = 0; r < result.runs.size(); ++r) {
@@ -120,13 +123,17 @@ H5::Group open_child(const H5::Group& g, const std::string& name) {
 
 }  // namespace
 
-ResponseResult read_response_summary(const std::filesystem::path& path) {
+ResponseResult read_response_summary(const std::filesystem::path& path, Workflow* parameters) {
   H5::H5File file = open_for_reading(path);
-  if (!file.nameExists("response")) throw FileError(path.string() + ": no /response group (not a response file)");
+  if (!has_group(file, "response")) throw FileError(path.string() + ": no /response group (not a response file)");
   try {
     const H5::Group g = file.openGroup("response");
     if (get_string(g, "format") != response_format)
       throw FileError(where(g) + ": format is not " + std::string(response_format));
+    if (parameters) {
+      read_parameter_record(g, Stage::response, *parameters, {});
+      if (has_group(g, "packing")) read_parameter_record(g.openGroup("packing"), Stage::packing, *parameters, {});
+    }
     ResponseResult result;
     for (double s : read_matrix(g, "sources", 1, nullptr)) result.sources.push_back(static_cast<std::size_t>(s));
     result.centre = static_cast<std::size_t>(get_int(g, "source"));
@@ -160,7 +167,7 @@ ResponseResult read_response_summary(const std::filesystem::path& path) {
     }
     return result;
   } catch (const H5::Exception& e) {
-    throw FileError(path.string() + ": malformed response file: " + e.getDetailMsg());
+    throw FileError(path.string() + ": malformed response file: " + hdf5_error_text(e));
   }
 }
 

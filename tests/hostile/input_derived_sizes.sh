@@ -1,7 +1,7 @@
 # Sizes derived from the parameters are checked before any work: radial_bin = 1e-19 gave an
 # empty profile with exit 0 (a float to size_t overflow), pixel = 1e-4 or radial_bin = 1e-9
 # asked for tens of GB and died of a bare bad_alloc. Exit 2 naming the key and the size.
-source "$(dirname "$0")/lib/expect.sh" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 workflow() {
   printf 'name = "sizes"\n[packing]\ncells = 3\nconfigs = { C = 1 }\n[perturb]\ndelta_d = 1e-4\n[stress]\ndepths = [1.0]\n%s\n' "$1" >w.toml
 }

@@ -1,6 +1,6 @@
 # Duplicate delta_d values were neither rejected nor merged (20000 copies ran past 90 s):
 # a list value must be distinct, checked at parse time.
-source "$(dirname "$0")/lib/expect.sh" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 list=$(printf '1e-4, %.0s' {1..20000})
 printf 'name = "dup"\n[packing]\ncells = 3\nconfigs = { C = 1 }\n[perturb]\ndelta_d = [%s1e-3]\n[stress]\ndepths = [1.0]\n' "$list" >w.toml
 expect 2 timeout -k 5 20 "$G" run w.toml --quiet --out out

@@ -1,7 +1,7 @@
 # Tolerances at or above the source force F = k delta_d / 2 gave an identically zero
 # nonlinear response with exit 0. Every tolerance that shapes the response must be at most
 # 1e-3 F (workflows/README.md): exit 2 naming the key and the numbers, before any work.
-source "$(dirname "$0")/lib/expect.sh" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 printf 'name = "soft"\n[packing]\ncells = 3\nk = 1e-6\nconfigs = { C = 1 }\n[perturb]\ndelta_d = 1e-4\nmethod = "nonlinear"\n[stress]\ndepths = [1.0]\n' >soft.toml
 expect 2 "$G" run soft.toml --quiet --out out
 says 'relax.f_tol: = 1e-13 must be at most 0.001 F = 5e-14'

@@ -1,7 +1,7 @@
 # A workflow name or configuration label that is not a safe name (".", "..", a tab, a
 # newline, a slash, empty, too long) is refused before any work with exit 2 and
 # file:line:column; nothing is written, in particular nothing outside results/.
-source "$(dirname "$0")/lib/expect.sh" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 mkdir -p results
 workflow() {  # workflow NAME_TOML CONFIGS_TOML
   printf 'name = %s\n[packing]\ncells = 3\nconfigs = %s\n[perturb]\ndelta_d = 1e-4\n[stress]\ndepths = [1.0]\n' "$1" "$2" >w.toml

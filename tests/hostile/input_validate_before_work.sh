@@ -1,7 +1,7 @@
 # Values that do not fit the box (pixel, strip, slab, Gaussian width beyond their bounds in L,
 # a box too small for the minimum image) were rejected only after relaxing, with exit 1 and
 # no file:line:column. Exit 2 at parse time; nothing is computed or cached.
-source "$(dirname "$0")/lib/expect.sh" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 workflow() {  # cells = 3, M = 1: L = 4.17
   printf 'name = "box"\n[packing]\ncells = %s\nconfigs = { C = %s }\n[perturb]\ndelta_d = 1e-4\n[stress]\ndepths = [%s]\n%s\n' "$1" "$2" "$3" "$4" >w.toml
 }

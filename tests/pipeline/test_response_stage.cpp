@@ -2,7 +2,9 @@
 
 #include <filesystem>
 
+#include "io/file_errors.hpp"
 #include "io/response_file.hpp"
+#include "run/stage_cache.hpp"
 #include "kernels/response/linear_response.hpp"
 #include "stages/response_stage.hpp"
 
@@ -107,7 +109,15 @@ TEST(ResponseFile, StoresRunsAndReadsTheSummaryBack) {
   const ResponseResult r = compute_response(small_c(), spec, "test");
   const auto path = std::filesystem::temp_directory_path() / ("greenpack-resp-" + std::to_string(::getpid()) + ".h5");
   io::write_response_file(path, r, spec, small_c(), "packing.h5");
-  const ResponseResult back = io::read_response_summary(path);
+  Workflow stored;
+  const ResponseResult back = io::read_response_summary(path, &stored);
+  // The two parameter records give back the stage key of what was computed (the stage cache's
+  // integrity check), and a response of another packing has another key.
+  const StageKey key = response_key(packing_key(small_c().spec), spec);
+  EXPECT_NO_THROW(require_same_key(path, response_key(packing_key(stored.packing), stored.response), key));
+  PackingSpec other = small_c().spec;
+  other.seed += 1;
+  EXPECT_THROW(require_same_key(path, response_key(packing_key(other), stored.response), key), io::CacheMismatch);
   ASSERT_EQ(back.runs.size(), 1u);
   EXPECT_EQ(back.sources, r.sources);
   EXPECT_EQ(back.centre, r.centre);
