@@ -132,7 +132,11 @@ ResponseResult read_response_summary(const std::filesystem::path& path, Workflow
       throw FileError(where(g) + ": format is not " + std::string(response_format));
     if (parameters) {
       read_parameter_record(g, Stage::response, *parameters, {});
-      if (has_group(g, "packing")) read_parameter_record(g.openGroup("packing"), Stage::packing, *parameters, {});
+      // Without its packing's record a file cannot be matched to a key: it was written before
+      // response files carried one, and is recomputed rather than compared on defaults.
+      if (!has_group(g, "packing"))
+        throw CacheMismatch(path.string() + ": has no record of its packing's parameters (an older response file)");
+      read_parameter_record(g.openGroup("packing"), Stage::packing, *parameters, {});
     }
     ResponseResult result;
     for (double s : read_matrix(g, "sources", 1, nullptr)) result.sources.push_back(static_cast<std::size_t>(s));
