@@ -35,7 +35,7 @@ greenpack_kernel_layer(interaction
   SOURCES interaction/forces.cpp interaction/contacts.cpp interaction/hessian.cpp
   LINKS greenpack_neighbours)
 greenpack_kernel_layer(stress
-  SOURCES stress/stress.cpp stress/stress_maps.cpp stress/profiles.cpp
+  SOURCES stress/stress.cpp stress/stress_maps.cpp stress/profiles.cpp stress/plane_sum_rule.cpp
   LINKS greenpack_interaction)
 greenpack_kernel_layer(minimise
   SOURCES minimise/conjugate_gradient.cpp minimise/newton_polish.cpp minimise/fire.cpp

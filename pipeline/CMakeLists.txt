@@ -28,6 +28,8 @@ add_library(greenpack_pipeline STATIC
   run/ensemble.cpp
   run/run_workflow.cpp
   run/run_outputs.cpp
+  results/analysis_settings.cpp
+  results/results_json.cpp
 )
 target_include_directories(greenpack_pipeline PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)

@@ -85,6 +85,26 @@ ContactChanges contact_changes(const Packing& before, const NeighbourList& befor
   return {contacts_lost(before, before_nlist, after), contacts_lost(after, after_nlist, before)};
 }
 
+ContactChanges linear_contact_changes(const Packing& p, const NeighbourList& nlist, std::span<const double> u,
+                                      std::span<const double> diameter_rate, const std::vector<bool>& active,
+                                      double delta_d) {
+  ContactChanges out;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t j : nlist.neighbours(i)) {
+      if (j <= i || !active[i] || !active[j]) continue;
+      const Vec3 rij = p.box.separation(p.position(i), p.position(j));
+      const double r = norm(rij);
+      const double overlap = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]) - r;
+      // d(overlap) = d d_ij - n . (u_j - u_i), per unit delta_d.
+      const double rate = HookeanContact::contact_distance(diameter_rate[i], diameter_rate[j]) -
+                          dot(rij, load3(u, j) - load3(u, i)) / r;
+      const double after = overlap + delta_d * rate;
+      out.broken += overlap > 0 && !(after > 0);
+      out.made += !(overlap > 0) && after > 0;
+    }
+  return out;
+}
+
 NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState& state, std::span<const double> rate,
                                      double delta_d, const HookeanContact& contact, const FireParams& fire) {
   if (!(delta_d > 0 && std::isfinite(delta_d))) throw std::invalid_argument("delta_d must be positive");

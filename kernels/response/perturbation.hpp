@@ -37,6 +37,17 @@ struct ContactChanges {
 ContactChanges contact_changes(const Packing& before, const NeighbourList& before_nlist, const Packing& after,
                                const NeighbourList& after_nlist);
 
+// The contacts the linear response would break and make at delta_d: every pair of active
+// particles in the list (contacts and near misses within its skin) whose overlap d_ij - r_ij
+// changes sign when the positions move by delta_d u and the diameters by delta_d
+// diameter_rate, to first order in delta_d. Pairs with a rattler are left out: the linear
+// model holds rattlers still, while in the packing they rearrange freely. The list's skin
+// bounds the gaps it sees: contact_list_skin = 0.01 d covers every closing for relative
+// displacements below 0.01 d (delta_d <= 1e-2 moves neighbours by a few 1e-3 d at most).
+ContactChanges linear_contact_changes(const Packing& p, const NeighbourList& nlist, std::span<const double> u,
+                                      std::span<const double> diameter_rate, const std::vector<bool>& active,
+                                      double delta_d);
+
 struct NonlinearResponse {
   Packing final;                       // relaxed with the inflated diameters
   FireResult relax;

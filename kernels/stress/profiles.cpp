@@ -1,9 +1,8 @@
 #include "kernels/stress/profiles.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -12,65 +11,119 @@
 namespace gp {
 namespace {
 
-void require_map(const StressMap& map) {
-  if (!(map.pixel > 0)) throw std::invalid_argument("map pixel " + format_number(map.pixel) + " must be positive");
-  if (map.value.size() != map.nu * map.nv || map.weight.size() != map.nu * map.nv)
-    throw std::invalid_argument("map value/weight sizes do not match nu x nv = " + std::to_string(map.nu) +
-                                " x " + std::to_string(map.nv));
+void require_spec(const ProfileSpec& s, double L) {
+  if (!(s.depth >= 0 && s.depth <= L / 2))
+    throw std::invalid_argument("depth " + format_number(s.depth) + " must lie in [0, L/2 = " + format_number(L / 2) + "]");
+  if (!(s.slab > 0 && s.slab <= L))
+    throw std::invalid_argument("slab " + format_number(s.slab) + " must lie in (0, L = " + format_number(L) + "]");
+  if (!(s.strip > 0 && s.strip <= L))
+    throw std::invalid_argument("strip " + format_number(s.strip) + " must lie in (0, L = " + format_number(L) + "]");
+  // Beyond L/4 the periodic images of one particle overlap within two widths of each other.
+  if (!(s.width > 0 && s.width <= L / 4))
+    throw std::invalid_argument("coarse-graining width " + format_number(s.width) + " must lie in (0, L/4 = " +
+                                format_number(L / 4) + "]");
 }
 
-// Pools pixel k into profile point `point`: sum W v and sum W; empty pixels carry nothing.
-void pool(const StressMap& map, std::size_t k, std::size_t point, std::vector<double>& sum_wv,
-          std::vector<double>& sum_w) {
-  if (!(map.weight[k] > 0)) return;
-  sum_wv[point] += map.weight[k] * map.value[k];
-  sum_w[point] += map.weight[k];
-}
+// Weighted sums on the grid x_k = (first + k) step. add() spreads one particle at coordinate
+// c (already the right image) over the grid points within the Gaussian's reach.
+class Smoother {
+ public:
+  Smoother(std::ptrdiff_t first, std::size_t n, double width)
+      : first_(first), width_(width), sum_wv_(n, 0.0), sum_w_(n, 0.0) {}
 
-Profile1D finish(std::vector<double> x, const std::vector<double>& sum_wv, std::vector<double> sum_w) {
-  Profile1D p;
-  p.value.resize(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k)
-    p.value[k] = sum_w[k] > 0 ? sum_wv[k] / sum_w[k] : std::numeric_limits<double>::quiet_NaN();
-  p.x = std::move(x);
-  p.weight = std::move(sum_w);
-  return p;
-}
+  void add(double c, double weight, double value) {
+    const double reach = gaussian_reach * width_;
+    const auto lo = static_cast<std::ptrdiff_t>(std::ceil((c - reach) / profile_step)) - first_;
+    const auto hi = static_cast<std::ptrdiff_t>(std::floor((c + reach) / profile_step)) - first_;
+    const auto n = static_cast<std::ptrdiff_t>(sum_w_.size());
+    // Normalised 1D density, so that the weight is a volume per unit length.
+    const double norm = 1.0 / (std::sqrt(2 * std::numbers::pi) * width_);
+    for (std::ptrdiff_t k = std::max<std::ptrdiff_t>(lo, 0); k <= std::min(hi, n - 1); ++k) {
+      const double d = x(static_cast<std::size_t>(k)) - c;
+      if (std::abs(d) > reach) continue;
+      const double g = weight * norm * std::exp(-d * d / (2 * width_ * width_));
+      sum_w_[static_cast<std::size_t>(k)] += g;
+      sum_wv_[static_cast<std::size_t>(k)] += g * value;
+    }
+  }
+
+  Profile1D finish() && {
+    Profile1D p;
+    for (std::size_t k = 0; k < sum_w_.size(); ++k) {
+      p.x.push_back(x(k));
+      p.value.push_back(sum_w_[k] > 0 ? sum_wv_[k] / sum_w_[k] : std::numeric_limits<double>::quiet_NaN());
+    }
+    p.weight = std::move(sum_w_);
+    return p;
+  }
+
+ private:
+  // Integer index times the step, so that index -k gives exactly minus index k.
+  double x(std::size_t k) const { return static_cast<double>(first_ + static_cast<std::ptrdiff_t>(k)) * profile_step; }
+
+  std::ptrdiff_t first_;
+  double width_;
+  std::vector<double> sum_wv_, sum_w_;
+};
+
+// Largest grid index with k step <= L/2.
+std::ptrdiff_t half_points(double L) { return static_cast<std::ptrdiff_t>(std::floor(L / 2 / profile_step)); }
 
 }  // namespace
 
-Profile1D central_cut(const StressMap& map, double strip) {
-  require_map(map);
-  if (!(strip > 0)) throw std::invalid_argument("strip " + format_number(strip) + " must be positive");
-  std::vector<double> x(map.nu), sum_wv(map.nu, 0.0), sum_w(map.nu, 0.0);
-  for (std::size_t i = 0; i < map.nu; ++i) x[i] = map.u_centre(i);
-  bool any_row = false;
-  for (std::size_t j = 0; j < map.nv; ++j) {
-    if (!(std::abs(map.v_centre(j)) < strip / 2)) continue;
-    any_row = true;
-    for (std::size_t i = 0; i < map.nu; ++i) pool(map, j * map.nu + i, i, sum_wv, sum_w);
-  }
-  if (!any_row) throw std::invalid_argument("strip " + format_number(strip) + " contains no pixel row centre");
-  return finish(std::move(x), sum_wv, std::move(sum_w));
+Profile1D coarse_grained_cut(const StressSample& sample, const ProfileSpec& spec) {
+  const double L = sample.box.L;
+  require_spec(spec, L);
+  const std::ptrdiff_t K = half_points(L);
+  Smoother smooth(-K, static_cast<std::size_t>(2 * K + 1), spec.width);
+  std::size_t count = 0;
+  for (Face face : all_faces)
+    for (const SlabParticle& q : slab_particles(sample, face, spec.depth, spec.slab)) {
+      if (!(std::abs(q.v) < spec.strip / 2)) continue;
+      ++count;
+      // u in [-L/2, L/2) and the grid in [-L/2, L/2]: image m is at least (|m| - 1) L away,
+      // so with the reach 5 w <= 1.25 L images up to |m| = 2 can count.
+      for (int m = -2; m <= 2; ++m) smooth.add(q.u + m * L, q.weight, q.sigma);
+    }
+  const double needed = min_strip_particles_per_width * L / spec.width;
+  if (static_cast<double>(count) < needed)
+    throw std::invalid_argument("strip " + format_number(spec.strip) + " holds " + std::to_string(count) +
+                                " particles at depth " + format_number(spec.depth) + " (six faces), fewer than " +
+                                format_number(min_strip_particles_per_width) + " per coarse-graining width (" +
+                                format_number(std::ceil(needed)) + " for w = " + format_number(spec.width) + ")");
+  return std::move(smooth).finish();
 }
 
-Profile1D azimuthal_mean(const StressMap& map, double bin) {
-  require_map(map);
-  if (!(bin > 0)) throw std::invalid_argument("bin " + format_number(bin) + " must be positive");
-  const double inscribed = std::min({-map.u_min(), map.u_max(), -map.v_min(), map.v_max()});
-  const double rings_real = std::floor(inscribed / bin);
-  if (!(rings_real >= 1))
-    throw std::invalid_argument("bin " + format_number(bin) + " exceeds the map's inscribed radius " + format_number(inscribed));
-  const auto rings = static_cast<std::size_t>(rings_real);
-  std::vector<double> x(rings), sum_wv(rings, 0.0), sum_w(rings, 0.0);
-  for (std::size_t k = 0; k < rings; ++k) x[k] = (static_cast<double>(k) + 0.5) * bin;
-  for (std::size_t j = 0; j < map.nv; ++j)
-    for (std::size_t i = 0; i < map.nu; ++i) {
-      const double r = std::hypot(map.u_centre(i), map.v_centre(j));
-      const auto ring = static_cast<std::size_t>(std::floor(r / bin));
-      if (ring < rings) pool(map, j * map.nu + i, ring, sum_wv, sum_w);
+Profile1D coarse_grained_radial(const StressSample& sample, const ProfileSpec& spec) {
+  require_spec(spec, sample.box.L);
+  Smoother smooth(0, static_cast<std::size_t>(half_points(sample.box.L) + 1), spec.width);
+  for (Face face : all_faces)
+    for (const SlabParticle& q : slab_particles(sample, face, spec.depth, spec.slab))
+      smooth.add(std::hypot(q.u, q.v), q.weight, q.sigma);
+  return std::move(smooth).finish();
+}
+
+std::array<double, 3> mean_normal_stress(const StressSample& sample) {
+  if (sample.stress.empty()) throw std::invalid_argument("mean_normal_stress: the sample holds no particle");
+  std::array<double, 3> sum{0, 0, 0};
+  for (const SymTensor& s : sample.stress)
+    for (int a = 0; a < 3; ++a) sum[a] += s[a];
+  for (double& v : sum) v /= static_cast<double>(sample.stress.size());
+  return sum;
+}
+
+double slab_background(const StressSample& sample, double depth, double slab) {
+  const std::array<double, 3> b = mean_normal_stress(sample);
+  double sum_wb = 0, sum_w = 0;
+  for (std::size_t f = 0; f < 6; ++f) {
+    const std::size_t axis = f / 2;  // all_faces: +x, -x, +y, -y, +z, -z
+    for (const SlabParticle& q : slab_particles(sample, all_faces[f], depth, slab)) {
+      sum_wb += q.weight * b[axis];
+      sum_w += q.weight;
     }
-  return finish(std::move(x), sum_wv, std::move(sum_w));
+  }
+  if (!(sum_w > 0)) return std::numeric_limits<double>::quiet_NaN();
+  return sum_wb / sum_w;
 }
 
 void rescale(Profile1D& profile, double h, double F) {

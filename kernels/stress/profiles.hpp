@@ -1,10 +1,23 @@
 #pragma once
-// One-dimensional profiles of a stress map (PROTOCOL.md "Profiles and fits"; docs/maps.md).
+// One-dimensional stress profiles from the particles' true positions (PROTOCOL.md "Profiles
+// and fits"; docs/maps.md, "Profiles").
 //
-// Both reductions pool pixels by their weights, sum(W v) / sum(W), so a profile point is the
-// volume-weighted mean over the particles (or Gaussian weight) behind those pixels, exactly as
-// if they had been binned together. Pixels with zero weight (NaN value) are skipped; a point
-// with no weight is NaN. Units: x in d, value in the map's unit (k/d, or h^2/F after rescale).
+// A profile is a Gaussian coarse-graining of the six face slabs at depth h, evaluated on a
+// regular grid: at grid point x,
+//
+//   sigma(x) = sum_i V_i sigma_i G_w(x - x_i) / sum_i V_i G_w(x - x_i),
+//
+// V_i the particle volume (the sample's weight), sigma_i its sigma^{ee} (e the face's depth
+// direction), x_i its own in-plane coordinate (never a pixel centre), G_w a Gaussian of
+// standard deviation w truncated at gaussian_reach * w. The six faces are pooled, as in
+// six_face_mean. The central cut takes the strip |v_i| < strip/2 and smooths along u only
+// (no weighting in v: the strip selects, as PROTOCOL's "strip |y| < strip/2" reads); the
+// azimuthal profile smooths the in-plane radius r_i = sqrt(u_i^2 + v_i^2) of every slab
+// particle. Pixel maps (stress_maps.hpp) stay for pictures.
+//
+// Units: x in d, value in k/d (k/d times h^2 / F = dimensionless after rescale), weight =
+// sum_i V_i G_w, in d^2 (volume per unit length). Serial, fixed particle order: deterministic.
+#include <array>
 #include <vector>
 
 #include "kernels/stress/stress_maps.hpp"
@@ -13,19 +26,44 @@ namespace gp {
 
 struct Profile1D {
   std::vector<double> x;       // ascending, d
-  std::vector<double> value;   // NaN where weight == 0
-  std::vector<double> weight;  // summed pixel weights behind each point
+  std::vector<double> value;   // NaN where weight == 0 (no particle within reach)
+  std::vector<double> weight;  // sum_i V_i G_w(x - x_i), d^2
 };
 
-// sigma(u): the rows whose centre satisfies |v| < strip/2 (strictly; PROTOCOL default strip
-// 1 d), pooled per column; x = column centres. Rows are whole: with centres at multiples of
-// the pixel p, the cut covers the 2m+1 rows |k| p < strip/2, a band of width (2m+1) p.
-Profile1D central_cut(const StressMap& map, double strip);
+// Grid spacing of every true-position profile, d: a tenth of the smallest sensible width
+// (0.5 d), so that the linear half-height interpolation and the parabolic peak refinement
+// (pipeline/analysis/peaks.hpp) add errors of order step^2 / w^2 ~ 1e-2 of a width at most.
+inline constexpr double profile_step = 0.05;
 
-// sigma(r): pixels pooled by their centre's radius r = sqrt(u^2 + v^2) into rings
-// [k bin, (k+1) bin); x = ring mid-radius (k + 1/2) bin. Only complete rings are kept: those
-// inside the largest circle about (0, 0) that fits in the grid.
-Profile1D azimuthal_mean(const StressMap& map, double bin);
+// A strip must hold, pooled over the six faces, at least this many particles per
+// coarse-graining width on average (count >= min_strip_particles_per_width * L / w); fewer, and
+// most grid points would be the stress of a single particle, so the strip is rejected.
+inline constexpr double min_strip_particles_per_width = 1.0;
+
+struct ProfileSpec {
+  double depth = 0;  // h in [0, L/2], d
+  double slab = 1;   // slab thickness in (0, L], d (as the maps')
+  double strip = 1;  // central-cut strip width in (0, L], d
+  double width = 1;  // Gaussian standard deviation w in (0, L/4], d
+};
+
+// sigma(x) on x = k profile_step, |x| <= L/2 (the periodic cut; x measured from the source
+// axis along the face's u). The Gaussian is periodic (summed over the images u_i + m L), so a
+// particle near +-L/2 counts on both ends. Throws std::invalid_argument naming the parameter
+// for a bad spec, and for a strip that holds fewer than min_strip_particles_per_width * L / w
+// particles ("strip ... holds n particles at depth h ...").
+Profile1D coarse_grained_cut(const StressSample& sample, const ProfileSpec& spec);
+
+// sigma(r) on r = k profile_step, 0 <= r <= L/2, from the slab particles' in-plane radii
+// (minimum image; the strip is not used). Throws as coarse_grained_cut for a bad spec.
+Profile1D coarse_grained_radial(const StressSample& sample, const ProfileSpec& spec);
+
+// The uniform finite-box background of the map at depth h (docs/analysis.md, "Background"):
+// on face e it is Delta W_ee / L^3, the change of the global stress, which mean_normal_stress
+// returns as the mean of the per-particle sigma_i (sum_i sigma_i V = W with V = L^3 / N). The
+// six faces pooled by their slab volumes: sum_f W_f b_f / sum_f W_f. k/d.
+std::array<double, 3> mean_normal_stress(const StressSample& sample);
+double slab_background(const StressSample& sample, double depth, double slab);
 
 // The rescaled profile of PROTOCOL.md: value *= h^2 / F, h the depth (d), F the source force
 // (k d, F = k delta_d / 2 > 0). Weights are unchanged.

@@ -175,14 +175,20 @@ Accumulator side_accumulator(const StressSample& s, const MapGrid& grid) {
                      static_cast<std::size_t>(K + 1));
 }
 
-void add_face(const StressSample& s, Face face, double depth, const MapGrid& grid, Accumulator& acc) {
+std::vector<SlabParticle> select_slab(const StressSample& s, Face face, double depth, double slab) {
   const Frame f = frame_of(face);
+  std::vector<SlabParticle> out;
   for (std::size_t i = 0; i < s.weights.size(); ++i) {
     const FramePoint q = to_frame(s, i, f);
     // Periodic distance to the plane: a slab that crosses L/2 continues on the far side.
-    if (!(std::abs(s.box.minimum_image(q.depth - depth)) < grid.slab / 2)) continue;
-    acc.add(q.u, q.v, q.weight, q.sigma);
+    if (!(std::abs(s.box.minimum_image(q.depth - depth)) < slab / 2)) continue;
+    out.push_back({q.u, q.v, q.weight, q.sigma});
   }
+  return out;
+}
+
+void add_face(const StressSample& s, Face face, double depth, const MapGrid& grid, Accumulator& acc) {
+  for (const SlabParticle& q : select_slab(s, face, depth, grid.slab)) acc.add(q.u, q.v, q.weight, q.sigma);
 }
 
 void add_side(const StressSample& s, Face face, SideAxis horizontal, const MapGrid& grid, Accumulator& acc) {
@@ -234,6 +240,14 @@ StressMap side_view(const StressSample& sample, Face face, SideAxis horizontal, 
   Accumulator acc = side_accumulator(sample, grid);
   add_side(sample, face, horizontal, grid, acc);
   return std::move(acc).finish();
+}
+
+std::vector<SlabParticle> slab_particles(const StressSample& sample, Face face, double depth, double slab) {
+  require_sample(sample);
+  require_depth(depth, sample.box.L);
+  if (!(slab > 0 && slab <= sample.box.L))
+    throw std::invalid_argument("slab " + format_number(slab) + " must lie in (0, L = " + format_number(sample.box.L) + "]");
+  return select_slab(sample, face, depth, slab);
 }
 
 StressMap side_view(const StressSample& sample, const MapGrid& grid) {

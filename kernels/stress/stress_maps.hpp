@@ -99,4 +99,14 @@ StressMap side_view(const StressSample& sample, Face face, SideAxis horizontal, 
 // six_face_mean.
 StressMap side_view(const StressSample& sample, const MapGrid& grid);
 
+// The particles face_map bins: those of face e's slab at depth h (periodic distance to the
+// plane below slab/2), in the face frame, in particle order. Shared with the true-position
+// profiles (profiles.hpp), so that maps and profiles see exactly the same particles.
+struct SlabParticle {
+  double u, v;    // in-plane coordinates relative to the source, minimum image, d
+  double weight;  // the sample's weight, d^3
+  double sigma;   // sigma^{ee}, k/d
+};
+std::vector<SlabParticle> slab_particles(const StressSample& sample, Face face, double depth, double slab);
+
 }  // namespace gp

@@ -1,6 +1,5 @@
 #include "analysis/boussinesq.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -39,26 +38,6 @@ Profile boussinesq_profile(const std::vector<double>& x, double h, double force,
     model.value[i] = images ? boussinesq_stress_periodic(x[i], 0.0, h, force, *images)
                             : boussinesq_stress(x[i], h, force);
   return model;
-}
-
-BoussinesqComparison compare_with_boussinesq(const Profile& data, double h, double force,
-                                             const std::optional<PeriodicImages>& images) {
-  validate_profile(data, 2, "Boussinesq comparison");
-  if (!(force > 0.0)) throw AnalysisError("Boussinesq comparison: F must be positive");
-  const Profile model = boussinesq_profile(data.x, h, force, images);
-  double diff2 = 0.0;
-  double model2 = 0.0;
-  for (std::size_t i = 0; i + 1 < data.x.size(); ++i) {
-    const double dx = data.x[i + 1] - data.x[i];
-    const double d0 = data.value[i] - model.value[i];
-    const double d1 = data.value[i + 1] - model.value[i + 1];
-    diff2 += 0.5 * dx * (d0 * d0 + d1 * d1);
-    model2 +=
-        0.5 * dx * (model.value[i] * model.value[i] + model.value[i + 1] * model.value[i + 1]);
-  }
-  const double data_peak = *std::max_element(data.value.begin(), data.value.end());
-  const double model_peak = *std::max_element(model.value.begin(), model.value.end());
-  return BoussinesqComparison{std::sqrt(diff2 / model2), data_peak / model_peak};
 }
 
 }  // namespace gp::analysis

@@ -5,7 +5,9 @@
 //   sigma = (3 F / (2 pi)) h^3 / (h^2 + r^2)^{5/2}     (k/d for F in k d),
 //
 // whose integral over the plane (2 pi r dr) is F at every depth. The paper compares it with the
-// most disordered packing (Fig. 7), with F = k delta_d / 2 (source_force.hpp).
+// most disordered packing (Fig. 7), with F = k delta_d / 2 (source_force.hpp). No plane of a
+// periodic box carries F for an inflated source (the plane sum rule, docs/analysis.md), so the
+// comparison fits the amplitude (amplitude_fit.hpp) and reports it against F.
 #include <optional>
 #include <vector>
 
@@ -37,18 +39,5 @@ double boussinesq_stress_periodic(double x, double y, double h, double force,
 // with images. Returns a Profile on the same x with no error.
 Profile boussinesq_profile(const std::vector<double>& x, double h, double force,
                            const std::optional<PeriodicImages>& images = std::nullopt);
-
-struct BoussinesqComparison {
-  // sqrt(int (data - model)^2 dx / int model^2 dx), trapezoidal rule on the profile's grid.
-  double relative_l2 = 0.0;
-  // max(data) / max(model), both maxima over the profile's samples.
-  double peak_ratio = 0.0;
-};
-
-// Compares a measured central cut at depth h (x in d, sigma in k/d) with the Boussinesq profile
-// for source force F on the same grid (strip averaging of the cut is not modelled).
-BoussinesqComparison compare_with_boussinesq(
-    const Profile& data, double h, double force,
-    const std::optional<PeriodicImages>& images = std::nullopt);
 
 }  // namespace gp::analysis

@@ -18,52 +18,71 @@ namespace {
 struct Sample {
   double r;
   double h;
-  double target;  // y / F
-  double factor;  // sqrt(weight) / (error / F), or sqrt(weight) without error bars
+  std::size_t depth;  // index of its profile, for per-depth amplitudes
+  double target;      // y / F
+  double factor;      // sqrt(weight) / (scale / F): the error bar, or the depth's scale (raw:
+                      // F, rescaled: F / h^2, per-depth: its peak height)
 };
 
-// Residuals for Eigen's LevenbergMarquardt. Parameters: c', omega and, with a free amplitude,
-// a = A / F (order one, so the LM step and its scaling see comparable parameters).
+// Residuals for Eigen's LevenbergMarquardt. Parameters: c', omega, then the amplitudes as
+// a = A / F (order one, so the LM step and its scaling see comparable parameters): none
+// (fixed by F), one (free) or one per depth.
 struct CwResiduals {
   const std::vector<Sample>& samples;
-  bool free_amplitude;
+  CwAmplitude mode;
+  double kernel_width;
 
   int values() const { return static_cast<int>(samples.size()); }
 
-  // A non-finite parameter or omega = 0 is outside the model: -1 asks LM to stop ("UserAsked").
-  static bool usable(const Eigen::VectorXd& p) { return p.allFinite() && p[1] != 0.0; }
-  double amplitude(const Eigen::VectorXd& p) const { return free_amplitude ? p[2] : 1.0; }
+  // The column of sample s's amplitude, or -1 when it is fixed.
+  Eigen::Index amplitude_column(const Sample& s) const {
+    if (mode == CwAmplitude::fixed_by_force) return -1;
+    return mode == CwAmplitude::free ? 2 : 2 + static_cast<Eigen::Index>(s.depth);
+  }
+  double amplitude(const Eigen::VectorXd& p, const Sample& s) const {
+    const Eigen::Index c = amplitude_column(s);
+    return c < 0 ? 1.0 : p[c];
+  }
+  // A non-finite parameter, omega = 0 or a zero amplitude is outside the model: -1 asks LM to
+  // stop ("UserAsked").
+  bool usable(const Eigen::VectorXd& p) const {
+    if (!p.allFinite() || p[1] == 0.0) return false;
+    for (Eigen::Index c = 2; c < p.size(); ++c)
+      if (p[c] == 0.0) return false;
+    return true;
+  }
 
   int operator()(const Eigen::VectorXd& p, Eigen::VectorXd& f) const {
-    if (!usable(p) || amplitude(p) == 0.0) return -1;
+    if (!usable(p)) return -1;
     for (std::size_t i = 0; i < samples.size(); ++i) {
       const Sample& s = samples[i];
       f[static_cast<Eigen::Index>(i)] =
-          s.factor * (convection_wave_stress(s.r, s.h, amplitude(p), p[0], p[1]) - s.target);
+          s.factor * (convection_wave_stress(s.r, s.h, amplitude(p, s), p[0], p[1], kernel_width) - s.target);
     }
     return 0;
   }
 
   int df(const Eigen::VectorXd& p, Eigen::MatrixXd& J) const {
-    if (!usable(p) || amplitude(p) == 0.0) return -1;
+    if (!usable(p)) return -1;
+    J.setZero();
     for (std::size_t i = 0; i < samples.size(); ++i) {
       const Sample& s = samples[i];
       const auto k = static_cast<Eigen::Index>(i);
-      const ConvectionWaveGradient g = convection_wave_gradient(s.r, s.h, amplitude(p), p[0], p[1]);
+      const ConvectionWaveGradient g = convection_wave_gradient(s.r, s.h, amplitude(p, s), p[0], p[1], kernel_width);
       J(k, 0) = s.factor * g.d_c_prime;
       J(k, 1) = s.factor * g.d_omega;
-      if (free_amplitude) J(k, 2) = s.factor * g.d_amplitude;
+      if (const Eigen::Index c = amplitude_column(s); c >= 0) J(k, c) = s.factor * g.d_amplitude;
     }
     return 0;
   }
 };
 
-std::vector<Sample> collect_samples(std::span<const DepthProfile> depths, double force,
-                                    CwWeighting weighting) {
+std::vector<Sample> collect_samples(std::span<const DepthProfile> depths, double force, const CwFitOptions& o) {
   if (depths.empty()) throw AnalysisError("convection-wave fit: no profiles given");
   const bool with_errors = !depths.front().profile.error.empty();
   std::vector<Sample> samples;
-  for (const DepthProfile& d : depths) {
+  for (std::size_t k = 0; k < depths.size(); ++k) {
+    const DepthProfile& d = depths[k];
     validate_profile(d.profile, 5, "convection-wave fit");
     if (!(d.h > 0.0 && std::isfinite(d.h)))
       throw AnalysisError("convection-wave fit: depth h must be positive and finite");
@@ -74,12 +93,18 @@ std::vector<Sample> collect_samples(std::span<const DepthProfile> depths, double
       throw AnalysisError("convection-wave fit: the profile at h = " + std::to_string(d.h) +
                           " has no positive value, so there is no peak to fit");
     const Eigen::VectorXd inv_err = inverse_errors(d.profile.error, d.profile.x.size());
+    // Without error bars the residual is in units of F (raw sigma), of F / h^2 (the rescaled
+    // profile) or of the depth's own peak height (per-depth normalised); with them, in units
+    // of the error, which is per-depth normalised by itself.
+    const double scale = o.scale == CwScale::raw ? 1.0 : o.scale == CwScale::rescaled ? d.h * d.h : force / y_max;
     for (std::size_t i = 0; i < d.profile.x.size(); ++i) {
       const double y = d.profile.value[i];
-      const double sqrt_w = weighting == CwWeighting::peak ? std::max(y, 0.0) / y_max : 1.0;
+      const double sqrt_w = o.weighting == CwWeighting::peak       ? std::max(y, 0.0) / y_max
+                            : o.weighting == CwWeighting::positive ? (y > 0.0 ? 1.0 : 0.0)
+                                                                   : 1.0;
       if (sqrt_w == 0.0) continue;
-      const double scale = with_errors ? force * inv_err[static_cast<Eigen::Index>(i)] : 1.0;
-      samples.push_back(Sample{d.profile.x[i], d.h, y / force, sqrt_w * scale});
+      const double factor = with_errors ? force * inv_err[static_cast<Eigen::Index>(i)] : scale;
+      samples.push_back(Sample{d.profile.x[i], d.h, k, y / force, sqrt_w * factor});
     }
   }
   return samples;
@@ -136,17 +161,21 @@ CwFit fit_convection_wave_global(std::span<const DepthProfile> depths, double fo
   if (options.max_function_evaluations < 1 || !(options.tolerance > 0.0))
     throw AnalysisError("convection-wave fit: needs max_function_evaluations >= 1, tolerance > 0");
 
-  const std::vector<Sample> samples = collect_samples(depths, force, options.weighting);
-  const bool free_amplitude = options.amplitude == CwAmplitude::free;
-  const Eigen::Index n = free_amplitude ? 3 : 2;
+  if (!(options.kernel_width >= 0.0 && std::isfinite(options.kernel_width)))
+    throw AnalysisError("convection-wave fit: the kernel width must be finite and >= 0");
+  const std::vector<Sample> samples = collect_samples(depths, force, options);
+  const Eigen::Index amplitudes = options.amplitude == CwAmplitude::fixed_by_force ? 0
+                                  : options.amplitude == CwAmplitude::free
+                                      ? 1
+                                      : static_cast<Eigen::Index>(depths.size());
+  const Eigen::Index n = 2 + amplitudes;
   if (static_cast<Eigen::Index>(samples.size()) <= n)
     throw AnalysisError("convection-wave fit: fewer samples than parameters + 1 after weighting");
 
-  CwResiduals residuals{samples, free_amplitude};
-  Eigen::VectorXd p(n);
+  CwResiduals residuals{samples, options.amplitude, options.kernel_width};
+  Eigen::VectorXd p = Eigen::VectorXd::Ones(n);
   p[0] = options.c_prime_start;
   p[1] = options.omega_start;
-  if (free_amplitude) p[2] = 1.0;
 
   Eigen::LevenbergMarquardt<CwResiduals> lm(residuals);
   lm.parameters.maxfev = options.max_function_evaluations;
@@ -154,6 +183,7 @@ CwFit fit_convection_wave_global(std::span<const DepthProfile> depths, double fo
   lm.parameters.xtol = options.tolerance;
   const auto status = lm.minimize(p);
 
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   CwFit fit;
   fit.samples = samples.size();
   fit.iterations = lm.iter > 0 ? static_cast<std::size_t>(lm.iter - 1) : 0;
@@ -162,11 +192,13 @@ CwFit fit_convection_wave_global(std::span<const DepthProfile> depths, double fo
   fit.status = describe(status);
   fit.c_prime = std::abs(p[0]);
   fit.omega = std::abs(p[1]);
-  fit.amplitude = force * (free_amplitude ? p[2] : 1.0);
+  fit.amplitude = options.amplitude == CwAmplitude::per_depth ? nan : force * (amplitudes ? p[2] : 1.0);
+  if (options.amplitude == CwAmplitude::per_depth)
+    for (Eigen::Index c = 2; c < n; ++c) fit.depth_amplitudes.push_back(force * p[c]);
 
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   fit.c_prime_error = fit.omega_error = nan;
-  fit.amplitude_error = free_amplitude ? nan : 0.0;
+  fit.amplitude_error = options.amplitude == CwAmplitude::fixed_by_force ? 0.0 : nan;
+  fit.depth_amplitude_errors.assign(fit.depth_amplitudes.size(), nan);
   fit.residual_norm = nan;
   if (!fit.converged) return fit;
 
@@ -175,7 +207,7 @@ CwFit fit_convection_wave_global(std::span<const DepthProfile> depths, double fo
   residuals(p, r);
   residuals.df(p, J);
   const bool with_errors = !depths.front().profile.error.empty();
-  fit.residual_norm = r.norm() * (with_errors ? 1.0 : force);
+  fit.residual_norm = r.norm() * (with_errors || options.scale != CwScale::raw ? 1.0 : force);
   const auto se = standard_errors(J, r);
   if (!se) {
     fit.converged = false;
@@ -186,7 +218,9 @@ CwFit fit_convection_wave_global(std::span<const DepthProfile> depths, double fo
   }
   fit.c_prime_error = (*se)[0];
   fit.omega_error = (*se)[1];
-  if (free_amplitude) fit.amplitude_error = force * (*se)[2];
+  if (options.amplitude == CwAmplitude::free) fit.amplitude_error = force * (*se)[2];
+  for (std::size_t k = 0; k < fit.depth_amplitude_errors.size(); ++k)
+    fit.depth_amplitude_errors[k] = force * (*se)[2 + static_cast<Eigen::Index>(k)];
   return fit;
 }
 

@@ -5,11 +5,23 @@
 //
 // - Per depth: c', omega (and optionally A) from one profile at depth h.
 // - Global: c' and omega shared by profiles at several depths (the CW form predicts both to be
-//   depth independent), with one amplitude for all depths since the same F drives them.
-// - Amplitude: fixed at A = F (the paper's normalisation) or free (A fitted; its ratio to F then
-//   says how much of the source force the CW form accounts for).
+//   depth independent).
+// - Amplitude: fixed at A = F (the paper's normalisation), free (one A for all depths; its
+//   ratio to F says how much of the source force the CW form accounts for), or per depth (one
+//   A_k each: c', omega then come from the positions and widths of the peaks alone, not from
+//   how their heights fall with depth).
+// - Scale of the residuals without error bars: raw sigma (which falls as 1/h^2 and weights the
+//   depths as h^-4, letting the shallowest decide: the previous global fit), the rescaled
+//   profile sigma h^2 / F, or per depth normalised by its own peak height. Per-depth scale with
+//   per-depth amplitudes puts the depths on an exactly equal footing: multiplying one depth's
+//   data by a constant changes no c', omega.
+// - Smoothing: kernel_width w fits the smoothed form (convection_wave.hpp) of a profile
+//   coarse-grained with a Gaussian of width w, so that c', omega, A are those of the field.
 // - Weighting: residuals are divided by the profile's error bars when it has them (all profiles
-//   of a global fit must agree on having them or not). The peak option multiplies each squared
+//   of a global fit must agree on having them or not), which is per-depth normalised by
+//   itself. The positive option keeps the samples above zero (the peaks above the baseline)
+//   with weight 1 and drops the rest (tension regions the CW form cannot describe). The peak
+//   option multiplies each squared
 //   residual by w = (max(y, 0) / y_max)^2, y_max the maximum of that depth's profile: samples near
 //   the peak tops dominate, the tails and the negative side dips (which the CW form cannot
 //   describe, as the paper notes) count little or nothing. This realises the paper's criterion of
@@ -25,6 +37,7 @@
 #include <cstddef>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "analysis/profile.hpp"
 
@@ -35,8 +48,9 @@ struct DepthProfile {
   Profile profile;  // x: in-plane distance along the cut, d; value: sigma, k/d
 };
 
-enum class CwAmplitude { fixed_by_force, free };
-enum class CwWeighting { uniform, peak };
+enum class CwAmplitude { fixed_by_force, free, per_depth };
+enum class CwScale { raw, rescaled, per_depth };
+enum class CwWeighting { uniform, peak, positive };
 
 struct CwFitOptions {
   // Start values. FCC bonds leave the source at 45 degrees, putting the peaks near r = h.
@@ -44,6 +58,8 @@ struct CwFitOptions {
   double omega_start = 0.3;  // != 0
   CwAmplitude amplitude = CwAmplitude::fixed_by_force;
   CwWeighting weighting = CwWeighting::uniform;
+  CwScale scale = CwScale::raw;  // of the residuals without error bars
+  double kernel_width = 0.0;   // d: the Gaussian the profiles were smoothed with, >= 0
   int max_function_evaluations = 2000;  // LM budget; each accepted step costs >= 1 evaluation
   double tolerance = 1e-12;             // LM ftol and xtol (relative)
 };
@@ -51,11 +67,14 @@ struct CwFitOptions {
 struct CwFit {
   double c_prime = 0.0;        // |c'|: the form is even in c'
   double omega = 0.0;          // |omega|: the form is even in omega
-  double amplitude = 0.0;      // A, k d (= F when fixed)
+  double amplitude = 0.0;      // A, k d (= F when fixed; NaN with per-depth amplitudes)
   double c_prime_error = 0.0;  // standard errors (dimensionless); NaN when not converged
   double omega_error = 0.0;
   double amplitude_error = 0.0;  // k d; 0 when the amplitude is fixed
-  double residual_norm = 0.0;    // |weighted residual|: k/d without error bars, chi with them;
+  std::vector<double> depth_amplitudes;        // A_k, k d, per-depth amplitudes only
+  std::vector<double> depth_amplitude_errors;  // their standard errors
+  double residual_norm = 0.0;    // |weighted residual|: k/d without error bars and raw scale,
+                                 // else in the residuals' own unit (rescaled, per-depth, chi);
                                  // NaN when the LM iteration did not converge
   std::size_t samples = 0;       // samples entering the fit (after dropping zero weights)
   std::size_t iterations = 0;    // accepted LM steps

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "analysis/least_squares.hpp"
+#include "analysis/student_t.hpp"
 
 namespace gp::analysis {
 
@@ -45,28 +46,21 @@ PowerLawFit fit_power_law(const Profile& data) {
                      line.slope_error, line.residual_norm, line.dof};
 }
 
-ScalingVerdict classify_exponent(const PowerLawFit& fit, double n_sigma) {
-  if (!std::isfinite(fit.exponent) || !std::isfinite(fit.exponent_error) ||
-      fit.exponent_error < 0.0)
-    throw AnalysisError("exponent verdict: p or its error is not a finite number");
-  if (!(n_sigma > 0.0)) throw AnalysisError("exponent verdict: n_sigma must be positive");
-  const double tolerance = n_sigma * fit.exponent_error + 1e-9;
-  const bool linear = std::abs(fit.exponent - 1.0) <= tolerance;
-  const bool diffusive = std::abs(fit.exponent - 0.5) <= tolerance;
-  if (linear && diffusive) return ScalingVerdict::ambiguous;
-  if (linear) return ScalingVerdict::anisotropic_elastic;
-  if (diffusive) return ScalingVerdict::hyperbolic;
-  return ScalingVerdict::neither;
-}
-
-std::string_view to_string(ScalingVerdict verdict) {
-  switch (verdict) {
-    case ScalingVerdict::anisotropic_elastic: return "anisotropic elastic (p = 1)";
-    case ScalingVerdict::hyperbolic: return "hyperbolic (p = 1/2)";
-    case ScalingVerdict::ambiguous: return "ambiguous (consistent with p = 1 and p = 1/2)";
-    case ScalingVerdict::neither: return "neither p = 1 nor p = 1/2";
+ExponentTest test_exponent(const PowerLawFit& fit, double target) {
+  ExponentTest out;
+  out.target = target;
+  out.dof = fit.dof;
+  if (fit.dof == 0 || !std::isfinite(fit.exponent) || !std::isfinite(fit.exponent_error) || fit.exponent_error < 0.0)
+    return out;
+  const double gap = fit.exponent - target;
+  if (fit.exponent_error == 0.0) {
+    out.t = std::abs(gap) <= 1e-9 ? 0.0 : std::copysign(INFINITY, gap);
+  } else {
+    out.t = gap / fit.exponent_error;
   }
-  return "unknown verdict";
+  out.p_value = student_t_two_sided_p(out.t, fit.dof);
+  out.verdict = out.p_value < exponent_significance ? "excluded (p < 0.05)" : "consistent with";
+  return out;
 }
 
 }  // namespace gp::analysis

@@ -8,8 +8,9 @@
 // (W or Delta r_peak, in d) and optional one-sigma errors used as weights 1/error^2. At least 3
 // points, so that the residual variance has a degree of freedom. Standard errors follow
 // least_squares.hpp: covariance scaled by the residual variance.
+#include <cmath>
 #include <cstddef>
-#include <string_view>
+#include <string>
 
 #include "analysis/profile.hpp"
 
@@ -41,18 +42,23 @@ struct PowerLawFit {
 // value and no iteration. Requires h > 0 and y > 0.
 PowerLawFit fit_power_law(const Profile& data);
 
-enum class ScalingVerdict {
-  anisotropic_elastic,  // p consistent with 1, not with 1/2
-  hyperbolic,           // p consistent with 1/2, not with 1
-  ambiguous,            // consistent with both (error bar too large to decide)
-  neither,              // consistent with neither
+// The significance of an exponent against a target (1: elastic-anisotropic, 1/2: hyperbolic):
+// t = (p - target) / se(p) against the Student t distribution with the fit's degrees of
+// freedom, two-sided. Verdict words, exactly:
+//   "consistent with"      p-value >= 0.05;
+//   "excluded (p < 0.05)"  p-value < 0.05;
+//   "undetermined"         no degree of freedom or no finite standard error.
+// An exact fit (se = 0) is consistent when |p - target| <= 1e-9 (a round-off floor), else excluded.
+inline constexpr double exponent_significance = 0.05;
+
+struct ExponentTest {
+  double target = 0.0;
+  double t = NAN;        // (p - target) / se(p)
+  double p_value = NAN;  // two-sided, t distribution with dof degrees of freedom
+  std::size_t dof = 0;
+  std::string verdict = "undetermined";
 };
 
-// p is consistent with a target t when |p - t| <= n_sigma * exponent_error + 1e-9; the 1e-9 is a
-// round-off floor so that fits to exact data (error ~ 0) still classify. Throws AnalysisError for
-// a non-finite p or error, or n_sigma <= 0.
-ScalingVerdict classify_exponent(const PowerLawFit& fit, double n_sigma = 2.0);
-
-std::string_view to_string(ScalingVerdict verdict);
+ExponentTest test_exponent(const PowerLawFit& fit, double target);
 
 }  // namespace gp::analysis

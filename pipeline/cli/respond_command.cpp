@@ -9,6 +9,7 @@
 #include "cli/report.hpp"
 #include "io/packing_file.hpp"
 #include "io/response_file.hpp"
+#include "results/results_json.hpp"
 #include "run/ensemble.hpp"
 #include "workflow/accuracy.hpp"
 
@@ -26,30 +27,32 @@ struct RespondOptions {
   const CLI::Option* cg_tol_flag = nullptr;
   const CLI::Option* precondition_flag = nullptr;
   bool json = false;
+  std::string baseline = "global";
   ResponseSpec spec;
 };
 
-nlohmann::json peaks_json(const Profile1D& cut) {
-  const CutFeatures f = cut_features(cut);
-  nlohmann::json j = {{"shape", f.shape}};
-  if (f.shape == "undetermined") {
-    j["error"] = f.note;
-    return j;
+// A depth of one run: its background, the headline cut's features and, per coarse-graining
+// width, the shape and widths (the sensitivity of the verdict to w).
+nlohmann::json depth_json(const DepthMaps& d, double force, Baseline baseline) {
+  nlohmann::json widths = nlohmann::json::array();
+  for (const WidthProfiles& wp : d.widths) {
+    const CutFeatures f = cut_features(d, wp.cut, force, baseline);
+    widths.push_back({{"width", wp.width},
+                      {"shape", f.shape.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.shape)},
+                      {"W", json_number(f.width)},
+                      {"delta_r_peak", json_number(f.delta_r_peak)}});
   }
-  nlohmann::json peaks = nlohmann::json::array();
-  for (std::size_t i = 0; i < f.peak_x.size(); ++i)
-    peaks.push_back({{"x", f.peak_x[i]}, {"height", f.peak_height[i]}, {"fwhm", f.peak_fwhm[i]}});
-  j["peaks"] = peaks;
-  j["W"] = f.width;
-  if (f.shape == "double") j["delta_r_peak"] = f.delta_r_peak;
-  return j;
+  return {{"depth", d.depth},
+          {"background", d.background},
+          {"central_cut", features_json(cut_features(d, d.cut, force, baseline))},
+          {"coarse_graining", widths}};
 }
 
-nlohmann::json summary_json(const ResponseResult& r, const std::string& out) {
+nlohmann::json summary_json(const ResponseResult& r, const std::string& out, Baseline baseline) {
   nlohmann::json runs = nlohmann::json::array();
   for (const ResponseRun& run : r.runs) {
     nlohmann::json depths = nlohmann::json::array();
-    for (const DepthMaps& d : run.depths) depths.push_back({{"depth", d.depth}, {"central_cut", peaks_json(d.cut)}});
+    for (const DepthMaps& d : run.depths) depths.push_back(depth_json(d, run.force, baseline));
     runs.push_back({{"method", to_string(run.method)},
                     {"delta_d", run.delta_d},
                     {"F", run.force},
@@ -59,6 +62,9 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& out) {
                     {"contacts_broken", run.contacts_broken},
                     {"contacts_made", run.contacts_made},
                     {"max_displacement", run.max_displacement},
+                    {"sum_rule", sum_rule_json(run.sum_rule)},
+                    {"linear_difference", json_number(run.linear_difference)},
+                    {"nonlinear_regime", outside_linear_regime(run)},
                     {"depths", depths}});
   }
   return {{"source", r.centre}, {"sources", r.sources.size()}, {"slab", r.slab}, {"runs", runs}, {"out", out}};
@@ -85,7 +91,7 @@ void run(RespondOptions& o) {
   if (o.f_tol > 0) spec.fire.f_tol = o.f_tol;
   const ResponseResult result = compute_response(rp, spec, o.packing);
   if (!o.out.empty()) io::write_response_file(o.out, result, spec, rp, o.packing);
-  const nlohmann::json j = summary_json(result, o.out);
+  const nlohmann::json j = summary_json(result, o.out, *parse_baseline(o.baseline));
   if (o.json) {
     std::cout << j.dump() << '\n';
     return;
@@ -95,7 +101,9 @@ void run(RespondOptions& o) {
     nlohmann::json flat = run;
     flat.erase("depths");
     print_table(std::cout, "run", flat);
-    for (const auto& d : run["depths"]) std::cout << "  h = " << d["depth"] << ": " << d["central_cut"].dump() << '\n';
+    for (const auto& d : run["depths"])
+      std::cout << "  h = " << d["depth"] << ": background " << d["background"] << ", "
+                << d["central_cut"].dump() << '\n';
   }
 }
 
@@ -114,7 +122,14 @@ void add_respond_command(CLI::App& app) {
   cmd->add_option("--pixel", o->spec.pixel, "Map pixel, d")->capture_default_str();
   cmd->add_option("--strip", o->spec.strip, "Central-cut strip width, d")->capture_default_str();
   cmd->add_option("--slab", o->spec.slab, "Slab thickness, d (0: a/2 for lattices, 1 otherwise)")->capture_default_str();
-  cmd->add_option("--gaussian", o->spec.gaussian_width, "Gaussian coarse-graining width, d (0: none)")->capture_default_str();
+  cmd->add_option("--gaussian", o->spec.gaussian_width, "Gaussian smoothing of the maps, d (0: none)")->capture_default_str();
+  cmd->add_option("--profile-width", o->spec.profile_width, "Coarse-graining width of the profiles, d")->capture_default_str();
+  cmd->add_option("--coarse-graining", o->spec.coarse_graining, "Widths every feature is also computed at, d, comma separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--baseline", o->baseline, "global (measure above the finite-box background) | none")
+      ->check(CLI::IsMember(baseline_names()))
+      ->capture_default_str();
   o->cg_tol_flag = cmd->add_option("--cg-tol", o->spec.cg.rel_tol, "Linear solve relative residual")->capture_default_str();
   o->precondition_flag = cmd->add_flag("--no-precondition", o->no_precondition, "Plain CG instead of block-Jacobi");
   cmd->add_option("--accuracy", o->accuracy,

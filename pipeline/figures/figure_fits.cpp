@@ -112,7 +112,7 @@ Paths cw_figure(const EnsembleResults& results, const std::filesystem::path& out
             if (std::abs(d.depth - k.depth) < 1e-9) entries.push_back({c, &r, &d});
     std::vector<const Entry*> fitted;
     for (const Entry& e : entries)
-      if (e.depth->cw && analysis::well_determined(*e.depth->cw)) fitted.push_back(&e);
+      if (e.depth->cw && e.depth->cw_well_determined) fitted.push_back(&e);
     if (fitted.empty()) continue;
 
     const std::string where = depth_label(k.depth) + ", " + k.method + ", δd = " + delta_label(k.delta_d);
@@ -137,7 +137,11 @@ Paths cw_figure(const EnsembleResults& results, const std::filesystem::path& out
       double lo = x.front(), hi = x.back();
       render::Series s{shown.config->name + ": CW fit, c′ = " + fmt("%.3g, ω = %.3g", f.c_prime, f.omega), dense(lo, hi, 241),
                        {}, {}, true, true, render::Marker::none, render::kBlack};
-      for (double xi : s.x) s.y.push_back(analysis::convection_wave_stress(xi, h, f.amplitude, f.c_prime, f.omega) * h * h / F);
+      // The fitted form as the data: smoothed with the profiles' width, above their baseline.
+      const double w = results.analysis.profile_width;
+      const double base = std::isfinite(shown.depth->features.baseline) ? shown.depth->features.baseline : 0.0;
+      for (double xi : s.x)
+        s.y.push_back(analysis::convection_wave_stress(xi, h, f.amplitude, f.c_prime, f.omega, w) * h * h / F + base);
       a.series.push_back(std::move(s));
     }
     a.title = where + ": central cuts";
@@ -166,7 +170,7 @@ Paths cw_figure(const EnsembleResults& results, const std::filesystem::path& out
       om.y.push_back(f.omega);
       om.y_error.push_back(f.omega_error);
       const auto& g = e->response->cw_global;
-      if (g && analysis::well_determined(*g)) {
+      if (g && e->response->cw_global_well_determined) {
         cpg.x.push_back(m);
         cpg.y.push_back(g->c_prime);
         omg.x.push_back(m);

@@ -92,17 +92,18 @@ Paths boussinesq_figure(const EnsembleResults& results, const std::filesystem::p
         const DepthSummary& d = r.depths[k];
         if (!finite_cut(d) || !(d.depth > 0)) continue;
         std::string label = depth_label(d.depth);
-        if (std::isfinite(d.boussinesq_l2)) {
-          char buf[64];
-          std::snprintf(buf, sizeof buf, " (rel. L#d2#u = %.2f)", d.boussinesq_l2);
-          label += buf;
-        }
+        if (!std::isfinite(d.boussinesq.amplitude)) continue;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " (A/F = %.2f, R#u2#d = %.2f)", d.boussinesq.amplitude, d.boussinesq.r_squared);
+        label += buf;
         render::Series data = profile_series(d.cut, label, series_colour(k), series_marker(k));
         data.line = false;
-        // Boussinesq rescaled the same way: sigma h^2 / F = (3 / 2 pi) h^5 / (h^2 + x^2)^(5/2).
+        // Boussinesq rescaled the same way, with its fitted amplitude A, above the baseline it
+        // was fitted above: (A / F) (3 / 2 pi) h^5 / (h^2 + x^2)^(5/2) + b.
         const double lo = data.x.front(), hi = data.x.back();
+        const double base = std::isfinite(d.features.baseline) ? d.features.baseline : 0.0;
         analysis::Profile model = analysis::boussinesq_profile(dense(lo, hi), d.depth, r.force);
-        for (double& v : model.value) v *= d.depth * d.depth / r.force;
+        for (double& v : model.value) v = v * d.boussinesq.amplitude * d.depth * d.depth / r.force + base;
         render::Series curve{entries == 0 ? "Boussinesq (dashed)" : "", model.x, model.value, {}, true, true,
                              render::Marker::none, series_colour(k)};
         plot.series.push_back(std::move(data));

@@ -38,6 +38,27 @@ Profile1D read_profile(const H5::Group& g) {
 
 const char* face_names[6] = {"px", "mx", "py", "my", "pz", "mz"};
 
+void write_sum_rule(H5::Group& parent, const PlaneSumRule& s) {
+  H5::Group g = parent.createGroup("sum_rule");
+  write_matrix(g, "delta_T", std::vector<double>(s.delta_T.begin(), s.delta_T.end()), 3, 1);
+  write_matrix(g, "delta_W_over_L", std::vector<double>(s.delta_W_over_L.begin(), s.delta_W_over_L.end()), 3, 1);
+  set_attr(g, "max_relative_residual", s.max_relative_residual);
+}
+
+std::array<double, 3> read_triple(const H5::Group& g, const std::string& name) {
+  const std::vector<double> v = read_matrix(g, name, 1, nullptr);
+  if (v.size() != 3) throw FileError(where(g) + ": '" + name + "' does not hold 3 values");
+  return {v[0], v[1], v[2]};
+}
+
+PlaneSumRule read_sum_rule(const H5::Group& g) {
+  PlaneSumRule s;
+  s.delta_T = read_triple(g, "delta_T");
+  s.delta_W_over_L = read_triple(g, "delta_W_over_L");
+  s.max_relative_residual = get_double(g, "max_relative_residual");
+  return s;
+}
+
 }  // namespace
 
 void write_response_file(const std::filesystem::path& path, const ResponseResult& result,
@@ -56,6 +77,8 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
     set_attr(g, "pixel", spec.pixel);
     set_attr(g, "strip", spec.strip);
     set_attr(g, "gaussian_width", spec.gaussian_width);
+    set_attr(g, "profile_width", spec.profile_width);
+    write_matrix(g, "coarse_graining", spec.coarse_graining, spec.coarse_graining.size(), 1);
     set_attr(g, "cg_rel_tol", spec.cg.rel_tol);
     set_attr(g, "f_tol", spec.fire.f_tol);
     set_attr(g, "runs", static_cast<i64>(result.runs.size()));
@@ -74,6 +97,8 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
       set_attr(rg, "contacts_broken", static_cast<i64>(run.contacts_broken));
       set_attr(rg, "contacts_made", static_cast<i64>(run.contacts_made));
       set_attr(rg, "max_displacement", run.max_displacement);
+      set_attr(rg, "linear_difference", run.linear_difference);
+      write_sum_rule(rg, run.sum_rule);
       const std::size_t n = run.stress.size();
       write_matrix(rg, "displacement", run.displacement, n, 3);
       std::vector<double> stress;
@@ -87,8 +112,16 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
         set_attr(dg, "depth", d.depth);
         write_map(dg, "mean", d.mean);
         for (std::size_t f = 0; f < 6; ++f) write_map(dg, std::string("face_") + face_names[f], d.faces[f]);
+        set_attr(dg, "background", d.background);
         write_profile(dg, "cut", d.cut);
         write_profile(dg, "radial", d.radial);
+        set_attr(dg, "widths", static_cast<i64>(d.widths.size()));
+        for (std::size_t w = 0; w < d.widths.size(); ++w) {
+          H5::Group wg = dg.createGroup("width_" + std::to_string(w));
+          set_attr(wg, "width", d.widths[w].width);
+          write_profile(wg, "cut", d.widths[w].cut);
+          write_profile(wg, "radial", d.widths[w].radial);
+        }
       }
     }
     // The first run is the file's headline result.
@@ -147,6 +180,8 @@ ResponseResult read_response_summary(const std::filesystem::path& path) {
       run.contacts_broken = static_cast<std::size_t>(get_int(rg, "contacts_broken"));
       run.contacts_made = static_cast<std::size_t>(get_int(rg, "contacts_made"));
       run.max_displacement = get_double(rg, "max_displacement");
+      run.linear_difference = get_double(rg, "linear_difference");
+      run.sum_rule = read_sum_rule(open_child(rg, "sum_rule"));
       run.side = read_map(open_child(rg, "side_view"));
       for (std::size_t k = 0;; ++k) {
         const std::string dn = "depth_" + std::to_string(k);
@@ -157,6 +192,13 @@ ResponseResult read_response_summary(const std::filesystem::path& path) {
         d.mean = read_map(open_child(dg, "mean"));
         d.cut = read_profile(open_child(dg, "cut"));
         d.radial = read_profile(open_child(dg, "radial"));
+        d.background = get_double(dg, "background");
+        const std::size_t widths = static_cast<std::size_t>(get_int(dg, "widths"));
+        for (std::size_t w = 0; w < widths; ++w) {
+          const H5::Group wg = open_child(dg, "width_" + std::to_string(w));
+          d.widths.push_back({get_double(wg, "width"), read_profile(open_child(wg, "cut")),
+                              read_profile(open_child(wg, "radial"))});
+        }
         run.depths.push_back(std::move(d));
       }
       result.runs.push_back(std::move(run));

@@ -6,7 +6,7 @@
 
 namespace gp::io {
 
-inline constexpr const char* response_format = "greenpack-response/1";
+inline constexpr const char* response_format = "greenpack-response/2";
 
 // Atomic write. `packing_path` is recorded for provenance.
 void write_response_file(const std::filesystem::path& path, const ResponseResult& result,

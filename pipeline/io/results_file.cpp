@@ -213,24 +213,32 @@ analysis::Profile read_profile(const H5::Group& parent, const std::string& name)
   return p;
 }
 
-void write_features(H5::Group& parent, const CutFeatures& f) {
-  H5::Group g = parent.createGroup("features");
+void write_features(H5::Group& parent, const CutFeatures& f, const std::string& name = "features") {
+  H5::Group g = parent.createGroup(name);
   set_attr(g, "shape", f.shape);
   set_attr(g, "note", f.note);
   set_attr(g, "width", f.width);
   set_attr(g, "delta_r_peak", f.delta_r_peak);
+  set_attr(g, "dip_x", f.dip_x);
+  set_attr(g, "dip_height", f.dip_height);
+  set_attr(g, "baseline", f.baseline);
+  set_attr(g, "axis_distance", f.axis_distance);
   write_vector(g, "peak_x", f.peak_x);
   write_vector(g, "peak_height", f.peak_height);
   write_vector(g, "peak_fwhm", f.peak_fwhm);
 }
 
-CutFeatures read_features(const H5::Group& parent) {
-  const H5::Group g = child(parent, "features");
+CutFeatures read_features(const H5::Group& parent, const std::string& name = "features") {
+  const H5::Group g = child(parent, name);
   CutFeatures f;
   f.shape = get_string(g, "shape");
   f.note = get_string(g, "note");
   f.width = get_double(g, "width");
   f.delta_r_peak = get_double(g, "delta_r_peak");
+  f.dip_x = get_double(g, "dip_x");
+  f.dip_height = get_double(g, "dip_height");
+  f.baseline = get_double(g, "baseline");
+  f.axis_distance = get_double(g, "axis_distance");
   f.peak_x = read_vector(g, "peak_x");
   f.peak_height = read_vector(g, "peak_height");
   f.peak_fwhm = read_vector(g, "peak_fwhm");
@@ -255,6 +263,8 @@ void write_cw(H5::Group& parent, const std::string& name, const std::optional<an
   set_count(g, "evaluations", fit->evaluations);
   set_attr(g, "converged", static_cast<i64>(fit->converged ? 1 : 0));
   set_attr(g, "status", fit->status);
+  write_vector(g, "depth_amplitudes", fit->depth_amplitudes);
+  write_vector(g, "depth_amplitude_errors", fit->depth_amplitude_errors);
 }
 
 std::optional<analysis::CwFit> read_cw(const H5::Group& parent, const std::string& name) {
@@ -273,6 +283,10 @@ std::optional<analysis::CwFit> read_cw(const H5::Group& parent, const std::strin
   f.evaluations = get_count(g, "evaluations");
   f.converged = get_int(g, "converged") != 0;
   f.status = get_string(g, "status");
+  f.depth_amplitudes = read_vector(g, "depth_amplitudes");
+  f.depth_amplitude_errors = read_vector(g, "depth_amplitude_errors");
+  if (f.depth_amplitude_errors.size() != f.depth_amplitudes.size())
+    fail(g, "depth_amplitudes and depth_amplitude_errors differ in length");
   return f;
 }
 
@@ -324,12 +338,162 @@ std::optional<analysis::LineFit> read_line(const H5::Group& parent, const std::s
   return f;
 }
 
+void set_flag(H5::Group& g, const std::string& name, bool v) { set_attr(g, name, static_cast<i64>(v ? 1 : 0)); }
+bool get_flag(const H5::Group& g, const std::string& name) { return get_int(g, name) != 0; }
+
+void write_amplitude(H5::Group& parent, const std::string& name, const analysis::AmplitudeFit& f) {
+  H5::Group g = parent.createGroup(name);
+  set_attr(g, "amplitude", f.amplitude);
+  set_attr(g, "amplitude_error", f.amplitude_error);
+  set_attr(g, "r_squared", f.r_squared);
+}
+
+analysis::AmplitudeFit read_amplitude(const H5::Group& parent, const std::string& name) {
+  const H5::Group g = child(parent, name);
+  return {get_double(g, "amplitude"), get_double(g, "amplitude_error"), get_double(g, "r_squared")};
+}
+
+// Bootstrap intervals as a group "intervals" of datasets: names (strings), low, high, defined.
+void write_intervals(H5::Group& parent, const Intervals& in) {
+  H5::Group g = parent.createGroup("intervals");
+  std::vector<std::string> names;
+  std::vector<double> lo, hi, defined;
+  for (const auto& [name, i] : in) {
+    names.push_back(name);
+    lo.push_back(i.lo);
+    hi.push_back(i.hi);
+    defined.push_back(i.defined);
+  }
+  write_strings(g, "names", names);
+  write_vector(g, "low", lo);
+  write_vector(g, "high", hi);
+  write_vector(g, "defined", defined);
+}
+
+Intervals read_intervals(const H5::Group& parent) {
+  const H5::Group g = child(parent, "intervals");
+  const std::vector<std::string> names = read_strings(g, "names");
+  const std::vector<double> lo = read_vector(g, "low"), hi = read_vector(g, "high"), defined = read_vector(g, "defined");
+  if (lo.size() != names.size() || hi.size() != names.size() || defined.size() != names.size())
+    fail(g, "names, low, high and defined differ in length");
+  Intervals out;
+  for (std::size_t i = 0; i < names.size(); ++i) out[names[i]] = {lo[i], hi[i], defined[i]};
+  return out;
+}
+
+// One sum rule per realisation: delta_T and delta_W_over_L (n x 3), max_relative_residual (n).
+void write_sum_rules(H5::Group& parent, const std::vector<PlaneSumRule>& rules) {
+  H5::Group g = parent.createGroup("sum_rule");
+  std::vector<double> t, w, res;
+  for (const PlaneSumRule& s : rules) {
+    t.insert(t.end(), s.delta_T.begin(), s.delta_T.end());
+    w.insert(w.end(), s.delta_W_over_L.begin(), s.delta_W_over_L.end());
+    res.push_back(s.max_relative_residual);
+  }
+  set_count(g, "realisations", rules.size());
+  if (rules.empty()) return;
+  write_matrix(g, "delta_T", t, rules.size(), 3);
+  write_matrix(g, "delta_W_over_L", w, rules.size(), 3);
+  write_vector(g, "max_relative_residual", res);
+}
+
+std::vector<PlaneSumRule> read_sum_rules(const H5::Group& parent) {
+  const H5::Group g = child(parent, "sum_rule");
+  const std::size_t n = get_count(g, "realisations");
+  std::vector<PlaneSumRule> out(n);
+  if (n == 0) return out;
+  std::size_t rows = 0;
+  const std::vector<double> t = read_matrix(g, "delta_T", 3, &rows);
+  if (rows != n) fail(g, "delta_T does not hold one row per realisation");
+  const std::vector<double> w = read_matrix(g, "delta_W_over_L", 3, &rows);
+  if (rows != n) fail(g, "delta_W_over_L does not hold one row per realisation");
+  const std::vector<double> res = read_vector(g, "max_relative_residual");
+  if (res.size() != n) fail(g, "max_relative_residual does not hold one value per realisation");
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t e = 0; e < 3; ++e) {
+      out[i].delta_T[e] = t[3 * i + e];
+      out[i].delta_W_over_L[e] = w[3 * i + e];
+    }
+    out[i].max_relative_residual = res[i];
+  }
+  return out;
+}
+
+void write_feature_set(H5::Group& parent, const std::string& name, const FeatureSet& fs) {
+  H5::Group g = parent.createGroup(name);
+  set_attr(g, "width", fs.width);
+  set_attr(g, "baseline", fs.baseline);
+  set_count(g, "depths", fs.depths.size());
+  for (std::size_t k = 0; k < fs.depths.size(); ++k) write_features(g, fs.depths[k], "depth_" + std::to_string(k));
+  write_cw(g, "cw_global", fs.cw_global);
+  write_power(g, "width_power", fs.width_power);
+  write_power(g, "separation_power", fs.separation_power);
+}
+
+FeatureSet read_feature_set(const H5::Group& parent, const std::string& name) {
+  const H5::Group g = child(parent, name);
+  FeatureSet fs;
+  fs.width = get_double(g, "width");
+  fs.baseline = get_string(g, "baseline");
+  const std::size_t n = get_count(g, "depths");
+  for (std::size_t k = 0; k < n; ++k) fs.depths.push_back(read_features(g, "depth_" + std::to_string(k)));
+  fs.cw_global = read_cw(g, "cw_global");
+  fs.width_power = read_power(g, "width_power");
+  fs.separation_power = read_power(g, "separation_power");
+  return fs;
+}
+
+void write_analysis_record(H5::Group& parent, const AnalysisRecord& a) {
+  H5::Group g = parent.createGroup("analysis");
+  set_attr(g, "baseline", to_string(a.settings.baseline));
+  set_flag(g, "include_nonlinear", a.settings.include_nonlinear);
+  set_count(g, "bootstrap", a.settings.bootstrap);
+  set_attr(g, "seed", static_cast<i64>(a.settings.seed));
+  set_attr(g, "profile_width", a.profile_width);
+  write_vector(g, "coarse_graining", a.coarse_graining);
+  set_attr(g, "axis_fraction", a.peaks.axis_fraction);
+  set_attr(g, "comparable_fraction", a.peaks.comparable_fraction);
+  set_attr(g, "dip_fraction", a.peaks.dip_fraction);
+}
+
+AnalysisRecord read_analysis_record(const H5::Group& parent) {
+  const H5::Group g = child(parent, "analysis");
+  AnalysisRecord a;
+  const std::string baseline = get_string(g, "baseline");
+  const auto b = parse_baseline(baseline);
+  if (!b) fail(g, "baseline '" + baseline + "' is neither 'global' nor 'none'");
+  a.settings.baseline = *b;
+  a.settings.include_nonlinear = get_flag(g, "include_nonlinear");
+  a.settings.bootstrap = get_count(g, "bootstrap");
+  a.settings.seed = static_cast<std::uint64_t>(get_int(g, "seed"));
+  a.profile_width = get_double(g, "profile_width");
+  a.coarse_graining = read_vector(g, "coarse_graining");
+  a.peaks.axis_fraction = get_double(g, "axis_fraction");
+  a.peaks.comparable_fraction = get_double(g, "comparable_fraction");
+  a.peaks.dip_fraction = get_double(g, "dip_fraction");
+  return a;
+}
+
 void write_depth(H5::Group& parent, const std::string& name, const DepthSummary& d) {
   H5::Group g = parent.createGroup(name);
   set_attr(g, "depth", d.depth);
-  set_attr(g, "boussinesq_l2", d.boussinesq_l2);
-  set_attr(g, "boussinesq_peak_ratio", d.boussinesq_peak_ratio);
+  write_estimate(g, "background", d.background);
   set_count(g, "double_peaked", d.double_peaked);
+  write_strings(g, "realisation_shapes", d.realisation_shapes);
+  std::vector<std::string> variant_names, variant_shapes;
+  for (const auto& [name, shape] : d.shape_sensitivity) {
+    variant_names.push_back(name);
+    variant_shapes.push_back(shape);
+  }
+  write_strings(g, "shape_variants", variant_names);
+  write_strings(g, "shape_variant_shapes", variant_shapes);
+  set_flag(g, "cw_well_determined", d.cw_well_determined);
+  set_attr(g, "cw_peak_x", d.cw_peak_x);
+  set_attr(g, "measured_peak_x", d.measured_peak_x);
+  set_flag(g, "cw_peaks_missed", d.cw_peaks_missed);
+  write_amplitude(g, "boussinesq", d.boussinesq);
+  write_amplitude(g, "dilatation", d.dilatation);
+  write_intervals(g, d.intervals);
   write_map(g, "map", d.map.mean, &d.map.error);
   write_profile(g, "cut", d.cut);
   write_profile(g, "radial", d.radial);
@@ -341,9 +505,20 @@ DepthSummary read_depth(const H5::Group& parent, const std::string& name) {
   const H5::Group g = child(parent, name);
   DepthSummary d;
   d.depth = get_double(g, "depth");
-  d.boussinesq_l2 = get_double(g, "boussinesq_l2");
-  d.boussinesq_peak_ratio = get_double(g, "boussinesq_peak_ratio");
+  d.background = read_estimate(g, "background");
   d.double_peaked = get_count(g, "double_peaked");
+  d.realisation_shapes = read_strings(g, "realisation_shapes");
+  const std::vector<std::string> variant_names = read_strings(g, "shape_variants");
+  const std::vector<std::string> variant_shapes = read_strings(g, "shape_variant_shapes");
+  if (variant_names.size() != variant_shapes.size()) fail(g, "shape_variants and shape_variant_shapes differ in length");
+  for (std::size_t i = 0; i < variant_names.size(); ++i) d.shape_sensitivity[variant_names[i]] = variant_shapes[i];
+  d.cw_well_determined = get_flag(g, "cw_well_determined");
+  d.cw_peak_x = get_double(g, "cw_peak_x");
+  d.measured_peak_x = get_double(g, "measured_peak_x");
+  d.cw_peaks_missed = get_flag(g, "cw_peaks_missed");
+  d.boussinesq = read_amplitude(g, "boussinesq");
+  d.dilatation = read_amplitude(g, "dilatation");
+  d.intervals = read_intervals(g);
   d.map.mean = read_map(g, "map", &d.map.error);
   d.cut = read_profile(g, "cut");
   d.radial = read_profile(g, "radial");
@@ -358,6 +533,16 @@ void write_response(H5::Group& parent, const std::string& name, const ResponseSu
   set_attr(g, "delta_d", r.delta_d);
   set_attr(g, "F", r.force);
   set_count(g, "realisations", r.realisations);
+  set_count(g, "realisations_nonlinear", r.realisations_nonlinear);
+  set_flag(g, "nonlinear_regime", r.nonlinear_regime);
+  set_attr(g, "linear_difference", r.linear_difference);
+  write_sum_rules(g, r.sum_rule);
+  set_flag(g, "cw_global_well_determined", r.cw_global_well_determined);
+  write_cw(g, "cw_global_previous", r.cw_global_previous);
+  write_intervals(g, r.intervals);
+  set_count(g, "sensitivity", r.sensitivity.size());
+  for (std::size_t i = 0; i < r.sensitivity.size(); ++i)
+    write_feature_set(g, "sensitivity_" + std::to_string(i), r.sensitivity[i]);
   set_count(g, "contacts_broken", r.contacts_broken);
   set_count(g, "contacts_made", r.contacts_made);
   set_attr(g, "solver_seconds", r.solver_seconds);
@@ -379,6 +564,15 @@ ResponseSummary read_response(const H5::Group& parent, const std::string& name) 
   r.delta_d = get_double(g, "delta_d");
   r.force = get_double(g, "F");
   r.realisations = get_count(g, "realisations");
+  r.realisations_nonlinear = get_count(g, "realisations_nonlinear");
+  r.nonlinear_regime = get_flag(g, "nonlinear_regime");
+  r.linear_difference = get_double(g, "linear_difference");
+  r.sum_rule = read_sum_rules(g);
+  r.cw_global_well_determined = get_flag(g, "cw_global_well_determined");
+  r.cw_global_previous = read_cw(g, "cw_global_previous");
+  r.intervals = read_intervals(g);
+  const std::size_t sets = get_count(g, "sensitivity");
+  for (std::size_t i = 0; i < sets; ++i) r.sensitivity.push_back(read_feature_set(g, "sensitivity_" + std::to_string(i)));
   r.contacts_broken = get_count(g, "contacts_broken");
   r.contacts_made = get_count(g, "contacts_made");
   r.solver_seconds = get_double(g, "solver_seconds");
@@ -526,6 +720,7 @@ void write_results_file(const std::filesystem::path& path, const EnsembleResults
     set_attr(g, "cells", static_cast<i64>(r.cells));
     set_attr(g, "phi", r.phi);
     set_attr(g, "k", r.k);
+    write_analysis_record(g, r.analysis);
     H5::Group configs = g.createGroup("configs");
     set_count(configs, "count", r.configs.size());
     for (std::size_t i = 0; i < r.configs.size(); ++i) write_config(configs, i, r.configs[i]);
@@ -552,6 +747,7 @@ EnsembleResults read_results_file(const std::filesystem::path& path) {
     r.cells = static_cast<int>(get_int(g, "cells"));
     r.phi = get_double(g, "phi");
     r.k = get_double(g, "k");
+    r.analysis = read_analysis_record(g);
 
     const H5::Group configs = child(g, "configs");
     const std::size_t count = get_count(configs, "count");

@@ -7,7 +7,7 @@
 
 namespace gp::io {
 
-inline constexpr const char* results_format = "greenpack-results/1";
+inline constexpr const char* results_format = "greenpack-results/2";
 
 // Atomic write (temporary file, then rename). Throws FileError naming the file, e.g. for a
 // configuration name that cannot be an HDF5 group name (empty, '.', or containing '/'), or

@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "analysis/boussinesq.hpp"
-#include "analysis/peaks.hpp"
+#include "analysis/dilatation_centre.hpp"
 
 namespace gp {
 namespace {
@@ -79,43 +80,36 @@ analysis::Profile to_analysis(const Profile1D& p) {
   return out;
 }
 
-CutFeatures features_of(const analysis::Profile& cut) {
+double mean_of(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
+// Peak features of a rescaled cut at depth h, heights above `baseline` (rescaled units).
+CutFeatures features_of(const analysis::Profile& cut, double h, double baseline) {
   CutFeatures f;
+  f.baseline = baseline;
   try {
-    analysis::Profile plain = cut;
-    plain.error.clear();
-    const analysis::PeakAnalysis pa = analysis::analyse_peaks(plain);
-    f.shape = pa.shape == analysis::PeakShape::double_peak ? "double" : "single";
-    for (const auto& pk : pa.peaks) {
+    const analysis::PeakAnalysis pa = analysis::analyse_peaks(cut, h, baseline);
+    f.shape = std::string(analysis::to_string(pa.shape));
+    f.axis_distance = pa.axis_distance;
+    for (const auto& pk : pa.maxima) {
       f.peak_x.push_back(pk.x);
       f.peak_height.push_back(pk.height);
       f.peak_fwhm.push_back(pk.fwhm);
     }
     f.width = pa.width;
-    if (pa.shape == analysis::PeakShape::double_peak) f.delta_r_peak = pa.separation();
+    if (pa.dip) {
+      f.dip_x = pa.dip->x;
+      f.dip_height = pa.dip->height;
+      f.delta_r_peak = pa.separation();
+    }
+    f.note = pa.note;
   } catch (const analysis::AnalysisError& e) {
-    f.shape = "undetermined";
     f.note = e.what();
   }
   return f;
-}
-
-// sigma from the rescaled profile: sigma = (sigma h^2 / F) F / h^2; errors dropped so that the
-// fits weigh all samples alike (per-point errors from few realisations are themselves noisy).
-analysis::Profile unscaled(const analysis::Profile& rescaled, double h, double force) {
-  analysis::Profile out = rescaled;
-  out.error.clear();
-  for (double& v : out.value) v *= force / (h * h);
-  return out;
-}
-
-analysis::CwFitOptions cw_options() {
-  // Free amplitude: the paper's normalisation does not integrate to F (docs/analysis.md), so a
-  // fixed one would bend omega to fit the heights; peak weights match the peak positions.
-  analysis::CwFitOptions o;
-  o.amplitude = analysis::CwAmplitude::free;
-  o.weighting = analysis::CwWeighting::peak;
-  return o;
 }
 
 template <class F>
@@ -128,60 +122,282 @@ auto optional_fit(F&& fit) -> std::optional<decltype(fit())> {
   }
 }
 
-ResponseSummary summarise_run(const std::vector<const Realisation*>& ok, std::size_t run) {
+// One depth of an ensemble-mean response, as the feature analysis sees it.
+struct DepthData {
+  double h = 0;
+  analysis::Profile cut;    // rescaled mean, with the standard error when >= 2 realisations
+  double background = 0;    // mean background, rescaled units (b h^2 / F)
+};
+
+// Error bars weight a fit only with >= 3 realisations (fewer give no usable spread) and only if
+// every one is positive (identical realisations, e.g. perfect crystals, have none).
+bool usable_errors(const analysis::Profile& p, std::size_t realisations) {
+  return realisations >= 3 && !p.error.empty() &&
+         std::all_of(p.error.begin(), p.error.end(), [](double e) { return e > 0; });
+}
+
+// The samples a fit takes, rescaled: four per coarse-graining width (the smoothed profile has
+// no structure finer than w, and samples closer than about 2 w are correlated, so the fits'
+// nominal standard errors are too small by up to sqrt(8); the bootstrap intervals are the
+// honest ones), above `baseline`, with or without the errors.
+analysis::Profile thinned(const DepthData& d, double width, double baseline, bool errors) {
+  const auto stride = static_cast<std::size_t>(std::max(1.0, std::round(width / (4 * profile_step))));
+  analysis::Profile out;
+  for (std::size_t i = 0; i < d.cut.x.size(); i += stride) {
+    out.x.push_back(d.cut.x[i]);
+    out.value.push_back(d.cut.value[i] - baseline);
+    if (errors) out.error.push_back(d.cut.error[i]);
+  }
+  return out;
+}
+
+// The same back in sigma (k/d), as the convection-wave fits take it.
+analysis::Profile fit_data(const DepthData& d, double width, double baseline, double force, bool errors) {
+  analysis::Profile out = thinned(d, width, baseline, errors);
+  const double to_sigma = force / (d.h * d.h);
+  for (double& v : out.value) v *= to_sigma;
+  for (double& e : out.error) e *= to_sigma;
+  return out;
+}
+
+// Equal footing (docs/analysis.md "Fits"): c' and omega shared, one free amplitude per depth,
+// residuals per depth normalised (by the ensemble's standard error when it is usable, else by
+// the depth's peak height), the peaks above the baseline only, the model smoothed as the data.
+analysis::CwFitOptions cw_options(double width) {
+  analysis::CwFitOptions o;
+  o.amplitude = analysis::CwAmplitude::per_depth;
+  o.scale = analysis::CwScale::per_depth;
+  o.weighting = analysis::CwWeighting::positive;
+  o.kernel_width = width;
+  return o;
+}
+
+std::optional<analysis::CwFit> global_cw_fit(const std::vector<DepthData>& depths, double width, bool subtract,
+                                             double force, std::size_t realisations) {
+  bool errors = true;
+  for (const DepthData& d : depths) errors = errors && usable_errors(d.cut, realisations);
+  std::vector<analysis::DepthProfile> data;
+  for (const DepthData& d : depths) data.push_back({d.h, fit_data(d, width, subtract ? d.background : 0, force, errors)});
+  return optional_fit([&] { return analysis::fit_convection_wave_global(data, force, cw_options(width)); });
+}
+
+// All features of one analysis choice.
+FeatureSet analyse(const std::vector<DepthData>& depths, double width, Baseline baseline, double force,
+                   std::size_t realisations) {
+  FeatureSet fs;
+  fs.width = width;
+  fs.baseline = to_string(baseline);
+  const bool subtract = baseline == Baseline::global;
+  analysis::Profile widths, separations;
+  for (const DepthData& d : depths) {
+    CutFeatures f = features_of(d.cut, d.h, subtract ? d.background : 0.0);
+    if (f.shape == "double" && std::isfinite(f.width)) {
+      widths.x.push_back(d.h);
+      widths.value.push_back(f.width);
+      separations.x.push_back(d.h);
+      separations.value.push_back(f.delta_r_peak);
+    }
+    fs.depths.push_back(std::move(f));
+  }
+  fs.cw_global = global_cw_fit(depths, width, subtract, force, realisations);
+  fs.width_power = optional_fit([&] { return analysis::fit_power_law(widths); });
+  fs.separation_power = optional_fit([&] { return analysis::fit_power_law(separations); });
+  return fs;
+}
+
+// The runs of one (method, delta_d) that enter the means, one per realisation.
+using RunInputs = std::vector<const ResponseRun*>;
+
+// Mean headline (width index -1) or sensitivity cut (index w) and background per depth over
+// the realisations `pick` (indices into in, repetitions allowed).
+std::vector<DepthData> depth_data(const RunInputs& in, const std::vector<std::size_t>& pick, int width_index) {
+  const ResponseRun& first = *in.front();
+  std::vector<DepthData> out;
+  for (std::size_t k = 0; k < first.depths.size(); ++k) {
+    std::vector<const Profile1D*> cuts;
+    std::vector<double> backgrounds;
+    for (std::size_t r : pick) {
+      const DepthMaps& dm = in[r]->depths[k];
+      cuts.push_back(width_index < 0 ? &dm.cut : &dm.widths[static_cast<std::size_t>(width_index)].cut);
+      backgrounds.push_back(dm.background);
+    }
+    const double h = first.depths[k].depth;
+    out.push_back({h, mean_profile(cuts), mean_of(backgrounds) * h * h / first.force});
+  }
+  return out;
+}
+
+double measured_peak_position(const CutFeatures& f) {
+  if (f.peak_x.empty()) return NAN;
+  if (f.shape == "double") return 0.5 * f.delta_r_peak;
+  const auto top = std::max_element(f.peak_height.begin(), f.peak_height.end()) - f.peak_height.begin();
+  return std::abs(f.peak_x[static_cast<std::size_t>(top)]);
+}
+
+// The bootstrap features, in this order: per depth W, delta_r_peak, x_minus, x_plus,
+// background (k/d); then c_prime, omega, W_exponent, delta_r_exponent.
+const std::vector<std::string> depth_interval_names = {"W", "delta_r_peak", "x_minus", "x_plus", "background"};
+const std::vector<std::string> response_interval_names = {"c_prime", "omega", "W_exponent", "delta_r_exponent"};
+
+std::vector<double> bootstrap_features(const FeatureSet& fs, const std::vector<DepthData>& depths, double force) {
+  std::vector<double> v;
+  for (std::size_t k = 0; k < fs.depths.size(); ++k) {
+    const CutFeatures& f = fs.depths[k];
+    const bool dbl = f.shape == "double";
+    v.push_back(f.width);
+    v.push_back(f.delta_r_peak);
+    v.push_back(dbl ? f.peak_x[0] : NAN);
+    v.push_back(dbl ? f.peak_x[1] : NAN);
+    v.push_back(depths[k].background * force / (depths[k].h * depths[k].h));
+  }
+  const bool cw = fs.cw_global && fs.cw_global->converged;
+  v.push_back(cw ? fs.cw_global->c_prime : NAN);
+  v.push_back(cw ? fs.cw_global->omega : NAN);
+  v.push_back(fs.width_power ? fs.width_power->exponent : NAN);
+  v.push_back(fs.separation_power ? fs.separation_power->exponent : NAN);
+  return v;
+}
+
+void bootstrap(ResponseSummary& s, const RunInputs& in, const AnalysisSettings& a, double width) {
+  if (a.bootstrap == 0) return;
+  const std::size_t n = in.size();
+  const std::size_t k = s.depths.size() * depth_interval_names.size() + response_interval_names.size();
+  const auto intervals = analysis::bootstrap_intervals(n, a.bootstrap, a.seed, k, [&](const std::vector<std::size_t>& pick) {
+    const std::vector<DepthData> depths = depth_data(in, pick, -1);
+    return bootstrap_features(analyse(depths, width, a.baseline, s.force, n), depths, s.force);
+  });
+  std::size_t j = 0;
+  for (DepthSummary& d : s.depths)
+    for (const std::string& name : depth_interval_names) d.intervals[name] = intervals[j++];
+  for (const std::string& name : response_interval_names) s.intervals[name] = intervals[j++];
+}
+
+ResponseSummary summarise_run(const std::vector<const Realisation*>& ok, std::size_t run, const Workflow& w) {
+  const AnalysisSettings& a = w.analysis;
+  const double width = w.response.profile_width;
   ResponseSummary s;
   const ResponseRun& first = ok.front()->response.runs[run];
   s.method = to_string(first.method);
   s.delta_d = first.delta_d;
   s.force = first.force;
-  s.realisations = ok.size();
-  std::vector<analysis::DepthProfile> for_global;
-  analysis::Profile widths, separations;
-  for (std::size_t k = 0; k < first.depths.size(); ++k) {
+  std::vector<const Realisation*> used;
+  for (const Realisation* r : ok) {
+    const ResponseRun& rr = r->response.runs[run];
+    const bool nonlinear = outside_linear_regime(rr);
+    s.realisations_nonlinear += nonlinear;
+    s.contacts_broken += rr.contacts_broken;
+    s.contacts_made += rr.contacts_made;
+    s.solver_seconds += rr.seconds / static_cast<double>(ok.size());
+    s.solver_iterations += static_cast<double>(rr.iterations) / static_cast<double>(ok.size());
+    if (a.include_nonlinear || !nonlinear) used.push_back(r);
+  }
+  // No realisation in the linear regime: the means are still drawn (for the figures), over all
+  // of them, but flagged, and no verdict is made from them.
+  s.nonlinear_regime = used.empty();
+  if (used.empty()) used = ok;
+  s.realisations = used.size();
+  RunInputs in;
+  std::vector<std::size_t> all(used.size());
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    in.push_back(&used[i]->response.runs[run]);
+    all[i] = i;
+    s.sum_rule.push_back(in.back()->sum_rule);
+    const double diff = in.back()->linear_difference;
+    if (std::isfinite(diff)) s.linear_difference = std::isfinite(s.linear_difference) ? std::max(s.linear_difference, diff) : diff;
+  }
+
+  const std::vector<DepthData> headline = depth_data(in, all, -1);
+  const FeatureSet fs = analyse(headline, width, a.baseline, s.force, used.size());
+  const bool subtract = a.baseline == Baseline::global;
+  for (std::size_t k = 0; k < headline.size(); ++k) {
+    const DepthData& hd = headline[k];
     DepthSummary d;
-    d.depth = first.depths[k].depth;
+    d.depth = hd.h;
     std::vector<const StressMap*> maps;
-    std::vector<const Profile1D*> cuts, radials;
-    for (const Realisation* r : ok) {
-      const DepthMaps& dm = r->response.runs[run].depths[k];
+    std::vector<const Profile1D*> radials;
+    std::vector<double> backgrounds;
+    for (std::size_t i = 0; i < used.size(); ++i) {
+      const DepthMaps& dm = in[i]->depths[k];
       maps.push_back(&dm.mean);
-      cuts.push_back(&dm.cut);
       radials.push_back(&dm.radial);
-      d.double_peaked += r->features[run][k].shape == "double";
+      backgrounds.push_back(dm.background);
+      const CutFeatures& own = used[i]->features[run][k];
+      d.realisation_shapes.push_back(own.shape);
+      d.double_peaked += own.shape == "double";
     }
     d.map = mean_map(maps);
-    d.cut = mean_profile(cuts);
+    d.cut = hd.cut;
     d.radial = mean_profile(radials);
-    d.features = features_of(d.cut);
-    const analysis::Profile raw = unscaled(d.cut, d.depth, s.force);
-    d.cw = optional_fit([&] { return analysis::fit_convection_wave(raw, d.depth, s.force, cw_options()); });
-    if (const auto b = optional_fit([&] { return analysis::compare_with_boussinesq(raw, d.depth, s.force); })) {
-      d.boussinesq_l2 = b->relative_l2;
-      d.boussinesq_peak_ratio = b->peak_ratio;
+    d.background = analysis::ensemble_mean(backgrounds);
+    d.features = fs.depths[k];
+    const double base = subtract ? hd.background : 0.0;
+    for (const ShapeVariant& v : shape_threshold_variants()) {
+      std::string shape;
+      try {
+        shape = std::string(analysis::to_string(analysis::analyse_peaks(hd.cut, hd.h, base, v.options).shape));
+      } catch (const analysis::AnalysisError&) {
+      }
+      d.shape_sensitivity[v.name] = shape;
     }
-    if (d.features.shape == "double") {
+    const bool errors = usable_errors(hd.cut, used.size());
+    const analysis::Profile data = fit_data(hd, width, base, s.force, errors);
+    d.cw = optional_fit([&] { return analysis::fit_convection_wave(data, hd.h, s.force, cw_options(width)); });
+    const bool dbl = d.features.shape == "double";
+    d.cw_well_determined = d.cw && analysis::well_determined(*d.cw) && dbl && !s.nonlinear_regime;
+    // Free-amplitude elastic references on the rescaled cut above the baseline: unit-force
+    // models in rescaled units, so the amplitudes come out as A / F and M / F.
+    const analysis::Profile above = thinned(hd, width, base, false);
+    std::vector<double> bous, dil;
+    for (double x : above.x) {
+      bous.push_back(analysis::boussinesq_stress(x, hd.h, 1.0) * hd.h * hd.h);
+      dil.push_back(analysis::dilatation_centre_stress(x, hd.h, 1.0) * hd.h * hd.h);
+    }
+    if (const auto b = optional_fit([&] { return analysis::fit_amplitude(above, bous); })) d.boussinesq = *b;
+    if (const auto c = optional_fit([&] { return analysis::fit_amplitude(above, dil); })) d.dilatation = *c;
+    s.depths.push_back(std::move(d));
+  }
+  s.cw_global = fs.cw_global;
+  s.width_power = fs.width_power;
+  s.separation_power = fs.separation_power;
+  bool all_double = true;
+  analysis::Profile widths, separations;
+  for (const DepthSummary& d : s.depths) {
+    all_double = all_double && d.features.shape == "double";
+    if (d.features.shape == "double" && std::isfinite(d.features.width)) {
       widths.x.push_back(d.depth);
       widths.value.push_back(d.features.width);
       separations.x.push_back(d.depth);
       separations.value.push_back(d.features.delta_r_peak);
     }
-    for_global.push_back({d.depth, raw});
-    s.depths.push_back(std::move(d));
   }
-  s.cw_global = optional_fit([&] { return analysis::fit_convection_wave_global(for_global, s.force, cw_options()); });
-  s.width_power = optional_fit([&] { return analysis::fit_power_law(widths); });
-  s.separation_power = optional_fit([&] { return analysis::fit_power_law(separations); });
   s.width_line = optional_fit([&] { return analysis::fit_line(widths); });
   s.separation_line = optional_fit([&] { return analysis::fit_line(separations); });
-  std::vector<const StressMap*> sides;
-  for (const Realisation* r : ok) {
-    const ResponseRun& rr = r->response.runs[run];
-    sides.push_back(&rr.side);
-    s.contacts_broken += rr.contacts_broken;
-    s.contacts_made += rr.contacts_made;
-    s.solver_seconds += rr.seconds / static_cast<double>(ok.size());
-    s.solver_iterations += static_cast<double>(rr.iterations) / static_cast<double>(ok.size());
+  s.cw_global_well_determined =
+      s.cw_global && analysis::well_determined(*s.cw_global) && all_double && !s.nonlinear_regime;
+  if (s.cw_global && s.cw_global->converged)
+    for (DepthSummary& d : s.depths) {
+      d.cw_peak_x = s.cw_global->c_prime * d.depth;
+      d.measured_peak_x = measured_peak_position(d.features);
+      d.cw_peaks_missed = !(std::abs(d.cw_peak_x - d.measured_peak_x) <= cw_peak_tolerance * d.depth);
+    }
+  // The previous global fit: raw sigma (depths weighted as h^-4), peak weights, no error bars,
+  // no baseline, the unsmoothed form.
+  std::vector<analysis::DepthProfile> previous;
+  for (const DepthData& d : headline) previous.push_back({d.h, fit_data(d, width, 0.0, s.force, false)});
+  analysis::CwFitOptions old;
+  old.amplitude = analysis::CwAmplitude::free;
+  old.weighting = analysis::CwWeighting::peak;
+  s.cw_global_previous = optional_fit([&] { return analysis::fit_convection_wave_global(previous, s.force, old); });
+
+  for (std::size_t wi = 0; wi < w.response.coarse_graining.size(); ++wi) {
+    const std::vector<DepthData> data = depth_data(in, all, static_cast<int>(wi));
+    for (Baseline b : {Baseline::global, Baseline::none})
+      s.sensitivity.push_back(analyse(data, w.response.coarse_graining[wi], b, s.force, used.size()));
   }
+  bootstrap(s, in, a, width);
+
+  std::vector<const StressMap*> sides;
+  for (const ResponseRun* rr : in) sides.push_back(&rr->side);
   s.side = mean_map(sides);
   return s;
 }
@@ -193,7 +409,36 @@ analysis::Estimate estimate(const std::vector<double>& v) {
 
 }  // namespace
 
-CutFeatures cut_features(const Profile1D& cut) { return features_of(to_analysis(cut)); }
+const std::vector<ShapeVariant>& shape_threshold_variants() {
+  static const std::vector<ShapeVariant> variants = [] {
+    const analysis::PeakOptions d;
+    std::vector<ShapeVariant> v;
+    auto add = [&](const std::string& name, double value, double analysis::PeakOptions::*field) {
+      analysis::PeakOptions o = d;
+      o.*field = value;
+      std::ostringstream s;
+      s << name << "=" << value;
+      v.push_back({s.str(), o});
+    };
+    add("axis_fraction", 0.15, &analysis::PeakOptions::axis_fraction);
+    add("axis_fraction", 0.35, &analysis::PeakOptions::axis_fraction);
+    add("comparable_fraction", 0.4, &analysis::PeakOptions::comparable_fraction);
+    add("comparable_fraction", 0.6, &analysis::PeakOptions::comparable_fraction);
+    add("dip_fraction", 0.05, &analysis::PeakOptions::dip_fraction);
+    add("dip_fraction", 0.2, &analysis::PeakOptions::dip_fraction);
+    return v;
+  }();
+  return variants;
+}
+
+bool outside_linear_regime(const ResponseRun& run) {
+  return run.contacts_broken + run.contacts_made > 0 || run.linear_difference > linear_regime_multiple * run.delta_d;
+}
+
+CutFeatures cut_features(const DepthMaps& d, const Profile1D& cut, double force, Baseline baseline) {
+  const double b = baseline == Baseline::global ? d.background * d.depth * d.depth / force : 0.0;
+  return features_of(to_analysis(cut), d.depth, b);
+}
 
 EnsembleResults summarise(const Workflow& w, std::vector<RealisationPtr> all,
                           const std::filesystem::path& run_dir) {
@@ -207,6 +452,7 @@ EnsembleResults summarise(const Workflow& w, std::vector<RealisationPtr> all,
   out.cells = w.packing.cells;
   out.phi = w.packing.phi;
   out.k = w.packing.k;
+  out.analysis = {w.analysis, w.response.profile_width, w.response.coarse_graining, analysis::PeakOptions{}};
   std::vector<analysis::ConfigContacts> contacts;
   for (std::size_t c = 0; c < w.configs.size(); ++c) {
     ConfigSummary cs;
@@ -242,7 +488,7 @@ EnsembleResults summarise(const Workflow& w, std::vector<RealisationPtr> all,
     cs.relax_seconds = estimate(relax_seconds);
     if (!cc.realisations.empty()) contacts.push_back(cc);
     if (w.respond && !ok.empty())
-      for (std::size_t run = 0; run < ok.front()->response.runs.size(); ++run) cs.responses.push_back(summarise_run(ok, run));
+      for (std::size_t run = 0; run < ok.front()->response.runs.size(); ++run) cs.responses.push_back(summarise_run(ok, run, w));
     out.configs.push_back(std::move(cs));
   }
   if (!contacts.empty()) out.table = analysis::coordination_table(contacts);

@@ -7,75 +7,30 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "results/results_json.hpp"
+
 namespace gp {
-namespace {
-
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-nlohmann::json estimate(const analysis::Estimate& e) {
-  return {{"mean", number(e.mean)}, {"error", number(e.error)}, {"n", e.n}};
-}
-
-nlohmann::json cw_json(const std::optional<analysis::CwFit>& f) {
-  if (!f) return nullptr;
-  return {{"c_prime", number(f->c_prime)}, {"c_prime_error", number(f->c_prime_error)},
-          {"omega", number(f->omega)},     {"omega_error", number(f->omega_error)},
-          {"amplitude", number(f->amplitude)}, {"converged", f->converged},
-          {"well_determined", analysis::well_determined(*f)}};
-}
-
-nlohmann::json power_json(const std::optional<analysis::PowerLawFit>& f) {
-  if (!f) return nullptr;
-  return {{"A", number(f->prefactor)}, {"p", number(f->exponent)}, {"p_error", number(f->exponent_error)},
-          {"verdict", std::string(analysis::to_string(analysis::classify_exponent(*f)))}};
-}
-
-}  // namespace
 
 nlohmann::json summary_json(const RunReport& report) {
   const EnsembleResults& r = report.results;
   nlohmann::json configs = nlohmann::json::array();
   for (const ConfigSummary& c : r.configs) {
     nlohmann::json responses = nlohmann::json::array();
-    for (const ResponseSummary& s : c.responses) {
-      nlohmann::json depths = nlohmann::json::array();
-      for (const DepthSummary& d : s.depths)
-        depths.push_back({{"depth", d.depth},
-                          {"shape", d.features.shape},
-                          {"double_peaked_realisations", d.double_peaked},
-                          {"peak_x", d.features.peak_x},
-                          {"peak_height", d.features.peak_height},
-                          {"W", number(d.features.width)},
-                          {"delta_r_peak", number(d.features.delta_r_peak)},
-                          {"cw", cw_json(d.cw)},
-                          {"boussinesq_l2", number(d.boussinesq_l2)},
-                          {"boussinesq_peak_ratio", number(d.boussinesq_peak_ratio)}});
-      responses.push_back({{"method", s.method},
-                           {"delta_d", s.delta_d},
-                           {"F", s.force},
-                           {"realisations", s.realisations},
-                           {"contacts_broken", s.contacts_broken},
-                           {"contacts_made", s.contacts_made},
-                           {"solver_seconds", s.solver_seconds},
-                           {"solver_iterations", s.solver_iterations},
-                           {"cw_global", cw_json(s.cw_global)},
-                           {"W_power_law", power_json(s.width_power)},
-                           {"delta_r_power_law", power_json(s.separation_power)},
-                           {"depths", depths}});
-    }
+    for (const ResponseSummary& s : c.responses) responses.push_back(response_summary_json(s));
     configs.push_back({{"name", c.name},
                        {"removed", c.removed},
                        {"realisations_ok", c.realisations_ok},
                        {"realisations_failed", c.realisations_failed},
-                       {"z", estimate(c.z)},
-                       {"z_nr", estimate(c.z_nr)},
-                       {"f_av", estimate(c.f_av)},
-                       {"rattlers", estimate(c.rattlers)},
-                       {"relax_seconds", estimate(c.relax_seconds)},
+                       {"z", estimate_json(c.z)},
+                       {"z_nr", estimate_json(c.z_nr)},
+                       {"f_av", estimate_json(c.f_av)},
+                       {"rattlers", estimate_json(c.rattlers)},
+                       {"relax_seconds", estimate_json(c.relax_seconds)},
                        {"responses", responses}});
   }
   nlohmann::json outcomes = report.outcomes;
   return {{"workflow", r.workflow_name},
+          {"analysis", analysis_record_json(r.analysis)},
           {"configs", configs},
           {"stage_seconds", r.stage_seconds},
           {"stage_outcomes", outcomes},

@@ -151,7 +151,7 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
       if (!w.respond) return "skipped";
       for (const ResponseRun& run : u->response.runs) {
         std::vector<CutFeatures> per_depth;
-        for (const DepthMaps& d : run.depths) per_depth.push_back(cut_features(d.cut));
+        for (const DepthMaps& d : run.depths) per_depth.push_back(cut_features(d, d.cut, run.force, w.analysis.baseline));
         u->features.push_back(std::move(per_depth));
       }
       return "computed";

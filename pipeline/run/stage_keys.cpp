@@ -39,15 +39,17 @@ StageKey packing_key(const PackingSpec& s) {
 
 StageKey response_key(const StageKey& packing, const ResponseSpec& s) {
   std::ostringstream t;
-  t << "response/3 [" << packing.text << "] delta_d=";
+  // 4: true-position profiles, background, sum rule, linear-regime gate in the file.
+  t << "response/4 [" << packing.text << "] delta_d=";
   for (double d : s.delta_d) t << hex(d) << ",";
   t << " methods=";
   for (ResponseMethod m : s.methods) t << to_string(m) << ",";
   t << " radius=" << hex(s.radius) << " depths=";
   for (double h : s.depths) t << hex(h) << ",";
   t << " pixel=" << hex(s.pixel) << " strip=" << hex(s.strip) << " slab=" << hex(s.slab)
-    << " gaussian=" << hex(s.gaussian_width) << " radial_bin=" << hex(s.radial_bin)
-    << " cg=" << hex(s.cg.rel_tol) << "," << s.cg.precondition << "," << s.cg.max_iterations
+    << " gaussian=" << hex(s.gaussian_width) << " profile_width=" << hex(s.profile_width) << " coarse_graining=";
+  for (double w : s.coarse_graining) t << hex(w) << ",";
+  t << " cg=" << hex(s.cg.rel_tol) << "," << s.cg.precondition << "," << s.cg.max_iterations
     << " f_tol=" << hex(s.fire.f_tol) << " max_steps=" << s.fire.max_steps << " skin=" << hex(s.fire.skin)
     << " newton_below=" << hex(s.fire.newton.start_below);
   return finish(t.str());

@@ -27,24 +27,53 @@ void ResponseSpec::validate(const Packing& p) const {
   if (!(slab >= 0 && slab <= p.box.L)) bad("slab = " + format_number(slab) + " must lie in [0, L] (0: automatic)");
   if (!(gaussian_width >= 0 && gaussian_width * gaussian_reach <= p.box.L / 2))
     bad("gaussian_width = " + format_number(gaussian_width) + " must lie in [0, L / (2 * " + format_number(gaussian_reach) + ")]");
-  if (!(radial_bin > 0)) bad("radial_bin must be positive");
+  for (double w : coarse_graining)
+    if (!(w > 0 && w <= p.box.L / 4))
+      bad("coarse_graining = " + format_number(w) + " must lie in (0, L/4 = " + format_number(p.box.L / 4) + "]");
+  if (coarse_graining.empty()) bad("coarse_graining: at least one width is needed");
+  if (!(profile_width > 0 && profile_width <= p.box.L / 4))
+    bad("profile_width = " + format_number(profile_width) + " must lie in (0, L/4 = " + format_number(p.box.L / 4) + "]");
   if (!(radius >= 0 && radius < p.box.L / 2)) bad("radius = " + format_number(radius) + " must lie in [0, L/2)");
   cg.validate();
   fire.validate();
 }
 
-double slab_for(const ResponseSpec& spec, const RelaxedPacking& rp) {
+double slab_for(const ResponseSpec& spec, const PackingSpec& packing, double L) {
   if (spec.slab > 0) return spec.slab;
-  const bool lattice = 4 * rp.spec.remove <= rp.spec.sites();
-  return lattice ? 0.5 * rp.packing.box.L / rp.spec.cells : 1.0;
+  const bool lattice = 4 * packing.remove <= packing.sites();
+  return lattice ? 0.5 * L / packing.cells : 1.0;
 }
 
+double slab_for(const ResponseSpec& spec, const RelaxedPacking& rp) { return slab_for(spec, rp.spec, rp.packing.box.L); }
+
 namespace {
+
+// The plane sum rule of a run; a residual above sum_rule_tolerance is a broken invariant.
+PlaneSumRule checked_sum_rule(const PlaneForces& delta, const ResponseRun& run, double L, const std::string& where) {
+  const PlaneSumRule rule = plane_sum_rule(delta, run.stress, L, run.force);
+  if (!(rule.max_relative_residual <= sum_rule_tolerance)) {
+    std::ostringstream s;
+    s << where << ": the plane sum rule is broken: Delta T differs from Delta W / L by "
+      << rule.max_relative_residual << " F (tolerance " << sum_rule_tolerance
+      << " F); the response is not in equilibrium: tighten perturb.cg_tol or perturb.f_tol";
+    throw SolverError(s.str());
+  }
+  return rule;
+}
 
 std::vector<SymTensor> scaled(const std::vector<SymTensor>& t, double s) {
   std::vector<SymTensor> out(t.size());
   for (std::size_t i = 0; i < t.size(); ++i)
     for (int c = 0; c < 6; ++c) out[i][c] = s * t[i][c];
+  return out;
+}
+
+WidthProfiles true_profiles(const StressSample& sample, const ResponseSpec& spec, double h, double slab,
+                            double width, double force) {
+  const ProfileSpec ps{h, slab, spec.strip, width};
+  WidthProfiles out{width, coarse_grained_cut(sample, ps), coarse_grained_radial(sample, ps)};
+  rescale(out.cut, h, force);
+  rescale(out.radial, h, force);
   return out;
 }
 
@@ -56,13 +85,40 @@ void map_run(ResponseRun& run, const Packing& p, std::size_t source, const Respo
     d.depth = h;
     for (std::size_t f = 0; f < 6; ++f) d.faces[f] = face_map(sample, all_faces[f], h, grid);
     d.mean = six_face_mean(sample, h, grid);
-    d.cut = central_cut(d.mean, spec.strip);
-    rescale(d.cut, h, run.force);
-    d.radial = azimuthal_mean(d.mean, spec.radial_bin);
-    rescale(d.radial, h, run.force);
+    WidthProfiles headline = true_profiles(sample, spec, h, slab, spec.profile_width, run.force);
+    d.cut = std::move(headline.cut);
+    d.radial = std::move(headline.radial);
+    for (double w : spec.coarse_graining) d.widths.push_back(true_profiles(sample, spec, h, slab, w, run.force));
+    d.background = slab_background(sample, h, slab);
     run.depths.push_back(std::move(d));
   }
   run.side = side_view(sample, grid);
+}
+
+// sqrt(sum (a - b)^2 / sum b^2) over the points both profiles sample.
+double relative_difference(const Profile1D& a, const Profile1D& b) {
+  double diff2 = 0, norm2 = 0;
+  for (std::size_t k = 0; k < a.value.size() && k < b.value.size(); ++k) {
+    if (!(std::isfinite(a.value[k]) && std::isfinite(b.value[k]))) continue;
+    diff2 += (a.value[k] - b.value[k]) * (a.value[k] - b.value[k]);
+    norm2 += b.value[k] * b.value[k];
+  }
+  return norm2 > 0 ? std::sqrt(diff2 / norm2) : NAN;
+}
+
+// For each delta_d run by both methods, the worst depth's difference of the rescaled central
+// cuts, stored in both runs.
+void compare_methods(ResponseResult& result) {
+  for (ResponseRun& nl : result.runs) {
+    if (nl.method != ResponseMethod::nonlinear) continue;
+    for (ResponseRun& lin : result.runs) {
+      if (lin.method != ResponseMethod::linear || lin.delta_d != nl.delta_d) continue;
+      double worst = 0;
+      for (std::size_t k = 0; k < nl.depths.size(); ++k)
+        worst = std::max(worst, relative_difference(nl.depths[k].cut, lin.depths[k].cut));
+      nl.linear_difference = lin.linear_difference = worst;
+    }
+  }
 }
 
 }  // namespace
@@ -85,11 +141,14 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
   out.slab = slab_for(spec, rp);
   const std::vector<double> rate = inflation_rate(p.size(), out.sources);
   const HookeanContact contact{rp.spec.k};
+  const std::vector<double> offsets = sum_rule_offsets(p.box.L);
   for (ResponseMethod method : spec.methods) {
     if (method == ResponseMethod::linear) {
       // One solve serves every delta_d: the response is linear in it.
       const LinearResponse lr = linear_response(p, state, rate, contact, spec.cg);
       require_converged(lr.solve, spec.cg, "perturb linear (" + context + ")");
+      const PlaneForces t_rate = plane_force_rates(p, state.nlist, contact, lr.displacement_rate, rate,
+                                                   state.active(), p.position(out.centre), offsets);
       for (double dd : spec.delta_d) {
         ResponseRun run;
         run.method = method;
@@ -103,6 +162,14 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
         run.seconds = lr.solve.seconds;
         for (std::size_t i = 0; i < p.size(); ++i)
           run.max_displacement = std::max(run.max_displacement, norm(load3(run.displacement, i)));
+        const ContactChanges predicted =
+            linear_contact_changes(p, state.nlist, lr.displacement_rate, rate, state.active(), dd);
+        run.contacts_broken = predicted.broken;
+        run.contacts_made = predicted.made;
+        PlaneForces t = t_rate;
+        for (auto& axis : t.through)
+          for (double& v : axis) v *= dd;
+        run.sum_rule = checked_sum_rule(t, run, p.box.L, "perturb linear (" + context + ")");
         out.runs.push_back(std::move(run));
       }
     } else {
@@ -123,6 +190,11 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
         run.contacts_broken = nl.changes.broken;
         run.contacts_made = nl.changes.made;
         run.max_displacement = nl.max_displacement;
+        NeighbourList after(contact_list_skin);
+        after.build(nl.final);
+        const PlaneForces t =
+            plane_force_change(p, state.nlist, nl.final, after, contact, p.position(out.centre), offsets);
+        run.sum_rule = checked_sum_rule(t, run, p.box.L, where.str());
         out.runs.push_back(std::move(run));
       }
     }
@@ -132,6 +204,7 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
 
 void map_response(ResponseResult& result, const RelaxedPacking& rp, const ResponseSpec& spec) {
   for (ResponseRun& run : result.runs) map_run(run, rp.packing, result.centre, spec, result.slab);
+  compare_methods(result);
 }
 
 ResponseResult compute_response(const RelaxedPacking& rp, const ResponseSpec& spec, const std::string& context) {

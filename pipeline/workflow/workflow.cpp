@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <fstream>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -202,9 +203,12 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
                    [](const ConfigSpec& a, const ConfigSpec& b) { return a.removed < b.removed; });
 
   const toml::table* ensemble = r.section("ensemble");
-  if (ensemble) r.only(*ensemble, "ensemble.", {"realisations", "seed"});
+  if (ensemble) r.only(*ensemble, "ensemble.", {"realisations", "seed", "include_nonlinear", "bootstrap"});
   w.realisations = static_cast<std::size_t>(r.integer(ensemble, "ensemble", "realisations", 1, 1, 100000));
   w.seed = static_cast<std::uint64_t>(r.integer(ensemble, "ensemble", "seed", 1, 0, INT64_MAX));
+  w.analysis.seed = w.seed;
+  w.analysis.include_nonlinear = r.boolean(ensemble, "ensemble", "include_nonlinear", false);
+  w.analysis.bootstrap = static_cast<std::size_t>(r.integer(ensemble, "ensemble", "bootstrap", 1000, 0, 1000000));
 
   const toml::table* relax = r.section("relax");
   if (relax) r.only(*relax, "relax.", {"f_tol", "max_steps", "skin", "newton_below"});
@@ -233,13 +237,21 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
     rs.cg.precondition = r.boolean(perturb, "perturb", "precondition", preset->precondition);
   }
   const toml::table* stress = r.section("stress");
-  if (stress) r.only(*stress, "stress.", {"depths", "pixel", "strip", "slab", "gaussian_width", "radial_bin"});
+  if (stress)
+    r.only(*stress, "stress.",
+           {"depths", "pixel", "strip", "slab", "gaussian_width", "profile_width", "coarse_graining", "baseline"});
   rs.depths = r.numbers(stress, "stress", "depths", rs.depths, 0.0, 1e9, true);
   rs.pixel = r.number(stress, "stress", "pixel", 0.5, 0.0, 1e9, true);
   rs.strip = r.number(stress, "stress", "strip", 1.0, 0.0, 1e9, true);
   rs.slab = r.number(stress, "stress", "slab", 0.0, 0.0, 1e9, false);
   rs.gaussian_width = r.number(stress, "stress", "gaussian_width", 0.0, 0.0, 1e9, false);
-  rs.radial_bin = r.number(stress, "stress", "radial_bin", 0.5, 0.0, 1e9, true);
+  rs.profile_width = r.number(stress, "stress", "profile_width", rs.profile_width, 0.0, 1e9, true);
+  rs.coarse_graining = r.numbers(stress, "stress", "coarse_graining", rs.coarse_graining, 0.0, 1e9, true);
+  const std::string baseline = r.string(stress, "stress", "baseline", to_string(w.analysis.baseline));
+  if (const auto b = parse_baseline(baseline))
+    w.analysis.baseline = *b;
+  else
+    r.fail(r.node(stress, "baseline"), "stress.baseline", "= \"" + baseline + "\" must be \"global\" or \"none\"");
   rs.fire = ps.fire;
   read_rerelax_tolerance(r, w, *preset, relax, perturb);
 
@@ -252,6 +264,27 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
       r.fail(depths, "stress.depths", "depth " + format_number(h) + " exceeds L/2 = " + format_number(smallest_L / 2) +
                                           " of configuration " + w.configs.back().name);
   if (rs.radius >= smallest_L / 2) r.fail(r.node(perturb, "radius"), "perturb.radius", "must be below L/2");
+  // Coarse-graining widths: at most L/4 of the smallest box, and a strip that holds, for the
+  // packing's number density 6 phi / pi, at least min_strip_particles_per_width particles per
+  // width over the six faces (the stress stage checks the actual count).
+  auto check_width = [&](double width, const char* key) {
+    if (width > smallest_L / 4)
+      r.fail(r.node(stress, key), std::string("stress.") + key,
+             "width " + format_number(width) + " exceeds L/4 = " + format_number(smallest_L / 4) + " of configuration " +
+                 w.configs.back().name);
+    const double density = 6 * ps.phi / std::numbers::pi;
+    PackingSpec smallest = ps;
+    smallest.remove = most_removed;
+    const double slab = slab_for(rs, smallest, smallest_L);
+    const double per_width = 6 * density * slab * rs.strip * width;
+    if (per_width < min_strip_particles_per_width)
+      r.fail(r.node(stress, "strip"), "stress.strip",
+             "= " + format_number(rs.strip) + " holds about " + format_number(per_width) + " particles per coarse-graining width " +
+                 format_number(width) + " (six faces), fewer than " + format_number(min_strip_particles_per_width) +
+                 "; widen stress.strip or the widths");
+  };
+  check_width(rs.profile_width, "profile_width");
+  for (double width : rs.coarse_graining) check_width(width, "coarse_graining");
 
   const toml::table* output = r.section("output");
   if (output) r.only(*output, "output.", {"figures"});

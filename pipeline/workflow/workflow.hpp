@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "results/analysis_settings.hpp"
 #include "stages/response_stage.hpp"
 
 namespace gp {
@@ -33,6 +34,7 @@ struct Workflow {
   std::uint64_t seed = 1;
   bool respond = true;           // false when [perturb] is absent: packings only
   ResponseSpec response;         // delta_d, methods, radius, depths, grid, solver settings
+  AnalysisSettings analysis;     // baseline, linear-regime exclusion, bootstrap
   std::vector<std::string> figures;
 };
 

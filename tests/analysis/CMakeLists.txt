@@ -2,6 +2,8 @@ greenpack_add_test(test_analysis
   test_profile.cpp
   test_peaks.cpp
   test_fits.cpp
+  test_student_t.cpp
+  test_bootstrap.cpp
   test_convection_wave.cpp
   test_convection_wave_fit.cpp
   test_boussinesq.cpp

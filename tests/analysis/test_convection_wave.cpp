@@ -44,6 +44,35 @@ TEST(ConvectionWave, AnalyticDerivativesMatchCentralDifferences) {
   }
 }
 
+TEST(ConvectionWave, SmoothedDerivativesMatchCentralDifferences) {
+  const double F = 1.0, h = 3 * std::sqrt(2.0), c = 0.8, w = 0.3, k = 0.75;
+  const double e = 1e-6;
+  for (double r : {-6.0, -3.4, 0.0, 1.1, 3.0, 7.5}) {
+    const ConvectionWaveGradient g = convection_wave_gradient(r, h, F, c, w, k);
+    auto at = [&](double cc, double ww) { return convection_wave_stress(r, h, F, cc, ww, k); };
+    const double scale = std::abs(g.value) / w;
+    EXPECT_NEAR(g.d_c_prime, (at(c + e, w) - at(c - e, w)) / (2 * e), 1e-7 * scale) << "r = " << r;
+    EXPECT_NEAR(g.d_omega, (at(c, w + e) - at(c, w - e)) / (2 * e), 1e-7 * scale) << "r = " << r;
+  }
+}
+
+// The smoothed form is the convolution of the form with a normalised Gaussian of width w along
+// r: compared with that convolution done by quadrature (Simpson, 6000 panels over +-8 w).
+TEST(ConvectionWave, SmoothedFormIsTheConvolutionWithTheKernel) {
+  const double F = 1.0, h = 2 * std::sqrt(2.0), c = 0.9, om = 0.3, k = 0.75;
+  for (double r : {-4.0, -2.5, 0.0, 0.7, 2.5, 5.0}) {
+    const int n = 6000;
+    const double a = -8 * k, step = 16 * k / n;
+    auto integrand = [&](double t) {
+      return convection_wave_stress(r - t, h, F, c, om) * std::exp(-t * t / (2 * k * k)) / (std::sqrt(2 * std::acos(-1.0)) * k);
+    };
+    double sum = integrand(a) + integrand(a + n * step);
+    for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * integrand(a + i * step);
+    const double conv = sum * step / 3;
+    EXPECT_NEAR(convection_wave_stress(r, h, F, c, om, k), conv, 1e-10 * convection_wave_stress(c * h, h, F, c, om)) << r;
+  }
+}
+
 TEST(ConvectionWave, PaperNormalisationCarriesFOverRootTwoPiAtZeroSpeed) {
   // With c' = 0 the two Gaussians coincide and int sigma 2 pi r dr = 4 pi (omega h)^2 times the
   // prefactor = F / sqrt(2 pi): the paper's prefactor is not a force normalisation (docs).

@@ -103,6 +103,100 @@ TEST(ConvectionWaveFit, StandardErrorsHaveTheRightCoverage) {
   EXPECT_LT(fraction, 0.81);
 }
 
+// Noisy data without error bars, scaled per depth by arbitrary factors: the per-depth
+// amplitudes absorb the factors and the per-depth normalised residuals do not see them, so
+// c' and omega do not move. With one shared amplitude and residuals in raw sigma (the previous
+// global fit) they do: the depths are not on an equal footing there.
+TEST(ConvectionWaveFit, EqualFootingMakesTheFitBlindToEachDepthsScale) {
+  testing::GaussianNoise noise(31);
+  std::vector<DepthProfile> data = synthetic_depths(0.03, &noise);
+  for (DepthProfile& d : data) d.profile.error.clear();
+  const CwFitOptions footing{.amplitude = CwAmplitude::per_depth, .scale = CwScale::per_depth};
+  const CwFitOptions previous{.amplitude = CwAmplitude::free, .scale = CwScale::raw};
+  const CwFit a = fit_convection_wave_global(data, F, footing);
+  const CwFit old_a = fit_convection_wave_global(data, F, previous);
+  std::vector<DepthProfile> scaled = data;
+  for (double& v : scaled[1].profile.value) v *= 3.7;
+  for (double& v : scaled[2].profile.value) v *= 0.2;
+  const CwFit b = fit_convection_wave_global(scaled, F, footing);
+  const CwFit old_b = fit_convection_wave_global(scaled, F, previous);
+  ASSERT_TRUE(a.converged && b.converged && old_a.converged && old_b.converged);
+  EXPECT_NEAR(b.c_prime, a.c_prime, 1e-9);
+  EXPECT_NEAR(b.omega, a.omega, 1e-9);
+  EXPECT_NEAR(b.depth_amplitudes[1], 3.7 * a.depth_amplitudes[1], 1e-8 * a.depth_amplitudes[1]);
+  EXPECT_NEAR(b.depth_amplitudes[2], 0.2 * a.depth_amplitudes[2], 1e-8 * a.depth_amplitudes[2]);
+  EXPECT_GT(std::abs(old_b.c_prime - old_a.c_prime) + std::abs(old_b.omega - old_a.omega), 1e-3);
+}
+
+TEST(ConvectionWaveFit, EqualFootingRecoversTheParametersFromNoisyData) {
+  // 100 noise realisations, no error bars: each fit's c', omega lie within three of its own
+  // standard errors of the truth, and their means show no bias.
+  testing::GaussianNoise noise(77);
+  const CwFitOptions footing{.amplitude = CwAmplitude::per_depth, .scale = CwScale::per_depth};
+  double sum_c = 0, sum_w = 0, se_c = 0, se_w = 0;
+  const int trials = 100;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<DepthProfile> data = synthetic_depths(0.03, &noise);
+    for (DepthProfile& d : data) d.profile.error.clear();
+    const CwFit fit = fit_convection_wave_global(data, F, footing);
+    ASSERT_TRUE(fit.converged) << fit.status;
+    EXPECT_NEAR(fit.c_prime, c_true, 3 * fit.c_prime_error);
+    EXPECT_NEAR(fit.omega, omega_true, 3 * fit.omega_error);
+    sum_c += fit.c_prime;
+    sum_w += fit.omega;
+    se_c = fit.c_prime_error;
+    se_w = fit.omega_error;
+  }
+  // The mean of 100 fits has a tenth of one fit's error: unbiased within three of those.
+  EXPECT_NEAR(sum_c / trials, c_true, 3 * se_c / std::sqrt(trials));
+  EXPECT_NEAR(sum_w / trials, omega_true, 3 * se_w / std::sqrt(trials));
+}
+
+// Data smoothed with a Gaussian of width w along x (the true-position profiles): fitting the
+// plain form widens omega; fitting the smoothed form gives back the field's omega.
+TEST(ConvectionWaveFit, SmoothedFormUndoesTheCoarseGraining) {
+  const double k = 0.75;
+  std::vector<DepthProfile> data;
+  for (double h : depths) {
+    Profile p;
+    for (int i = 0; i <= 90; ++i) {
+      const double x = -11.25 + 0.25 * i;
+      p.x.push_back(x);
+      p.value.push_back(convection_wave_stress(x, h, F, c_true, omega_true, k));
+    }
+    data.push_back({h, p});
+  }
+  const CwFit plain = fit_convection_wave_global(data, F, {.amplitude = CwAmplitude::per_depth, .scale = CwScale::per_depth});
+  const CwFit smoothed = fit_convection_wave_global(
+      data, F, {.amplitude = CwAmplitude::per_depth, .scale = CwScale::per_depth, .kernel_width = k});
+  ASSERT_TRUE(plain.converged && smoothed.converged);
+  EXPECT_GT(plain.omega, omega_true + 0.02);
+  EXPECT_NEAR(smoothed.omega, omega_true, 1e-8);
+  EXPECT_NEAR(smoothed.c_prime, c_true, 1e-8);
+  for (double a : smoothed.depth_amplitudes) EXPECT_NEAR(a, F, 1e-8 * F);
+}
+
+TEST(ConvectionWaveFit, PositiveWeightingDropsTheRegionsBelowZero) {
+  // A CW profile whose flanks below 5% of the peak are replaced by tension, which the form
+  // cannot describe: fitted where it is positive, c' and omega come back exactly; fitted
+  // everywhere, the tension squeezes omega.
+  std::vector<DepthProfile> data;
+  for (double h : depths) {
+    Profile p = synthetic(h);
+    const double peak = convection_wave_stress(c_true * h, h, F, c_true, omega_true);
+    for (std::size_t i = 0; i < p.x.size(); ++i)
+      if (p.value[i] < 0.05 * peak) p.value[i] = -0.2 * peak;
+    data.push_back({h, p});
+  }
+  const CwFitOptions o{.amplitude = CwAmplitude::per_depth, .weighting = CwWeighting::positive, .scale = CwScale::per_depth};
+  const CwFit fit = fit_convection_wave_global(data, F, o);
+  ASSERT_TRUE(fit.converged) << fit.status;
+  EXPECT_NEAR(fit.c_prime, c_true, 1e-6);
+  EXPECT_NEAR(fit.omega, omega_true, 1e-6);
+  const CwFit all = fit_convection_wave_global(data, F, {.amplitude = CwAmplitude::per_depth, .scale = CwScale::per_depth});
+  EXPECT_GT(std::abs(all.omega - omega_true), 1e-2);
+}
+
 TEST(ConvectionWaveFit, NonConvergenceIsFlaggedNotHidden) {
   const double h = depths[0];
   const CwFit fit = fit_convection_wave(synthetic(h), h, F, {.max_function_evaluations = 1});

@@ -47,24 +47,50 @@ TEST(Fits, PowerLawRecoversLinearAndDiffusiveExponents) {
   const PowerLawFit linear = fit_power_law(power_law_data(0.8, 1.0));
   EXPECT_NEAR(linear.exponent, 1.0, 1e-12);
   EXPECT_NEAR(linear.prefactor, 0.8, 1e-12);
-  EXPECT_EQ(classify_exponent(linear), ScalingVerdict::anisotropic_elastic);
+  EXPECT_EQ(test_exponent(linear, 1.0).verdict, "consistent with");
+  EXPECT_EQ(test_exponent(linear, 0.5).verdict, "excluded (p < 0.05)");
 
   const PowerLawFit diffusive = fit_power_law(power_law_data(1.3, 0.5));
   EXPECT_NEAR(diffusive.exponent, 0.5, 1e-12);
   EXPECT_NEAR(diffusive.prefactor, 1.3, 1e-12);
-  EXPECT_EQ(classify_exponent(diffusive), ScalingVerdict::hyperbolic);
+  EXPECT_EQ(test_exponent(diffusive, 0.5).verdict, "consistent with");
+  EXPECT_EQ(test_exponent(diffusive, 1.0).verdict, "excluded (p < 0.05)");
 }
 
-TEST(Fits, VerdictFollowsTheErrorBar) {
+// The t statistic against the t distribution with the fit's degrees of freedom: closed forms
+// for 1 dof (Cauchy, p = 1 - 2 atan(t) / pi) and 2 dof (p = 1 - t / sqrt(2 + t^2)).
+TEST(Fits, SignificanceUsesTheTDistributionOfTheFit) {
+  PowerLawFit fit;
+  fit.exponent = 0.89;
+  fit.exponent_error = 0.1;
+  fit.dof = 2;
+  const ExponentTest half = test_exponent(fit, 0.5);  // t = 3.9: "3.9 sigma", but p = 0.06
+  EXPECT_NEAR(half.t, 3.9, 1e-12);
+  EXPECT_NEAR(half.p_value, 1 - 3.9 / std::sqrt(2 + 3.9 * 3.9), 1e-9);
+  EXPECT_EQ(half.verdict, "consistent with");
+  EXPECT_EQ(half.dof, 2u);
+  fit.dof = 1;
+  const ExponentTest one = test_exponent(fit, 1.0);  // t = -1.1
+  EXPECT_NEAR(one.p_value, 1 - 2 * std::atan(1.1) / std::acos(-1.0), 1e-9);
+  EXPECT_EQ(one.verdict, "consistent with");
+  fit.dof = 40;
+  EXPECT_EQ(test_exponent(fit, 0.5).verdict, "excluded (p < 0.05)");  // near-normal tails
+}
+
+TEST(Fits, VerdictIsUndeterminedWithoutDegreesOfFreedomOrError) {
   PowerLawFit fit;
   fit.exponent = 0.8;
-  fit.exponent_error = 0.05;
-  EXPECT_EQ(classify_exponent(fit), ScalingVerdict::neither);
-  fit.exponent_error = 0.2;
-  EXPECT_EQ(classify_exponent(fit), ScalingVerdict::ambiguous);
-  fit.exponent_error = 0.11;
-  EXPECT_EQ(classify_exponent(fit), ScalingVerdict::anisotropic_elastic);  // |0.8-1| <= 0.22
-  EXPECT_EQ(classify_exponent(fit, 1.0), ScalingVerdict::neither);
+  fit.exponent_error = 0.1;
+  fit.dof = 0;
+  EXPECT_EQ(test_exponent(fit, 1.0).verdict, "undetermined");
+  fit.dof = 3;
+  fit.exponent_error = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(test_exponent(fit, 1.0).verdict, "undetermined");
+  // An exact fit: consistent only with its own exponent.
+  fit.exponent = 1.0;
+  fit.exponent_error = 0.0;
+  EXPECT_EQ(test_exponent(fit, 1.0).verdict, "consistent with");
+  EXPECT_EQ(test_exponent(fit, 0.5).verdict, "excluded (p < 0.05)");
 }
 
 TEST(Fits, NoisyPowerLawKeepsTheRightVerdict) {
@@ -77,7 +103,8 @@ TEST(Fits, NoisyPowerLawKeepsTheRightVerdict) {
   const PowerLawFit fit = fit_power_law(data);
   EXPECT_NEAR(fit.exponent, 1.0, 2 * fit.exponent_error);
   EXPECT_GT(fit.exponent_error, 0.0);
-  EXPECT_EQ(classify_exponent(fit), ScalingVerdict::anisotropic_elastic);
+  EXPECT_EQ(test_exponent(fit, 1.0).verdict, "consistent with");
+  EXPECT_EQ(test_exponent(fit, 0.5).verdict, "excluded (p < 0.05)");
 }
 
 TEST(Fits, DegenerateInputThrows) {
@@ -86,9 +113,6 @@ TEST(Fits, DegenerateInputThrows) {
   EXPECT_THROW(fit_line(Profile{{1, 2, 3}, {1, 2, 3}, {0.1, 0.0, 0.1}}), AnalysisError);
   EXPECT_THROW(fit_power_law(Profile{{1, 2, 3}, {1, 0, 3}, {}}), AnalysisError);
   EXPECT_THROW(fit_power_law(Profile{{0, 2, 3}, {1, 2, 3}, {}}), AnalysisError);
-  PowerLawFit nan_fit;
-  nan_fit.exponent = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(classify_exponent(nan_fit), AnalysisError);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@ greenpack_add_test(test_kernels
   test_contacts.cpp
   test_stress_maps.cpp
   test_profiles.cpp
+  test_plane_sum_rule.cpp
   test_response.cpp
   test_hessian.cpp
   test_generation.cpp

@@ -6,6 +6,7 @@ greenpack_add_test(test_pipeline
   test_run.cpp
   test_results_file.cpp
   test_figures.cpp
+  test_synthetic_fields.cpp
   LIBS greenpack_pipeline)
 target_compile_definitions(test_pipeline PRIVATE GREENPACK_BINARY="$<TARGET_FILE:greenpack>"
                                                  GREENPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -129,9 +129,16 @@ inline ResponseSummary synthetic_response(const std::string& method, double delt
     }
     if (fits) d.cw = analysis::fit_convection_wave(unscaled, h, r.force);
     fit_data.push_back({h, unscaled});
-    d.boussinesq_l2 = 0.3 + 0.01 * h;
-    d.boussinesq_peak_ratio = 0.8;
-    d.double_peaked = 2;
+    d.background = {1e-8 * h, 2e-10, 2};
+    d.realisation_shapes = {d.features.shape, "one-sided"};
+    d.shape_sensitivity = {{"dip_fraction=0.2", d.features.shape}, {"axis_fraction=0.35", ""}};
+    d.double_peaked = d.features.shape == "double" ? 1 : 0;
+    d.cw_well_determined = fits && d.features.shape == "double";
+    d.cw_peak_x = s.c_prime * h;
+    d.measured_peak_x = s.c_prime * h;
+    d.boussinesq = {0.12 + 0.01 * h, 0.01, 0.3};
+    d.dilatation = {-0.8, 0.05, 0.41};
+    d.intervals = {{"W", {0.9, 1.1, 1.0}}, {"x_plus", {NAN, NAN, 0.3}}};
     if (d.features.shape == "double") {
       widths.x.push_back(h);
       widths.value.push_back(d.features.width);
@@ -141,8 +148,25 @@ inline ResponseSummary synthetic_response(const std::string& method, double delt
     r.depths.push_back(d);
   }
   r.side = synthetic_side(r.force, s);
+  r.realisations_nonlinear = 1;
+  r.linear_difference = 3e-4;
+  r.sum_rule = {PlaneSumRule{{1e-5, 2e-5, 3e-5}, {1.1e-5, 2.1e-5, 3.1e-5}, 2e-7},
+                PlaneSumRule{{4e-6, 5e-6, 6e-6}, {4e-6, 5e-6, 6e-6}, 0.0}};
+  r.intervals = {{"c_prime", {0.7, 0.9, 1.0}}, {"omega", {0.2, 0.3, 0.98}}};
+  for (const char* baseline : {"global", "none"}) {
+    FeatureSet fs;
+    fs.width = 0.75;
+    fs.baseline = baseline;
+    for (const DepthSummary& d : r.depths) fs.depths.push_back(d.features);
+    fs.depths.back().note = "a note";
+    r.sensitivity.push_back(fs);
+  }
   if (fits) {
     r.cw_global = analysis::fit_convection_wave_global(fit_data, r.force);
+    r.cw_global_well_determined = true;
+    r.cw_global_previous = analysis::fit_convection_wave_global(
+        fit_data, r.force, {.amplitude = analysis::CwAmplitude::per_depth, .scale = analysis::CwScale::per_depth});
+    r.sensitivity[0].cw_global = r.cw_global_previous;
     if (widths.x.size() >= 3) {
       r.width_line = analysis::fit_line(widths);
       r.separation_line = analysis::fit_line(separations);
@@ -179,6 +203,10 @@ inline EnsembleResults synthetic_results() {
   r.cells = 16;
   r.phi = 0.742;
   r.k = 1.0;
+  r.analysis.settings.seed = 12;
+  r.analysis.settings.bootstrap = 200;
+  r.analysis.profile_width = 0.75;
+  r.analysis.coarse_graining = {0.5, 0.75, 1.0};
   r.configs.push_back(synthetic_config("C2", 1000, {1.0, 0.2}, {1e-4, 1e-3}));
   r.configs.push_back(synthetic_config("C6", 3000, {0.8, 0.25}, {1e-3}));
   r.configs.push_back(synthetic_config("C12", 6000, {0.0, 0.6}, {1e-3}));

@@ -69,6 +69,8 @@ void expect_same(const std::optional<analysis::CwFit>& a, const std::optional<an
   EXPECT_EQ(a->evaluations, b->evaluations);
   EXPECT_EQ(a->converged, b->converged);
   EXPECT_EQ(a->status, b->status);
+  expect_same(a->depth_amplitudes, b->depth_amplitudes, "depth_amplitudes");
+  expect_same(a->depth_amplitude_errors, b->depth_amplitude_errors, "depth_amplitude_errors");
 }
 
 void expect_same(const std::optional<analysis::PowerLawFit>& a, const std::optional<analysis::PowerLawFit>& b) {
@@ -93,7 +95,46 @@ void expect_same(const std::optional<analysis::LineFit>& a, const std::optional<
   EXPECT_EQ(a->dof, b->dof);
 }
 
+void expect_same(const CutFeatures& a, const CutFeatures& b) {
+  EXPECT_EQ(a.shape, b.shape);
+  expect_same(a.peak_x, b.peak_x, "peak_x");
+  expect_same(a.peak_height, b.peak_height, "peak_height");
+  expect_same(a.peak_fwhm, b.peak_fwhm, "peak_fwhm");
+  EXPECT_SAME(a.width, b.width);
+  EXPECT_SAME(a.delta_r_peak, b.delta_r_peak);
+  EXPECT_SAME(a.dip_x, b.dip_x);
+  EXPECT_SAME(a.dip_height, b.dip_height);
+  EXPECT_SAME(a.baseline, b.baseline);
+  EXPECT_SAME(a.axis_distance, b.axis_distance);
+  EXPECT_EQ(a.note, b.note);
+}
+
+void expect_same(const analysis::AmplitudeFit& a, const analysis::AmplitudeFit& b) {
+  EXPECT_SAME(a.amplitude, b.amplitude);
+  EXPECT_SAME(a.amplitude_error, b.amplitude_error);
+  EXPECT_SAME(a.r_squared, b.r_squared);
+}
+
+void expect_same(const Intervals& a, const Intervals& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto& [name, i] : a) {
+    ASSERT_TRUE(b.count(name)) << name;
+    EXPECT_SAME(i.lo, b.at(name).lo);
+    EXPECT_SAME(i.hi, b.at(name).hi);
+    EXPECT_SAME(i.defined, b.at(name).defined);
+  }
+}
+
 void expect_same(const EnsembleResults& a, const EnsembleResults& b) {
+  EXPECT_EQ(a.analysis.settings.baseline, b.analysis.settings.baseline);
+  EXPECT_EQ(a.analysis.settings.include_nonlinear, b.analysis.settings.include_nonlinear);
+  EXPECT_EQ(a.analysis.settings.bootstrap, b.analysis.settings.bootstrap);
+  EXPECT_EQ(a.analysis.settings.seed, b.analysis.settings.seed);
+  EXPECT_SAME(a.analysis.profile_width, b.analysis.profile_width);
+  expect_same(a.analysis.coarse_graining, b.analysis.coarse_graining, "coarse_graining");
+  EXPECT_SAME(a.analysis.peaks.axis_fraction, b.analysis.peaks.axis_fraction);
+  EXPECT_SAME(a.analysis.peaks.comparable_fraction, b.analysis.peaks.comparable_fraction);
+  EXPECT_SAME(a.analysis.peaks.dip_fraction, b.analysis.peaks.dip_fraction);
   EXPECT_EQ(a.workflow_name, b.workflow_name);
   EXPECT_EQ(a.workflow_text, b.workflow_text);
   EXPECT_EQ(a.cells, b.cells);
@@ -122,6 +163,30 @@ void expect_same(const EnsembleResults& a, const EnsembleResults& b) {
       EXPECT_SAME(ra.delta_d, rb.delta_d);
       EXPECT_SAME(ra.force, rb.force);
       EXPECT_EQ(ra.realisations, rb.realisations);
+      EXPECT_EQ(ra.realisations_nonlinear, rb.realisations_nonlinear);
+      EXPECT_EQ(ra.nonlinear_regime, rb.nonlinear_regime);
+      EXPECT_SAME(ra.linear_difference, rb.linear_difference);
+      ASSERT_EQ(ra.sum_rule.size(), rb.sum_rule.size());
+      for (std::size_t s = 0; s < ra.sum_rule.size(); ++s)
+        for (std::size_t e = 0; e < 3; ++e) {
+          EXPECT_SAME(ra.sum_rule[s].delta_T[e], rb.sum_rule[s].delta_T[e]);
+          EXPECT_SAME(ra.sum_rule[s].delta_W_over_L[e], rb.sum_rule[s].delta_W_over_L[e]);
+          EXPECT_SAME(ra.sum_rule[s].max_relative_residual, rb.sum_rule[s].max_relative_residual);
+        }
+      EXPECT_EQ(ra.cw_global_well_determined, rb.cw_global_well_determined);
+      expect_same(ra.cw_global_previous, rb.cw_global_previous);
+      expect_same(ra.intervals, rb.intervals);
+      ASSERT_EQ(ra.sensitivity.size(), rb.sensitivity.size());
+      for (std::size_t s = 0; s < ra.sensitivity.size(); ++s) {
+        const FeatureSet &fa = ra.sensitivity[s], &fb = rb.sensitivity[s];
+        EXPECT_SAME(fa.width, fb.width);
+        EXPECT_EQ(fa.baseline, fb.baseline);
+        ASSERT_EQ(fa.depths.size(), fb.depths.size());
+        for (std::size_t k = 0; k < fa.depths.size(); ++k) expect_same(fa.depths[k], fb.depths[k]);
+        expect_same(fa.cw_global, fb.cw_global);
+        expect_same(fa.width_power, fb.width_power);
+        expect_same(fa.separation_power, fb.separation_power);
+      }
       EXPECT_EQ(ra.contacts_broken, rb.contacts_broken);
       EXPECT_EQ(ra.contacts_made, rb.contacts_made);
       EXPECT_SAME(ra.solver_seconds, rb.solver_seconds);
@@ -140,16 +205,18 @@ void expect_same(const EnsembleResults& a, const EnsembleResults& b) {
         expect_same(da.map, db.map, "map");
         expect_same(da.cut, db.cut, "cut");
         expect_same(da.radial, db.radial, "radial");
-        EXPECT_EQ(da.features.shape, db.features.shape);
-        expect_same(da.features.peak_x, db.features.peak_x, "peak_x");
-        expect_same(da.features.peak_height, db.features.peak_height, "peak_height");
-        expect_same(da.features.peak_fwhm, db.features.peak_fwhm, "peak_fwhm");
-        EXPECT_SAME(da.features.width, db.features.width);
-        EXPECT_SAME(da.features.delta_r_peak, db.features.delta_r_peak);
-        EXPECT_EQ(da.features.note, db.features.note);
+        expect_same(da.background, db.background);
+        expect_same(da.features, db.features);
+        EXPECT_EQ(da.realisation_shapes, db.realisation_shapes);
+        EXPECT_EQ(da.shape_sensitivity, db.shape_sensitivity);
         expect_same(da.cw, db.cw);
-        EXPECT_SAME(da.boussinesq_l2, db.boussinesq_l2);
-        EXPECT_SAME(da.boussinesq_peak_ratio, db.boussinesq_peak_ratio);
+        EXPECT_EQ(da.cw_well_determined, db.cw_well_determined);
+        EXPECT_SAME(da.cw_peak_x, db.cw_peak_x);
+        EXPECT_SAME(da.measured_peak_x, db.measured_peak_x);
+        EXPECT_EQ(da.cw_peaks_missed, db.cw_peaks_missed);
+        expect_same(da.boussinesq, db.boussinesq);
+        expect_same(da.dilatation, db.dilatation);
+        expect_same(da.intervals, db.intervals);
         EXPECT_EQ(da.double_peaked, db.double_peaked);
       }
     }
@@ -175,7 +242,11 @@ EnsembleResults awkward_results() {
   r.workflow_text += "# σ h² / F, δd = 1e-4\n";
   ResponseSummary& resp = r.configs[0].responses[1];
   resp.depths[0].cw.reset();
-  resp.depths[1].features = {"undetermined", {}, {}, {}, NAN, NAN, "no interior maximum"};
+  resp.depths[1].features = CutFeatures{};  // a flagged cut: no shape, no peaks, a note
+  resp.depths[1].features.note = "peak analysis: no interior maximum";
+  resp.sum_rule.clear();
+  resp.sensitivity.pop_back();
+  resp.depths[0].intervals.clear();
   resp.side = {};
   resp.depths[2].radial = {};
   resp.depths[2].map.mean.value[3] = -0.0;
@@ -237,7 +308,7 @@ TEST(ResultsFile, MissingEmptyForeignAndDamagedFilesGiveClearErrors) {
     H5::Group g = f.createGroup("/results");
     io::set_attr(g, "format", std::string("greenpack-packing/1"));
   });
-  expect_error(foreign, {":/results", "format is 'greenpack-packing/1'", "greenpack-results/1"});
+  expect_error(foreign, {":/results", "format is 'greenpack-packing/1'", "greenpack-results/2"});
 
   // A results file with one item removed names the group and the item.
   const auto damaged = temp_path("damaged.h5");
