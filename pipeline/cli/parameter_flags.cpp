@@ -103,9 +103,12 @@ void ParameterFlags::apply(Workflow& w, const AccuracyPreset& preset, const BoxC
   for (const auto& f : flags_) {
     const ParameterSpec& p = *f->spec;
     const auto given = value(p.name);
-    if (given)
+    if (given) {
+      // Fixed bounds before setting: a choice is not kept as text in its struct, so a word
+      // outside the list (--method foo, --baseline zero) could not be caught afterwards.
+      if (const auto q = range_problem(p, *given, {})) origin(p.name).fail(q->problem, q->element);
       p.set(w, *given);
-    else if (p.fallback.kind == Kind::preset)
+    } else if (p.fallback.kind == Kind::preset)
       p.set(w, default_value(p, preset));
     if (p.fallback.kind == Kind::rule && !given) continue;
     if (const auto q = range_problem(p, p.get(w), box)) {
