@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <numbers>
 
 #include "io/response_file.hpp"
 #include "kernels/response/linear_response.hpp"
+#include "run/ensemble.hpp"
 #include "stages/response_stage.hpp"
 
 namespace gp {
@@ -127,6 +129,37 @@ TEST(ResponseFile, StoresRunsAndReadsTheSummaryBack) {
     }
   }
   std::filesystem::remove(path);
+}
+
+// Perfect FCC (cells 8, depth along a cube axis): the six faces' pooled true-position cut is
+// double in the paper's sense at h = 2 sqrt2 and 3 sqrt2, with x_- = -x_+ (the crystal's mirror
+// symmetry, to the CG tolerance), maxima at |x| ~ 0.7-0.9 h (PROTOCOL), heights above the
+// background, and the sum rule's 2 sqrt2 F / n through every plane.
+TEST(ResponseStage, PerfectCrystalCutsAreDoubleAndSymmetric) {
+  PackingSpec packing;
+  packing.cells = 8;
+  packing.remove = 0;
+  const RelaxedPacking rp = make_relaxed_packing(packing, "fcc");
+  ResponseSpec spec;
+  spec.depths = {2 * std::numbers::sqrt2, 3 * std::numbers::sqrt2};
+  spec.delta_d = {1e-4};
+  spec.methods = {ResponseMethod::linear};
+  spec.cg.rel_tol = 1e-12;
+  const ResponseResult r = compute_response(rp, spec, "fcc");
+  const ResponseRun& run = r.runs.front();
+  for (std::size_t e = 0; e < 3; ++e)
+    EXPECT_NEAR(run.sum_rule.delta_T[e], 2 * std::numbers::sqrt2 * run.force / 8, 1e-9 * run.force);
+  for (const DepthMaps& d : run.depths) {
+    SCOPED_TRACE("h = " + std::to_string(d.depth));
+    const CutFeatures f = cut_features(d, d.cut, run.force, Baseline::global);
+    ASSERT_EQ(f.shape, "double") << f.note;
+    ASSERT_EQ(f.peak_x.size(), 2u);
+    EXPECT_NEAR(f.peak_x[0], -f.peak_x[1], 1e-6);
+    EXPECT_NEAR(f.peak_height[0], f.peak_height[1], 1e-6 * f.peak_height[1]);
+    EXPECT_GT(f.peak_x[1], 0.65 * d.depth);
+    EXPECT_LT(f.peak_x[1], 0.95 * d.depth);
+    EXPECT_GT(f.baseline, 0);
+  }
 }
 
 }  // namespace gp
