@@ -12,6 +12,7 @@
 #include "io/output_path.hpp"
 #include "io/packing_file.hpp"
 #include "io/response_file.hpp"
+#include "results/results_json.hpp"
 #include "run/ensemble.hpp"
 #include "run/interrupt.hpp"
 #include "workflow/derived_sizes.hpp"
@@ -28,27 +29,28 @@ struct RespondOptions {
   std::unique_ptr<ParameterFlags> flags;  // the response parameters (workflow/parameters.hpp)
 };
 
-nlohmann::json peaks_json(const Profile1D& cut) {
-  const CutFeatures f = cut_features(cut);
-  nlohmann::json j = {{"shape", f.shape}};
-  if (f.shape == "undetermined") {
-    j["error"] = f.note;
-    return j;
+// A depth of one run: its background, the headline cut's features and, per coarse-graining
+// width, the shape and widths (the sensitivity of the verdict to w).
+nlohmann::json depth_json(const DepthMaps& d, double force, Baseline baseline) {
+  nlohmann::json widths = nlohmann::json::array();
+  for (const WidthProfiles& wp : d.widths) {
+    const CutFeatures f = cut_features(d, wp.cut, force, baseline);
+    widths.push_back({{"width", wp.width},
+                      {"shape", f.shape.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.shape)},
+                      {"W", json_number(f.width)},
+                      {"delta_r_peak", json_number(f.delta_r_peak)}});
   }
-  nlohmann::json peaks = nlohmann::json::array();
-  for (std::size_t i = 0; i < f.peak_x.size(); ++i)
-    peaks.push_back({{"x", f.peak_x[i]}, {"height", f.peak_height[i]}, {"fwhm", f.peak_fwhm[i]}});
-  j["peaks"] = peaks;
-  j["W"] = f.width;
-  if (f.shape == "double") j["delta_r_peak"] = f.delta_r_peak;
-  return j;
+  return {{"depth", d.depth},
+          {"background", d.background},
+          {"central_cut", features_json(cut_features(d, d.cut, force, baseline))},
+          {"coarse_graining", widths}};
 }
 
-nlohmann::json summary_json(const ResponseResult& r, const std::string& out) {
+nlohmann::json summary_json(const ResponseResult& r, const std::string& out, Baseline baseline) {
   nlohmann::json runs = nlohmann::json::array();
   for (const ResponseRun& run : r.runs) {
     nlohmann::json depths = nlohmann::json::array();
-    for (const DepthMaps& d : run.depths) depths.push_back({{"depth", d.depth}, {"central_cut", peaks_json(d.cut)}});
+    for (const DepthMaps& d : run.depths) depths.push_back(depth_json(d, run.force, baseline));
     runs.push_back({{"method", to_string(run.method)},
                     {"delta_d", run.delta_d},
                     {"F", run.force},
@@ -58,6 +60,9 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& out) {
                     {"contacts_broken", run.contacts_broken},
                     {"contacts_made", run.contacts_made},
                     {"max_displacement", run.max_displacement},
+                    {"sum_rule", sum_rule_json(run.sum_rule)},
+                    {"linear_difference", json_number(run.linear_difference)},
+                    {"nonlinear_regime", outside_linear_regime(run)},
                     {"depths", depths}});
   }
   return {{"source", r.centre}, {"sources", r.sources.size()}, {"slab", r.slab}, {"runs", runs}, {"out", out}};
@@ -106,7 +111,7 @@ void run(RespondOptions& o) {
   spec.cg.cancel = &interrupt_flag();
   const ResponseResult result = compute_response(rp, spec, o.packing);
   if (!o.out.empty()) io::write_response_file(o.out, result, spec, rp, o.packing);
-  const nlohmann::json j = summary_json(result, o.out);
+  const nlohmann::json j = summary_json(result, o.out, w.analysis.baseline);
   if (o.json) {
     std::cout << j.dump() << '\n';
     return;

@@ -7,7 +7,7 @@
 
 namespace gp::io {
 
-inline constexpr const char* response_format = "greenpack-response/1";
+inline constexpr const char* response_format = "greenpack-response/2";
 
 // Atomic write. `packing_path` is recorded for provenance; the parameter records of the
 // response stage (in /response) and of the packing it responds to (in /response/packing) let

@@ -12,7 +12,9 @@ for line in 'pixel = 2.5' 'strip = 4.5' 'slab = 4.5' 'gaussian_width = 0.5'; do
   says "stress.${line%% *}: = "
   says "(configuration C, the smallest box)"
 done
-workflow 1 0 0.5 ''
+# Coarse-graining widths that fit L/4 = 0.35 of this box, so that the minimum image decides.
+workflow 1 0 0.5 'profile_width = 0.3
+coarse_graining = [0.3]'
 expect 2 "$G" run w.toml --quiet --out out
 says 'w.toml:3:9: packing.cells: = 1 gives configuration C a box of L = 1.41325 d, too small for the minimum image'
 absent out/results.h5 xdg-cache/greenpack
