@@ -175,25 +175,42 @@ Accumulator side_accumulator(const StressSample& s, const MapGrid& grid) {
                      static_cast<std::size_t>(K + 1));
 }
 
-void add_face(const StressSample& s, Face face, double depth, const MapGrid& grid, Accumulator& acc) {
+// Calls visit(i, q, offset) for every particle of the face slab |s r_n - h| < slab/2, in
+// index order: the selection face_map bins and face_slab lists.
+template <class Visit>
+void for_face_slab(const StressSample& s, Face face, double depth, double slab, Visit&& visit) {
   const Frame f = frame_of(face);
   for (std::size_t i = 0; i < s.weights.size(); ++i) {
     const FramePoint q = to_frame(s, i, f);
     // Periodic distance to the plane: a slab that crosses L/2 continues on the far side.
-    if (!(std::abs(s.box.minimum_image(q.depth - depth)) < grid.slab / 2)) continue;
-    acc.add(q.u, q.v, q.weight, q.sigma);
+    const double offset = s.box.minimum_image(q.depth - depth);
+    if (!(std::abs(offset) < slab / 2)) continue;
+    visit(i, q, offset);
   }
 }
 
-void add_side(const StressSample& s, Face face, SideAxis horizontal, const MapGrid& grid, Accumulator& acc) {
+// Likewise for a side slab |across| < slab/2: visit(i, q, along, across).
+template <class Visit>
+void for_side_slab(const StressSample& s, Face face, SideAxis horizontal, double slab, Visit&& visit) {
   const Frame f = frame_of(face);
   for (std::size_t i = 0; i < s.weights.size(); ++i) {
     const FramePoint q = to_frame(s, i, f);
     const double along = horizontal == SideAxis::u ? q.u : q.v;
     const double across = horizontal == SideAxis::u ? q.v : q.u;
-    if (!(std::abs(across) < grid.slab / 2)) continue;
-    acc.add(along, q.depth, q.weight, q.sigma);
+    if (!(std::abs(across) < slab / 2)) continue;
+    visit(i, q, along, across);
   }
+}
+
+void add_face(const StressSample& s, Face face, double depth, const MapGrid& grid, Accumulator& acc) {
+  for_face_slab(s, face, depth, grid.slab,
+                [&](std::size_t, const FramePoint& q, double) { acc.add(q.u, q.v, q.weight, q.sigma); });
+}
+
+void add_side(const StressSample& s, Face face, SideAxis horizontal, const MapGrid& grid, Accumulator& acc) {
+  for_side_slab(s, face, horizontal, grid.slab, [&](std::size_t, const FramePoint& q, double along, double) {
+    acc.add(along, q.depth, q.weight, q.sigma);
+  });
 }
 
 }  // namespace
@@ -217,6 +234,29 @@ StressMap face_map(const StressSample& sample, Face face, double depth, const Ma
   Accumulator acc = face_accumulator(sample, grid);
   add_face(sample, face, depth, grid, acc);
   return std::move(acc).finish();
+}
+
+std::vector<SlabParticle> face_slab(const StressSample& sample, Face face, double depth, double slab) {
+  require_sample(sample);
+  require_depth(depth, sample.box.L);
+  if (!(slab > 0 && slab <= sample.box.L))
+    throw std::invalid_argument("slab " + format_number(slab) + " must be in (0, L]");
+  std::vector<SlabParticle> out;
+  for_face_slab(sample, face, depth, slab, [&](std::size_t i, const FramePoint& q, double offset) {
+    out.push_back({i, q.u, q.v, offset, q.sigma});
+  });
+  return out;
+}
+
+std::vector<SlabParticle> side_slab(const StressSample& sample, Face face, SideAxis horizontal, double slab) {
+  require_sample(sample);
+  if (!(slab > 0 && slab <= sample.box.L))
+    throw std::invalid_argument("slab " + format_number(slab) + " must be in (0, L]");
+  std::vector<SlabParticle> out;
+  for_side_slab(sample, face, horizontal, slab, [&](std::size_t i, const FramePoint& q, double along, double across) {
+    out.push_back({i, along, q.depth, across, q.sigma});
+  });
+  return out;
 }
 
 StressMap six_face_mean(const StressSample& sample, double depth, const MapGrid& grid) {

@@ -88,11 +88,27 @@ StressMap face_map(const StressSample& sample, Face face, double depth, const Ma
 // weights agree, as on a lattice). NaN only where all six faces are empty.
 StressMap six_face_mean(const StressSample& sample, double depth, const MapGrid& grid);
 
+// The horizontal axis of a side view: the face's u or v.
+enum class SideAxis { u, v };
+
+// The particles a map draws from, one by one, for per-particle renderings of the same slabs
+// (each particle at its true in-plane position rather than binned): `index` into the sample,
+// (u, v) as above, `offset` the periodic distance of the centre from the map's plane (face
+// slab: s r_n - h; side slab: the coordinate across the slab), `sigma` = sigma^{ee}.
+struct SlabParticle {
+  std::size_t index = 0;
+  double u = 0, v = 0, offset = 0, sigma = 0;
+};
+// The particles face_map bins for the same face, depth and slab, in index order.
+std::vector<SlabParticle> face_slab(const StressSample& sample, Face face, double depth, double slab);
+// The particles side_view bins for the same face, axis and slab, in index order, with
+// u = the horizontal coordinate and v = the depth s r_n.
+std::vector<SlabParticle> side_slab(const StressSample& sample, Face face, SideAxis horizontal, double slab);
+
 // Side view of one face: the slab |(other in-plane coordinate)| < slab/2 through the source,
 // horizontal coordinate = the face's u (SideAxis::u) or v (SideAxis::v), rows = depth s r_n
 // centred at 0, p, ..., K p (K as above; row 0 holds depths in [-p/2, p/2)). Value sigma^{ee}
 // with e the face direction (the depth axis). first_v = 0.
-enum class SideAxis { u, v };
 StressMap side_view(const StressSample& sample, Face face, SideAxis horizontal, const MapGrid& grid);
 
 // PROTOCOL's side view: the 12 orientations (6 faces x 2 horizontal axes) pooled as in

@@ -295,6 +295,64 @@ TEST(StressMaps, UniformFieldStaysUniform) {
   }
 }
 
+// The per-particle slabs are the particles the maps bin, in the maps' frames: checked against a
+// selection written out here from the PROTOCOL's definitions, and by binning the listed
+// particles again into the map's pixels.
+TEST(StressMaps, SlabParticlesAreWhatTheMapsBin) {
+  const StressSample s = fcc_sample(4, chiral_field);
+  const double L = s.box.L, depth = 2.8, slab = 0.7;
+  const std::vector<SlabParticle> face = face_slab(s, Face::mz, depth, slab);
+  std::size_t expected = 0;
+  for (std::size_t i = 0; i < s.weights.size(); ++i) {
+    const Vec3 r = s.box.separation(s.source, load3(s.positions, i));
+    double off = -r.z - depth;
+    off -= L * std::floor(off / L + 0.5);
+    if (std::abs(off) < slab / 2) {
+      ASSERT_LT(expected, face.size());
+      const SlabParticle& q = face[expected++];
+      EXPECT_EQ(q.index, i);
+      EXPECT_DOUBLE_EQ(q.u, -r.x);  // the -z frame: (u, v) = -(x, y)
+      EXPECT_DOUBLE_EQ(q.v, -r.y);
+      EXPECT_NEAR(q.offset, off, 1e-12);
+      EXPECT_EQ(q.sigma, s.stress[i][2]);
+    }
+  }
+  EXPECT_EQ(face.size(), expected);
+  ASSERT_GT(expected, 10u);
+
+  // Re-binned (plain binning, equal weights on a lattice): the face map's pixel means.
+  const MapGrid grid{0.5, slab, 0.0};
+  const StressMap m = face_map(s, Face::mz, depth, grid);
+  std::vector<double> sum(m.value.size(), 0.0), count(m.value.size(), 0.0);
+  for (const SlabParticle& q : face) {
+    const auto i = static_cast<std::ptrdiff_t>(std::floor(q.u / grid.pixel + 0.5)) - m.first_u;
+    const auto j = static_cast<std::ptrdiff_t>(std::floor(q.v / grid.pixel + 0.5)) - m.first_v;
+    const std::size_t k = static_cast<std::size_t>(j) * m.nu + static_cast<std::size_t>(i);
+    sum[k] += q.sigma;
+    count[k] += 1;
+  }
+  for (std::size_t k = 0; k < m.value.size(); ++k) {
+    if (count[k] == 0) continue;
+    EXPECT_NEAR(m.value[k], sum[k] / count[k], 1e-12) << "pixel " << k;
+  }
+
+  const std::vector<SlabParticle> side = side_slab(s, Face::pz, SideAxis::u, slab);
+  std::size_t side_expected = 0;
+  for (std::size_t i = 0; i < s.weights.size(); ++i) {
+    const Vec3 r = s.box.separation(s.source, load3(s.positions, i));
+    if (std::abs(r.y) < slab / 2) {
+      ASSERT_LT(side_expected, side.size());
+      const SlabParticle& q = side[side_expected++];
+      EXPECT_EQ(q.index, i);
+      EXPECT_DOUBLE_EQ(q.u, r.x);
+      EXPECT_DOUBLE_EQ(q.v, r.z);  // the depth of the +z face
+      EXPECT_DOUBLE_EQ(q.offset, r.y);
+    }
+  }
+  EXPECT_EQ(side.size(), side_expected);
+  EXPECT_NE(test::invalid_argument_message([&] { face_slab(s, Face::pz, depth, 0.0); }).find("slab"), std::string::npos);
+}
+
 TEST(StressMaps, BadInputIsRejectedNamingTheParameter) {
   HandSample h;
   h.add({0, 0, 1}, 1.0, {0, 0, 1, 0, 0, 0});
