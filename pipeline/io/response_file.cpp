@@ -1,5 +1,7 @@
 #include "io/response_file.hpp"
 
+#include <cmath>
+
 #include "greenpack/version.hpp"
 #include "io/hdf5_file.hpp"
 
@@ -121,15 +123,21 @@ H5::Group open_child(const H5::Group& g, const std::string& name) {
   return g.openGroup(name);
 }
 
+// The /response group of a response file, its format checked.
+H5::Group response_group(const H5::H5File& file) {
+  const H5::Group g = file.openGroup("response");
+  if (get_string(g, "format") != response_format)
+    throw FileError(where(g) + ": format is not " + std::string(response_format));
+  return g;
+}
+
 }  // namespace
 
 ResponseResult read_response_summary(const std::filesystem::path& path) {
   H5::H5File file = open_for_reading(path);
   if (!file.nameExists("response")) throw FileError(path.string() + ": no /response group (not a response file)");
   try {
-    const H5::Group g = file.openGroup("response");
-    if (get_string(g, "format") != response_format)
-      throw FileError(where(g) + ": format is not " + std::string(response_format));
+    const H5::Group g = response_group(file);
     ResponseResult result;
     for (double s : read_matrix(g, "sources", 1, nullptr)) result.sources.push_back(static_cast<std::size_t>(s));
     result.centre = static_cast<std::size_t>(get_int(g, "source"));
@@ -162,6 +170,36 @@ ResponseResult read_response_summary(const std::filesystem::path& path) {
       result.runs.push_back(std::move(run));
     }
     return result;
+  } catch (const H5::Exception& e) {
+    throw FileError(path.string() + ": malformed response file: " + e.getDetailMsg());
+  }
+}
+
+ResponseParticles read_response_particles(const std::filesystem::path& path, const std::string& method,
+                                          double delta_d) {
+  H5::H5File file = open_for_reading(path);
+  if (!file.nameExists("response")) throw FileError(path.string() + ": no /response group (not a response file)");
+  try {
+    const H5::Group g = response_group(file);
+    ResponseParticles out;
+    out.source = static_cast<std::size_t>(get_int(g, "source"));
+    out.slab = get_double(g, "slab");
+    const std::size_t n = static_cast<std::size_t>(get_int(g, "N"));
+    const std::size_t runs = static_cast<std::size_t>(get_int(g, "runs"));
+    for (std::size_t r = 0; r < runs; ++r) {
+      const H5::Group rg = open_child(g, "run_" + std::to_string(r));
+      const double dd = get_double(rg, "delta_d");
+      if (get_string(rg, "method") != method || std::abs(dd - delta_d) > 1e-12 * std::abs(delta_d)) continue;
+      out.force = get_double(rg, "F");
+      std::size_t rows = 0;
+      const std::vector<double> flat = read_matrix(rg, "stress", 6, &rows);
+      if (rows != n) throw FileError(where(rg) + ": stress has " + std::to_string(rows) + " rows, N = " + std::to_string(n));
+      out.stress.resize(n);
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t c = 0; c < 6; ++c) out.stress[i][c] = flat[6 * i + c];
+      return out;
+    }
+    throw FileError(path.string() + ": no " + method + " run with delta_d = " + std::to_string(delta_d));
   } catch (const H5::Exception& e) {
     throw FileError(path.string() + ": malformed response file: " + e.getDetailMsg());
   }

@@ -19,4 +19,17 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
 // file (left empty here). FileError naming what is missing.
 ResponseResult read_response_summary(const std::filesystem::path& path);
 
+// The per-particle stress change of one run (method, delta_d) of a response file, with the
+// central source and the slab: what a per-particle map needs, and no more of the file.
+struct ResponseParticles {
+  std::size_t source = 0;  // ResponseResult::centre
+  double slab = 0;
+  double force = 0;        // F of the run
+  std::vector<SymTensor> stress;
+};
+// FileError naming the file when it has no run of that method and delta_d (equal to 1e-12
+// relative) or the run is malformed.
+ResponseParticles read_response_particles(const std::filesystem::path& path, const std::string& method,
+                                          double delta_d);
+
 }  // namespace gp::io

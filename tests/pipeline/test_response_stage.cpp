@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "io/hdf5_file.hpp"
 #include "io/response_file.hpp"
 #include "kernels/response/linear_response.hpp"
 #include "stages/response_stage.hpp"
@@ -132,6 +133,29 @@ TEST(ResponseFile, StoresRunsAndReadsTheSummaryBack) {
     if (!std::isnan(b[i])) {
       EXPECT_EQ(a[i], b[i]);
     }
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(ResponseFile, ReadsTheParticlesOfOneRun) {
+  ResponseSpec spec = small_spec();
+  spec.methods = {ResponseMethod::linear};
+  spec.delta_d = {1e-4, 1e-3};
+  const ResponseResult r = compute_response(small_c(), spec, "test");
+  const auto path = std::filesystem::temp_directory_path() / ("greenpack-resp-p-" + std::to_string(::getpid()) + ".h5");
+  io::write_response_file(path, r, spec, small_c(), "packing.h5");
+  const io::ResponseParticles p = io::read_response_particles(path, "linear", 1e-3);
+  EXPECT_EQ(p.source, r.centre);
+  EXPECT_EQ(p.slab, r.slab);
+  EXPECT_EQ(p.force, r.runs[1].force);
+  ASSERT_EQ(p.stress.size(), r.runs[1].stress.size());
+  EXPECT_EQ(p.stress, r.runs[1].stress);  // the second run's, not the first's
+  EXPECT_NE(p.stress, r.runs[0].stress);
+  try {
+    io::read_response_particles(path, "nonlinear", 1e-3);
+    ADD_FAILURE() << "no error";
+  } catch (const io::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("no nonlinear run"), std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
 }
