@@ -254,8 +254,8 @@ void write_csv(const std::string& path, const std::vector<Row>& rows) {
 void write_plot(const std::string& path, const std::vector<Row>& rows, const std::vector<std::string>& packings) {
   gp::render::LinePlot plot;
   plot.title = "Response error at h = 5 sqrt2 against time (delta_d = 1e-4)";
-  plot.x_label = "perturb-stage wall time, median (s)";
-  plot.y_label = "relative L2 error (max of map, cut)";
+  plot.x = {"perturb-stage wall time, median", "s"};
+  plot.y = {"relative L2 error (max of map, cut)", "", true};
   plot.log_x = plot.log_y = true;
   const gp::render::Rgb colours[3] = {{0, 90, 200}, {0, 150, 60}, {210, 40, 30}};
   double t_lo = INFINITY, t_hi = 0;
@@ -263,9 +263,8 @@ void write_plot(const std::string& path, const std::vector<Row>& rows, const std
     for (Family f : {Family::linear_jacobi, Family::linear_plain, Family::fire}) {
       gp::render::Series s;
       s.label = packings[pk] + ", " + family_name(f);
-      s.colour = colours[static_cast<int>(f)];
-      s.marker = pk == 0 ? gp::render::Marker::circle : gp::render::Marker::square;
-      s.dashed = pk > 0;
+      s.style = {colours[static_cast<int>(f)], pk == 0 ? gp::render::Marker::circle : gp::render::Marker::square,
+                 false, pk > 0 ? gp::render::LineStyle::dashed : gp::render::LineStyle::solid};
       for (const Row& r : rows)
         if (r.packing == packings[pk] && r.family == f && r.skin == 0.3 && r.err.worst_at_largest() > 0) {
           s.x.push_back(r.time());
@@ -277,14 +276,12 @@ void write_plot(const std::string& path, const std::vector<Row>& rows, const std
     }
   gp::render::Series line;
   line.label = "1e-3 (default preset)";
-  line.dashed = true;
-  line.colour = {120, 120, 120};
+  line.style = {{120, 120, 120}, gp::render::Marker::none, false, gp::render::LineStyle::dashed};
+  line.data = false;
   line.x = {t_lo, t_hi};
   line.y = {kDefaultThreshold, kDefaultThreshold};
   plot.series.push_back(std::move(line));
-  plot.x_range = std::make_pair(0.8 * t_lo, 15 * t_hi);  // the legend (upper right) clear of the data
-  plot.text = {{"Software", "greenpack bench/accuracy_study"}};
-  gp::render::write_line_plot(path, plot);
+  gp::render::write_line_plot_png(path, plot, {{"Software", "greenpack bench/accuracy_study"}}, {120.0, 80.0});
   std::printf("\nplot written to %s\n", path.c_str());
 }
 

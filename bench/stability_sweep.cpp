@@ -321,21 +321,20 @@ int main(int argc, char** argv) {
   if (!cfg.plot.empty() && plot_x.size() >= 2) {
     gp::render::LinePlot plot;
     plot.title = "Nonlinear against linear response, rescaled central cut at h = 3 sqrt2";
-    plot.x_label = "delta_d (d)";
-    plot.y_label = "relative L2 difference";
+    plot.x = {"δd", "d"};
+    plot.y = {"relative L2 difference", "", true};
     plot.log_x = plot.log_y = true;
-    plot.y_range = std::make_pair(1e-7, 1.0);  // leaves the upper right free for the legend
     gp::render::Series data;
     data.label = "nonlinear vs linear (cells 8, M 125)";
     data.x = plot_x;
     data.y = plot_y;
-    data.marker = gp::render::Marker::circle;
+    data.style.marker = gp::render::Marker::circle;
     plot.series.push_back(data);
     // Guide line: slope 1 through the delta_d = 1e-3 point.
     gp::render::Series guide;
     guide.label = "slope 1";
-    guide.dashed = true;
-    guide.colour = {200, 0, 0};
+    guide.style = {{200, 0, 0}, gp::render::Marker::none, false, gp::render::LineStyle::dashed};
+    guide.data = false;
     double anchor = NAN;
     for (std::size_t i = 0; i < plot_x.size(); ++i)
       if (plot_x[i] == 1e-3) anchor = plot_y[i];
@@ -343,8 +342,7 @@ int main(int argc, char** argv) {
       for (double x : plot_x) { guide.x.push_back(x); guide.y.push_back(anchor * x / 1e-3); }
       plot.series.push_back(guide);
     }
-    plot.text = {{"Software", "greenpack bench/stability_sweep"}};
-    gp::render::write_line_plot(cfg.plot, plot);
+    gp::render::write_line_plot_png(cfg.plot, plot, {{"Software", "greenpack bench/stability_sweep"}});
     std::printf("\nplot written to %s\n", cfg.plot.c_str());
   }
   std::printf("\ntotal %.1f s\n", seconds_since(t_start));

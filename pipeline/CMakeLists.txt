@@ -10,11 +10,16 @@ add_library(greenpack_pipeline STATIC
   io/results_file.cpp
   figures/figures.cpp
   figures/figure_common.cpp
-  figures/figure_schematic.cpp
-  figures/figure_maps.cpp
-  figures/figure_profiles.cpp
   figures/figure_fits.cpp
+  figures/figure_manifest.cpp
+  figures/figure_map_pages.cpp
+  figures/figure_maps.cpp
+  figures/figure_models.cpp
+  figures/figure_particles.cpp
+  figures/figure_profiles.cpp
+  figures/figure_schematic.cpp
   figures/figure_table.cpp
+  cli/figure_progress.cpp
   cli/render_command.cpp
   cli/report.cpp
   cli/packing_command.cpp

@@ -1,4 +1,3 @@
-#define GL_GLEXT_PROTOTYPES
 #include "render/gl_program.hpp"
 
 #include <string>
@@ -8,16 +7,16 @@
 namespace gp::render {
 namespace {
 
-GLuint compile(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
+GLuint compile(const GlFunctions& gl, GLenum type, const char* source) {
+  const GLuint shader = gl.CreateShader(type);
+  gl.ShaderSource(shader, 1, &source, nullptr);
+  gl.CompileShader(shader);
   GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (ok != GL_TRUE) {
     char log[2048] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
+    gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+    gl.DeleteShader(shader);
     throw RenderError(std::string("link_program: shader does not compile: ") + log);
   }
   return shader;
@@ -25,27 +24,27 @@ GLuint compile(GLenum type, const char* source) {
 
 }  // namespace
 
-GLuint link_program(const char* vertex_source, const char* fragment_source) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source);
+GLuint link_program(const GlFunctions& gl, const char* vertex_source, const char* fragment_source) {
+  const GLuint vs = compile(gl, GL_VERTEX_SHADER, vertex_source);
   GLuint fs = 0;
   try {
-    fs = compile(GL_FRAGMENT_SHADER, fragment_source);
+    fs = compile(gl, GL_FRAGMENT_SHADER, fragment_source);
   } catch (...) {
-    glDeleteShader(vs);
+    gl.DeleteShader(vs);
     throw;
   }
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);  // flagged for deletion; freed with the program
-  glDeleteShader(fs);
+  const GLuint program = gl.CreateProgram();
+  gl.AttachShader(program, vs);
+  gl.AttachShader(program, fs);
+  gl.LinkProgram(program);
+  gl.DeleteShader(vs);  // flagged for deletion; freed with the program
+  gl.DeleteShader(fs);
   GLint ok = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
     char log[2048] = {};
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    glDeleteProgram(program);
+    gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
+    gl.DeleteProgram(program);
     throw RenderError(std::string("link_program: program does not link: ") + log);
   }
   return program;

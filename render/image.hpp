@@ -1,7 +1,6 @@
 #pragma once
-// An 8-bit RGBA raster held on the CPU, plus the few 2D drawing operations the figures need
-// (rectangles, anti-aliased lines, pixel blending). All figure composition happens here,
-// after the GL read-back, so text and axes do not depend on the GL backend.
+// An 8-bit RGBA raster held on the CPU: what the GL backends read back and what PNG files
+// hold. Figures are composed on a page (page.hpp), not on this raster.
 //
 // Conventions: pixel (x, y) has x to the right and y DOWNWARDS, row 0 is the top row, as in a
 // PNG file. pixels holds width * height * 4 bytes, row-major, R G B A per pixel.
@@ -38,16 +37,6 @@ struct ImageRGBA {
   }
   // Sets an opaque pixel; points outside the image are ignored (clipping).
   void set(int x, int y, Rgb c);
-  // Blends colour c over the pixel with coverage alpha in [0, 1] (used by anti-aliased text).
-  void blend(int x, int y, Rgb c, double alpha);
 };
-
-// Fills [x0, x0 + w) x [y0, y0 + h), clipped to the image.
-void fill_rect(ImageRGBA& image, int x0, int y0, int w, int h, Rgb c);
-// Draws the outline of the rectangle [x0, x0 + w) x [y0, y0 + h), one pixel wide.
-void draw_rect(ImageRGBA& image, int x0, int y0, int w, int h, Rgb c);
-// Anti-aliased line of the given width (pixels) between two points in pixel coordinates
-// (pixel centres at integer + 0.5).
-void draw_line(ImageRGBA& image, double x0, double y0, double x1, double y1, double width, Rgb c);
 
 }  // namespace gp::render

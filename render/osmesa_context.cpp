@@ -1,8 +1,6 @@
 #include "render/osmesa_context.hpp"
 
-#define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
-#include <GL/glcorearb.h>
 
 #include <algorithm>
 #include <string>
@@ -32,6 +30,8 @@ OSMesaContext create_core_context(int major, int minor) {
   return OSMesaCreateContextAttribs(attribs, nullptr);
 }
 
+void* osmesa_lookup(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
+
 // OSMesa renders into client memory that we own; its default framebuffer is the target.
 class OsmesaContext final : public OffscreenContext {
  public:
@@ -44,7 +44,13 @@ class OsmesaContext final : public OffscreenContext {
           "create_offscreen_context: OSMesa could not create a GL 4.5 or 3.3 core-profile "
           "context (is libosmesa6 from Mesa installed?)");
     }
-    make_current();
+    try {
+      make_current();
+      gl_ = load_gl_functions(osmesa_lookup, "OSMesa");
+    } catch (...) {
+      OSMesaDestroyContext(context_);
+      throw;
+    }
   }
   ~OsmesaContext() override { OSMesaDestroyContext(context_); }
   OsmesaContext(const OsmesaContext&) = delete;
@@ -52,6 +58,8 @@ class OsmesaContext final : public OffscreenContext {
 
   int width() const override { return width_; }
   int height() const override { return height_; }
+  GlBackend backend() const override { return GlBackend::osmesa; }
+  const GlFunctions& gl() const override { return gl_; }
 
   void make_current() override {
     if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
@@ -62,7 +70,8 @@ class OsmesaContext final : public OffscreenContext {
   }
 
   ImageRGBA read_pixels() override {
-    glFinish();
+    make_current();
+    gl_.Finish();
     // OSMesa stores row 0 at the bottom (OSMESA_Y_UP); PNG order is top row first.
     ImageRGBA image(width_, height_);
     const std::size_t row = static_cast<std::size_t>(width_) * 4;
@@ -77,6 +86,7 @@ class OsmesaContext final : public OffscreenContext {
   int height_;
   std::vector<unsigned char> buffer_;
   OSMesaContext context_ = nullptr;
+  GlFunctions gl_;
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
-// The OSMesa backend of OffscreenContext (private to the render library).
+// The OSMesa backend of OffscreenContext (private to the render library): Mesa renders into
+// client memory that the context owns.
 #include <memory>
 
 #include "render/offscreen_context.hpp"

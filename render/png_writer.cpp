@@ -4,8 +4,8 @@
 
 #include <csetjmp>
 #include <cstdio>
-#include <system_error>
 
+#include "render/atomic_file.hpp"
 #include "render/render_error.hpp"
 
 namespace gp::render {
@@ -66,22 +66,8 @@ void write_png(const std::filesystem::path& path, const ImageRGBA& image, const 
   }
   for (const auto& [key, value] : text) check_key(key);
 
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  std::FILE* file = std::fopen(tmp.c_str(), "wb");
-  if (file == nullptr) throw RenderError("write_png: cannot open " + tmp.string());
-  const bool encoded = encode_file(file, image, text, channels);
-  const bool closed = std::fclose(file) == 0;
-  std::error_code ec;
-  if (!encoded || !closed) {
-    std::filesystem::remove(tmp, ec);
-    throw RenderError("write_png: libpng failed writing " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw RenderError("write_png: cannot rename " + tmp.string() + " to " + path.string());
-  }
+  write_file_atomically(path, "write_png",
+                        [&](std::FILE* file) { return encode_file(file, image, text, channels); });
 }
 
 }  // namespace gp::render

@@ -1,7 +1,7 @@
 #pragma once
-// 8-bit PNG output with tEXt metadata (workflow name, parameters), written atomically:
-// the bytes go to "<path>.tmp", which is renamed onto path only when complete, so a reader
-// never sees a half-written figure and a crash leaves the previous file intact.
+// 8-bit PNG output with tEXt metadata (workflow name, parameters), written atomically
+// (atomic_file.hpp): a reader never sees a half-written figure and a crash leaves the previous
+// file intact.
 #include <filesystem>
 #include <string>
 #include <utility>

@@ -17,6 +17,7 @@ struct Sphere {
   Vec3 centre;  // world, d
   double radius;  // d
   Rgb colour;
+  bool on_top = false;  // drawn after the others over whatever is in front of it (never culled)
 };
 
 struct SceneOptions {

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libtbb-dev libeigen3-dev libhdf5-dev
-  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  libosmesa6-dev libegl-dev libegl-mesa0 libpng-dev libcairo2-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libplplot-dev plplot-driver-cairo

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/figure_progress.hpp"
 #include "figures/figures.hpp"
 #include "io/results_file.hpp"
 #include "run/run_outputs.hpp"
@@ -42,17 +43,20 @@ int run(const RunCommandOptions& o) {
   write_summary(ro.out_dir / "summary.json", report);
   write_profiles_csv(ro.out_dir / "profiles.csv", report.results);
   io::write_results_file(ro.out_dir / "results.h5", report.results);
-  // Figures the workflow asks for; one the results cannot support (e.g. peaks without a
-  // double-peaked depth) is noted and skipped, any other error fails the run.
+  // Figures the workflow asks for, in the formats and style `render` uses by default; one the
+  // results cannot support (e.g. peaks without a double-peaked depth) is noted and skipped, any
+  // other error fails the run.
   bool figure_failed = false;
-  for (const std::string& name : w.figures) {
+  if (!w.figures.empty()) {
     try {
-      for (const auto& path : figures::make_figure(name, report.results, ro.out_dir, ro.out_dir / "figures"))
-        if (!o.quiet) std::cerr << "greenpack: figure " << path.string() << '\n';
+      const figures::RenderReport fr = figures::render_figures(w.figures, report.results, ro.out_dir,
+                                                               ro.out_dir / "figures", {}, figure_progress(o.quiet));
+      for (const auto& s : fr.skipped) std::cerr << "greenpack: note: figure " << s << '\n';
+      for (const auto& p : fr.removed) std::cerr << "greenpack: removed stale figure " << p.string() << '\n';
     } catch (const figures::NothingToDraw& e) {
       std::cerr << "greenpack: note: " << e.what() << '\n';
     } catch (const std::exception& e) {
-      std::cerr << "greenpack: failed: figure " << name << ": " << e.what() << '\n';
+      std::cerr << "greenpack: failed: figures: " << e.what() << '\n';
       figure_failed = true;
     }
   }

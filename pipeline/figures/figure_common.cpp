@@ -1,13 +1,11 @@
+#include "figures/figure_common.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <numbers>
 
-#include "figures/figure_common.hpp"
 #include "greenpack/version.hpp"
-#include "render/png_writer.hpp"
-#include "render/text.hpp"
 
 namespace gp::figures::detail {
 namespace {
@@ -26,14 +24,57 @@ std::string superscript(int n) {
   return out;
 }
 
+bool same(double a, double b, double rel) { return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)); }
+
 }  // namespace
+
+const ConfigSummary* find_config(const EnsembleResults& r, const std::string& name) {
+  for (const ConfigSummary& c : r.configs)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+const ResponseSummary* find_response(const ConfigSummary& c, double delta_d) {
+  const ResponseSummary* linear = nullptr;
+  for (const ResponseSummary& r : c.responses) {
+    if (!same(r.delta_d, delta_d, 1e-9)) continue;
+    if (r.method == "nonlinear") return &r;
+    if (r.method == "linear") linear = &r;
+  }
+  return linear;
+}
+
+const DepthSummary* find_depth(const ResponseSummary& r, double h) {
+  for (const DepthSummary& d : r.depths)
+    if (std::abs(d.depth - h) < 1e-6) return &d;
+  return nullptr;
+}
+
+bool has_cut(const DepthSummary& d) {
+  for (std::size_t i = 0; i < d.cut.x.size() && i < d.cut.value.size(); ++i)
+    if (std::isfinite(d.cut.x[i]) && std::isfinite(d.cut.value[i])) return true;
+  return false;
+}
+
+std::vector<ResponseKey> response_keys(const EnsembleResults& results) {
+  std::vector<ResponseKey> keys;
+  for (const ConfigSummary& c : results.configs)
+    for (const ResponseSummary& r : c.responses)
+      for (const DepthSummary& d : r.depths) {
+        bool seen = false;
+        for (const ResponseKey& k : keys)
+          seen |= k.method == r.method && k.delta_d == r.delta_d && std::abs(k.depth - d.depth) < 1e-9;
+        if (!seen) keys.push_back({r.method, r.delta_d, d.depth});
+      }
+  return keys;
+}
 
 std::string depth_label(double h) {
   const double m = h / std::numbers::sqrt2;
   const double rounded = std::round(m);
   if (rounded >= 1 && std::abs(m - rounded) < 1e-6 * std::max(1.0, m))
-    return "h = " + (rounded == 1 ? std::string() : format("%.0f", rounded)) + "√2";
-  return "h = " + format("%.3g", h);
+    return "h = " + (rounded == 1 ? std::string() : format("%.0f", rounded)) + "√2 d";
+  return "h = " + format("%.3g", h) + " d";
 }
 
 std::string delta_label(double delta_d) {
@@ -59,7 +100,12 @@ std::string response_token(const ConfigSummary& c, const ResponseSummary& r) {
   return c.name + "_" + r.method + "_dd" + number_token(r.delta_d);
 }
 
-render::PngText png_text(const EnsembleResults& results, const std::string& figure, const std::string& extra) {
+void append_item(std::string& list, const std::string& item, const char* separator) {
+  if (!list.empty() && list.back() != '=') list += separator;
+  list += item;
+}
+
+render::PngText metadata(const EnsembleResults& results, const std::string& figure, const std::string& extra) {
   std::string params = "cells=" + std::to_string(results.cells) + " phi=" + format("%g", results.phi) +
                        " k=" + format("%g", results.k);
   if (!extra.empty()) params += "; " + extra;
@@ -69,24 +115,40 @@ render::PngText png_text(const EnsembleResults& results, const std::string& figu
           {"parameters", params}};
 }
 
+Paths write_job(const FigureInput& in, const FigureJob& job, const std::filesystem::path& out_dir) {
+  const BuiltPage page = job.build();
+  render::PageOutput out;
+  out.stem = out_dir / job.stem;
+  out.formats = in.options.formats;
+  out.png_dpi = in.options.png_dpi;
+  out.text = metadata(in.results, job.family, page.parameters);
+  Paths paths = job.extra ? job.extra(out_dir) : Paths{};
+  const Paths drawn = render::write_page(out, page.size, page.draw);
+  paths.insert(paths.end(), drawn.begin(), drawn.end());
+  return paths;
+}
+
 render::Rgb series_colour(std::size_t i) {
-  static const render::Rgb palette[] = {{0, 114, 178},  {213, 94, 0},   {0, 158, 115}, {204, 121, 167},
-                                        {230, 159, 0},  {86, 180, 233}, {0, 0, 0},     {240, 228, 66}};
-  return palette[i % std::size(palette)];
+  // Okabe & Ito (2008): black, blue, vermillion, bluish green, reddish purple, orange, sky blue,
+  // yellow (last: the weakest on white).
+  static const render::Rgb palette[kMaxSeries] = {{0, 0, 0},       {0, 114, 178}, {213, 94, 0},  {0, 158, 115},
+                                                  {204, 121, 167}, {230, 159, 0}, {86, 180, 233}, {240, 228, 66}};
+  return palette[i % kMaxSeries];
 }
 
 render::Marker series_marker(std::size_t i) {
-  static const render::Marker markers[] = {render::Marker::circle, render::Marker::square, render::Marker::triangle,
-                                           render::Marker::cross};
-  return markers[i % std::size(markers)];
+  static const render::Marker markers[kMaxSeries] = {
+      render::Marker::circle,        render::Marker::square, render::Marker::diamond, render::Marker::triangle_up,
+      render::Marker::triangle_down, render::Marker::circle, render::Marker::square,  render::Marker::diamond};
+  return markers[i % kMaxSeries];
 }
 
-render::Series profile_series(const analysis::Profile& p, std::string label, render::Rgb colour,
-                              render::Marker marker) {
+bool series_open(std::size_t i) { return i % kMaxSeries >= 5; }
+
+render::Series profile_series(const analysis::Profile& p, std::string label, render::SeriesStyle style) {
   render::Series s;
   s.label = std::move(label);
-  s.colour = colour;
-  s.marker = marker;
+  s.style = style;
   const bool errors = p.error.size() == p.x.size();
   for (std::size_t i = 0; i < p.x.size() && i < p.value.size(); ++i) {
     if (!std::isfinite(p.x[i]) || !std::isfinite(p.value[i])) continue;
@@ -97,108 +159,40 @@ render::Series profile_series(const analysis::Profile& p, std::string label, ren
   return s;
 }
 
-std::pair<double, double> range_with_legend_room(std::span<const render::Series> series, std::size_t entries) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const auto& s : series)
-    for (std::size_t i = 0; i < s.y.size(); ++i) {
-      const double e = s.y_error.empty() ? 0.0 : std::abs(s.y_error[i]);
-      lo = std::min(lo, s.y[i] - e);
-      hi = std::max(hi, s.y[i] + e);
+BuiltPage plot_page(std::vector<render::LinePlot> plots, std::vector<double> heights_mm, std::string parameters) {
+  BuiltPage page;
+  page.parameters = std::move(parameters);
+  double y = 0;
+  for (std::size_t k = 0; k < plots.size(); ++k) {
+    render::LinePlotLayout L = render::layout_line_plot(plots[k], {0, y, kColumnMm, heights_mm[k]});
+    // A legend below the axes gets room of its own, so the axes keep their height.
+    if (!L.legend.empty() && !L.legend_inside) {
+      heights_mm[k] += L.legend_box.h + 1.0;
+      L = render::layout_line_plot(plots[k], {0, y, kColumnMm, heights_mm[k]});
     }
-  if (!(lo <= hi)) return {0.0, 1.0};
-  lo = std::min(lo, 0.0);
-  if (hi <= lo) hi = lo + 1.0;
-  const double span = hi - lo;
-  // A legend line takes about 5% of the plot height; keep the data below it.
-  const double room = std::min(0.75, 0.07 * static_cast<double>(entries) + 0.05);
-  return {lo - 0.04 * span, hi + span * room / (1.0 - room)};
-}
-
-render::MapPanel map_panel(const StressMap& m, std::string title, bool side_view) {
-  render::MapPanel p;
-  p.grid.nx = static_cast<int>(m.nu);
-  p.grid.ny = static_cast<int>(m.nv);
-  p.grid.values = m.value;
-  p.grid.x_min = m.u_min();
-  p.grid.x_max = m.u_max();
-  p.grid.y_min = m.v_min();
-  p.grid.y_max = m.v_max();
-  p.title = std::move(title);
-  p.x_label = "x / d";
-  p.y_label = side_view ? "depth / d" : "y / d";
-  p.y_axis_down = side_view;
-  return p;
-}
-
-std::pair<double, double> shared_range(std::span<const render::MapPanel> panels) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const auto& p : panels)
-    for (double v : p.grid.values)
-      if (std::isfinite(v)) {
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-      }
-  if (!(lo <= hi)) throw NothingToDraw("the maps hold no finite value");
-  if (hi > 0) lo = 0;  // white is zero stress; tension (< 0) clamps to white
-  if (!(hi > lo)) hi = lo + 1.0;
-  return {lo, hi};
-}
-
-render::ImageRGBA with_title(const render::ImageRGBA& image, const std::string& title, int font_pixels,
-                             int* offset) {
-  const int band = title.empty() ? 0 : 2 * font_pixels;
-  render::ImageRGBA out(image.width, image.height + band, render::kWhite);
-  for (int y = 0; y < image.height; ++y)
-    std::copy_n(image.at(0, y), static_cast<std::size_t>(image.width) * 4, out.at(0, y + band));
-  if (band > 0) {
-    render::TextRenderer text;
-    text.draw(out, title, out.width / 2, band - font_pixels / 3, font_pixels, render::kBlack,
-              render::HAlign::centre, render::VAlign::baseline);
+    page.plot_layouts.push_back(std::move(L));
+    y += heights_mm[k];
   }
-  if (offset) *offset = band;
-  return out;
+  page.size = {kColumnMm, y};
+  page.plots = std::move(plots);
+  const auto shared = std::make_shared<std::pair<std::vector<render::LinePlot>, std::vector<render::LinePlotLayout>>>(
+      page.plots, page.plot_layouts);
+  page.draw = [shared](render::Page& p) {
+    for (std::size_t k = 0; k < shared->first.size(); ++k) render::draw_line_plot(p, shared->first[k], shared->second[k]);
+  };
+  return page;
 }
 
-ComposedMaps compose_maps(std::span<const render::MapPanel> panels, render::ColourMapKind kind,
-                          const std::string& title, std::optional<std::pair<double, double>> range) {
-  if (panels.empty()) throw NothingToDraw("no map to draw");
-  const auto [vmin, vmax] = range ? *range : shared_range(panels);
-  ComposedMaps out;
-  out.scale.kind = kind;
-  out.scale.vmin = vmin;
-  out.scale.vmax = vmax;
-  out.scale.label = "σ (k/d)";
-  int cells = 1;
-  for (const auto& p : panels) cells = std::max({cells, p.grid.nx, p.grid.ny});
-  render::MapStyle style;
-  style.cell_pixels = std::clamp(360 / cells, 2, 8);
-  style.font_pixels = 15;
-  out.cell_pixels = style.cell_pixels;
-  const render::StressFigure fig = render::render_stress_figure(panels, out.scale, style);
-  int offset = 0;
-  out.image = with_title(fig.image, title, 17, &offset);
-  out.plots = fig.plots;
-  for (auto& r : out.plots) r.top += offset;
-  return out;
-}
-
-std::filesystem::path write_maps(const std::filesystem::path& path, const ComposedMaps& maps,
-                                 const render::PngText& text) {
-  render::write_png(path, maps.image, text, render::PngChannels::rgb);
-  return path;
-}
-
-std::vector<ResponseKey> response_keys(const EnsembleResults& results) {
-  std::vector<ResponseKey> keys;
-  for (const ConfigSummary& c : results.configs)
-    for (const ResponseSummary& r : c.responses)
-      for (const DepthSummary& d : r.depths) {
-        bool seen = false;
-        for (const ResponseKey& k : keys)
-          seen |= k.method == r.method && k.delta_d == r.delta_d && std::abs(k.depth - d.depth) < 1e-9;
-        if (!seen) keys.push_back({r.method, r.delta_d, d.depth});
-      }
-  return keys;
+BuiltPage map_page(render::MapFigure figure, std::string parameters) {
+  BuiltPage page;
+  page.parameters = std::move(parameters);
+  const render::MapFigureLayout layout = render::layout_map_figure(figure, kColumnMm);
+  page.size = {kColumnMm, layout.page_height_mm};
+  page.map = figure;
+  page.map_layout = layout;
+  const auto shared = std::make_shared<std::pair<render::MapFigure, render::MapFigureLayout>>(std::move(figure), layout);
+  page.draw = [shared](render::Page& p) { render::draw_map_figure(p, shared->first, shared->second); };
+  return page;
 }
 
 }  // namespace gp::figures::detail

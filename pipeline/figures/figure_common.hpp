@@ -1,42 +1,85 @@
 #pragma once
-// Shared pieces of the figure families (internal to pipeline/figures; the tests use them to
-// rebuild what a figure should contain).
+// Shared pieces of the figures (internal to pipeline/figures; the tests use them to rebuild
+// what a figure should contain): the plan of a render (one job per output page), how the
+// results are searched for what a figure shows, labels and file-name tokens, the palette.
 #include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
 #include <optional>
-#include <span>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "figures/figures.hpp"
-#include "render/image.hpp"
 #include "render/line_plot.hpp"
-#include "render/png_writer.hpp"
-#include "render/stress_map_image.hpp"
+#include "render/map_plot.hpp"
+#include "render/page.hpp"
 
 namespace gp::figures::detail {
 
 using Paths = std::vector<std::filesystem::path>;
 
-// One function per family, dispatched by make_figure.
-Paths schematic_figure(const EnsembleResults&, const std::filesystem::path& run_dir,
-                       const std::filesystem::path& out_dir, const FigureOptions&);
-Paths maps_figure(const EnsembleResults&, const std::filesystem::path& out_dir);
-Paths side_figure(const EnsembleResults&, const std::filesystem::path& out_dir);
-Paths profiles_figure(const EnsembleResults&, const std::filesystem::path& out_dir);
-Paths boussinesq_figure(const EnsembleResults&, const std::filesystem::path& out_dir);
-Paths peaks_figure(const EnsembleResults&, const std::filesystem::path& out_dir);
-Paths cw_figure(const EnsembleResults&, const std::filesystem::path& out_dir);
-Paths table_figure(const EnsembleResults&, const std::filesystem::path& out_dir);
+class ParticleData;  // figure_particles.hpp
 
-// ---- labels ----------------------------------------------------------------------------
-// Appends item to a separated list; no separator at the start or right after a "key=".
-inline void append_item(std::string& list, const std::string& item, const char* separator) {
-  if (!list.empty() && list.back() != '=') list += separator;
-  list += item;
-}
+// Everything a figure is drawn from.
+struct FigureInput {
+  const EnsembleResults& results;
+  std::filesystem::path run_dir;  // resolves the results' relative file paths
+  const FigureOptions& options;
+  ParticleData& particles;  // per-particle data read from the run's files, cached
+};
 
-// "h = 3√2" when h is a multiple of sqrt 2 (the paper's depths), else "h = 4.5".
+// A figure page with its content laid out, before drawing: what the tests inspect (the line
+// plots and their layouts, the map figure and its layout) and what draws it.
+struct BuiltPage {
+  std::string parameters;  // the metadata's "parameters" beyond cells, phi, k
+  render::PageSize size;
+  std::vector<render::LinePlot> plots;
+  std::vector<render::LinePlotLayout> plot_layouts;
+  std::optional<render::MapFigure> map;
+  std::optional<render::MapFigureLayout> map_layout;
+  std::function<void(render::Page&)> draw;
+};
+
+// One output of a figure family: a page written in every format of the options (build lays it
+// out; the driver draws it), and for the table its Markdown beside it (extra).
+struct FigureJob {
+  std::string family;
+  std::string stem;  // the file name without extension
+  std::function<BuiltPage()> build;
+  std::function<Paths(const std::filesystem::path& out_dir)> extra;  // may be empty
+};
+using Jobs = std::vector<FigureJob>;
+
+// One planner per family: the jobs of that family for the input, cheap to make (no drawing,
+// no file read beyond what deciding needs). NothingToDraw, naming the figure, when there is
+// none.
+Jobs plan_fig1(const FigureInput&);
+Jobs plan_fig2(const FigureInput&);
+Jobs plan_fig3(const FigureInput&);
+Jobs plan_fig4(const FigureInput&);
+Jobs plan_fig5(const FigureInput&);
+Jobs plan_fig6(const FigureInput&);
+Jobs plan_fig7(const FigureInput&);
+Jobs plan_schematic(const FigureInput&);
+Jobs plan_maps(const FigureInput&);
+Jobs plan_side(const FigureInput&);
+Jobs plan_profiles(const FigureInput&);
+Jobs plan_peaks(const FigureInput&);
+Jobs plan_cw(const FigureInput&);
+Jobs plan_boussinesq(const FigureInput&);
+Jobs plan_table(const FigureInput&);
+
+// ---- finding what a figure shows ---------------------------------------------------------
+const ConfigSummary* find_config(const EnsembleResults& r, const std::string& name);
+// The response of a configuration at delta_d (relative 1e-9), preferring the paper's method
+// (nonlinear) over the exact linear one; nullptr when there is none.
+const ResponseSummary* find_response(const ConfigSummary& c, double delta_d);
+// The depth summary at h (within 1e-6 d); nullptr when absent.
+const DepthSummary* find_depth(const ResponseSummary& r, double h);
+// Whether the cut has a finite sample.
+bool has_cut(const DepthSummary& d);
+
 // Every (method, delta_d, depth) the results hold, in order of appearance.
 struct ResponseKey {
   std::string method;
@@ -44,56 +87,45 @@ struct ResponseKey {
 };
 std::vector<ResponseKey> response_keys(const EnsembleResults& results);
 
+// ---- labels --------------------------------------------------------------------------------
+// "h = 3√2 d" when h is a multiple of sqrt 2 (the paper's depths), else "h = 4.5 d".
 std::string depth_label(double h);
-// "10⁻⁴", "2.5×10⁻³": delta_d for titles and legends (UTF-8, for FreeType and cairo).
+// "10⁻⁴", "2.5×10⁻³": delta_d for titles and legends.
 std::string delta_label(double delta_d);
 // File-name tokens: "0.0001", "4.243".
 std::string number_token(double v);
-// "C2, linear, δd = 10⁻⁴".
+// "C2, nonlinear, δd = 10⁻⁴".
 std::string response_title(const ConfigSummary& c, const ResponseSummary& r);
-// "C2_linear_dd0.0001".
+// "C2_nonlinear_dd0.0001".
 std::string response_token(const ConfigSummary& c, const ResponseSummary& r);
+// Appends item to a separated list.
+void append_item(std::string& list, const std::string& item, const char* separator);
 
-// PNG tEXt chunks: Software, workflow, figure, parameters ("cells=16 phi=0.742 k=1; " + extra).
-render::PngText png_text(const EnsembleResults& results, const std::string& figure, const std::string& extra);
+// PNG tEXt / PDF metadata: Software, workflow, figure, parameters ("cells=16 phi=0.742 k=1; " + extra).
+render::PngText metadata(const EnsembleResults& results, const std::string& figure, const std::string& extra);
 
-// Okabe-Ito colours, cycled.
+// Draws a job's page into out_dir in the options' formats (and its extra files).
+Paths write_job(const FigureInput& in, const FigureJob& job, const std::filesystem::path& out_dir);
+
+// ---- style ---------------------------------------------------------------------------------
+inline constexpr double kColumnMm = 80.0;  // the paper's column: every page is this wide
+// Okabe & Ito's colour-blind-safe palette (black first), 8 distinct colours.
 render::Rgb series_colour(std::size_t i);
+// 8 distinct markers, in the order circle, square, diamond, triangle up, triangle down, plus,
+// cross, circle open... (series_marker(i) with series_open(i) differ for i < 8).
 render::Marker series_marker(std::size_t i);
+bool series_open(std::size_t i);
+// At most this many series in a panel (more are split over several panels).
+inline constexpr std::size_t kMaxSeries = 8;
 
-// The finite samples of a profile as a plot series (error bars when the profile has them).
-render::Series profile_series(const analysis::Profile& p, std::string label, render::Rgb colour,
-                              render::Marker marker);
-// y range with room above the data for a legend of `entries` lines.
-std::pair<double, double> range_with_legend_room(std::span<const render::Series> series, std::size_t entries);
+// The finite samples of a rescaled profile as a plot series (error bars when it has them).
+render::Series profile_series(const analysis::Profile& p, std::string label, render::SeriesStyle style);
 
-// ---- maps ------------------------------------------------------------------------------
-// A stress map as a figure panel (in-plane axes x, y; a side view has depth downwards).
-render::MapPanel map_panel(const StressMap& m, std::string title, bool side_view);
-
-// The shared intensity scale of the paper's maps: [0, max] whenever max > 0, so that white is
-// zero stress (values below 0, i.e. tension, draw as vmin), else [min, max]; a constant map
-// gets a unit range. NothingToDraw when no panel holds a finite value.
-std::pair<double, double> shared_range(std::span<const render::MapPanel> panels);
-
-struct ComposedMaps {
-  render::ImageRGBA image;
-  std::vector<render::PixelRect> plots;  // one per panel, in image pixels (title band included)
-  render::MapScale scale;
-  int cell_pixels = 0;
-};
-
-// The panels side by side on one scale (range: shared_range unless given), under a title band.
-// Image pixels per map pixel: at most 8, fewer for large grids (a panel stays under ~400 px).
-ComposedMaps compose_maps(std::span<const render::MapPanel> panels, render::ColourMapKind kind,
-                          const std::string& title, std::optional<std::pair<double, double>> range = {});
-
-// Writes the composed maps as PNG; returns the path.
-std::filesystem::path write_maps(const std::filesystem::path& path, const ComposedMaps& maps,
-                                 const render::PngText& text);
-
-// An image with a title band on top (FreeType, DejaVu Sans); the offset moves the content down.
-render::ImageRGBA with_title(const render::ImageRGBA& image, const std::string& title, int font_pixels,
-                             int* offset = nullptr);
+// ---- pages ---------------------------------------------------------------------------------
+// A page of line plots stacked, each a panel kColumnMm wide and of the given height (grown to
+// hold a legend placed below its axes). The panel tags ("(a)", "(b)") are the plots' titles.
+BuiltPage plot_page(std::vector<render::LinePlot> plots, std::vector<double> heights_mm, std::string parameters);
+// A map figure on a page kColumnMm wide.
+BuiltPage map_page(render::MapFigure figure, std::string parameters);
 
 }  // namespace gp::figures::detail

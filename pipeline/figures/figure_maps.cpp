@@ -1,22 +1,14 @@
-// Figs. 2 (top and bottom) and 6: face maps and side views on one intensity scale per figure.
+// Figs. 2 and 6 and the maps and side families: face maps and side views, one colour scale per
+// page (figure_map_pages.hpp).
 #include <cmath>
+#include <numbers>
 
-#include "figures/figure_common.hpp"
+#include "figures/figure_map_pages.hpp"
 
 namespace gp::figures::detail {
 namespace {
 
-struct Variant {
-  render::ColourMapKind kind;
-  const char* suffix;
-};
-constexpr Variant variants[] = {{render::ColourMapKind::gray, ""}, {render::ColourMapKind::viridis, "_viridis"}};
-
-std::string depths_text(const ResponseSummary& r) {
-  std::string s = "depths=";
-  for (std::size_t k = 0; k < r.depths.size(); ++k) append_item(s, number_token(r.depths[k].depth), ",");
-  return s;
-}
+constexpr double kSqrt2 = std::numbers::sqrt2;
 
 std::string response_text(const ConfigSummary& c, const ResponseSummary& r) {
   return "config=" + c.name + " M=" + std::to_string(c.removed) + " method=" + r.method +
@@ -24,93 +16,133 @@ std::string response_text(const ConfigSummary& c, const ResponseSummary& r) {
          " realisations=" + std::to_string(r.realisations);
 }
 
-std::vector<render::MapPanel> depth_panels(const ResponseSummary& r) {
-  std::vector<render::MapPanel> panels;
-  for (const DepthSummary& d : r.depths)
-    if (d.map.mean.nu > 0 && d.map.mean.nv > 0) panels.push_back(map_panel(d.map.mean, depth_label(d.depth), false));
-  return panels;
+std::string style_text(MapStyle style) {
+  return style == MapStyle::pixels ? "rendering=pixels (ensemble-mean six-face map)"
+                                   : "rendering=particles (per-site mean over faces and realisations on a lattice, "
+                                     "else the first realisation's -z face)";
 }
 
-bool has_finite(std::span<const render::MapPanel> panels) {
-  for (const auto& p : panels)
-    for (double v : p.grid.values)
-      if (std::isfinite(v)) return true;
-  return false;
+// One page of a configuration's response: the face maps at `depths` in rows of three, then the
+// side view (Fig. 2's layout).
+BuiltPage depth_page(const FigureInput& in, const ConfigSummary& c, const ResponseSummary& r,
+                     const std::vector<const DepthSummary*>& depths, MapStyle style, std::string title) {
+  std::vector<render::MapPanel> faces;
+  std::string list = "depths=";
+  for (const DepthSummary* d : depths) {
+    faces.push_back(face_panel(in, c, r, *d, style, depth_label(d->depth)));
+    append_item(list, number_token(d->depth), ",");
+  }
+  auto rows = in_rows(std::move(faces));
+  rows.push_back({side_panel(in, c, r, style, "side view")});
+  render::MapFigure fig = map_figure(in, std::move(rows), std::move(title));
+  const std::string parameters = response_text(c, r) + " " + list + " " + style_text(style) +
+                                 " colour_range=" + number_token(fig.scale.lo) + "," + number_token(fig.scale.hi);
+  return map_page(std::move(fig), parameters);
+}
+
+// One page of several configurations at one (method, delta_d, depth), rows of three (Fig. 6).
+struct AtDepth {
+  const ConfigSummary* config;
+  const ResponseSummary* response;
+  const DepthSummary* depth;
+};
+BuiltPage configs_page(const FigureInput& in, const std::vector<AtDepth>& entries, MapStyle style, std::string title) {
+  std::vector<render::MapPanel> panels;
+  std::string names;
+  for (const AtDepth& e : entries) {
+    panels.push_back(face_panel(in, *e.config, *e.response, *e.depth, style, e.config->name));
+    append_item(names, e.config->name, ",");
+  }
+  render::MapFigure fig = map_figure(in, in_rows(std::move(panels)), std::move(title));
+  const AtDepth& e = entries.front();
+  const std::string parameters = "configs=" + names + " method=" + e.response->method +
+                                 " delta_d=" + number_token(e.response->delta_d) + " h=" + number_token(e.depth->depth) +
+                                 " " + style_text(style) + " colour_range=" + number_token(fig.scale.lo) + "," +
+                                 number_token(fig.scale.hi);
+  return map_page(std::move(fig), parameters);
+}
+
+bool has_map(const DepthSummary& d) { return d.map.mean.nu > 0 && d.map.mean.nv > 0; }
+
+// The paper figure in the chosen rendering as `stem`, and in the other as stem + its suffix.
+Jobs both_styles(const FigureInput& in, const std::string& stem, const std::function<BuiltPage(MapStyle)>& build) {
+  const MapStyle main = in.options.map_style, other = other_style(main);
+  return {{stem, stem, [=] { return build(main); }, {}},
+          {stem, stem + style_suffix(other), [=] { return build(other); }, {}}};
 }
 
 }  // namespace
 
-Paths maps_figure(const EnsembleResults& results, const std::filesystem::path& out_dir) {
-  Paths out;
-  // Per configuration and (method, delta_d): the depths side by side (Fig. 2 top).
-  for (const ConfigSummary& c : results.configs)
-    for (const ResponseSummary& r : c.responses) {
-      const std::vector<render::MapPanel> panels = depth_panels(r);
-      if (!has_finite(panels)) continue;
-      for (const Variant& v : variants) {
-        const ComposedMaps maps = compose_maps(panels, v.kind, response_title(c, r) + ": six-face mean maps");
-        out.push_back(write_maps(out_dir / ("maps_" + response_token(c, r) + v.suffix + ".png"), maps,
-                                 png_text(results, "maps",
-                                          response_text(c, r) + " " + depths_text(r) + " vmin=" +
-                                              number_token(maps.scale.vmin) + " vmax=" + number_token(maps.scale.vmax))));
-      }
-    }
-  // Per (method, delta_d, depth) held by two or more configurations: the configurations side
-  // by side (Fig. 6).
-  if (results.configs.size() >= 2) {
-    const std::vector<ResponseKey> keys = response_keys(results);
-    for (const ResponseKey& k : keys) {
-      std::vector<render::MapPanel> panels;
-      std::string names;
-      for (const ConfigSummary& c : results.configs)
-        for (const ResponseSummary& r : c.responses)
-          if (r.method == k.method && r.delta_d == k.delta_d)
-            for (const DepthSummary& d : r.depths)
-              if (std::abs(d.depth - k.depth) < 1e-9 && d.map.mean.nu > 0 && d.map.mean.nv > 0) {
-                panels.push_back(map_panel(d.map.mean, c.name, false));
-                append_item(names, c.name, ",");
-              }
-      if (panels.size() < 2 || !has_finite(panels)) continue;
-      const std::string title = depth_label(k.depth) + ", " + k.method + ", δd = " + delta_label(k.delta_d) +
-                                ": six-face mean maps";
-      const std::string token = "maps_" + k.method + "_dd" + number_token(k.delta_d) + "_h" + number_token(k.depth);
-      for (const Variant& v : variants) {
-        const ComposedMaps maps = compose_maps(panels, v.kind, title);
-        out.push_back(write_maps(out_dir / (token + v.suffix + ".png"), maps,
-                                 png_text(results, "maps",
-                                          "configs=" + names + " method=" + k.method + " delta_d=" +
-                                              number_token(k.delta_d) + " h=" + number_token(k.depth) + " vmin=" +
-                                              number_token(maps.scale.vmin) + " vmax=" + number_token(maps.scale.vmax))));
-      }
-    }
-  }
-  if (out.empty()) throw NothingToDraw("figure 'maps': the results hold no response maps");
-  return out;
+Jobs plan_fig2(const FigureInput& in) {
+  const ConfigSummary* c = find_config(in.results, "C2");
+  if (!c) throw NothingToDraw("figure 'fig2': the results hold no configuration C2");
+  const ResponseSummary* r = find_response(*c, 1e-4);
+  if (!r) throw NothingToDraw("figure 'fig2': C2 has no response at delta_d = 1e-4");
+  std::vector<const DepthSummary*> depths;
+  for (double m : {2.0, 3.0, 5.0})
+    if (const DepthSummary* d = find_depth(*r, m * kSqrt2); d && has_map(*d)) depths.push_back(d);
+  if (depths.empty()) throw NothingToDraw("figure 'fig2': C2 has no map at h = 2√2, 3√2 or 5√2");
+  return both_styles(in, "fig2", [&in, c, r, depths](MapStyle style) { return depth_page(in, *c, *r, depths, style, ""); });
 }
 
-Paths side_figure(const EnsembleResults& results, const std::filesystem::path& out_dir) {
-  Paths out;
-  for (const ConfigSummary& c : results.configs)
+Jobs plan_fig6(const FigureInput& in) {
+  std::vector<AtDepth> entries;
+  for (const char* name : {"C8", "C11", "C12"}) {
+    const ConfigSummary* c = find_config(in.results, name);
+    const ResponseSummary* r = c ? find_response(*c, 1e-3) : nullptr;
+    const DepthSummary* d = r ? find_depth(*r, 3 * kSqrt2) : nullptr;
+    if (d && has_map(*d)) entries.push_back({c, r, d});
+  }
+  if (entries.empty())
+    throw NothingToDraw("figure 'fig6': none of C8, C11, C12 has a map at h = 3√2, delta_d = 1e-3");
+  return both_styles(in, "fig6", [&in, entries](MapStyle style) { return configs_page(in, entries, style, ""); });
+}
+
+Jobs plan_maps(const FigureInput& in) {
+  Jobs jobs;
+  const MapStyle style = in.options.map_style;
+  // Per configuration and (method, delta_d): every depth, then the side view.
+  for (const ConfigSummary& c : in.results.configs)
     for (const ResponseSummary& r : c.responses) {
-      const StressMap& m = r.side.mean;
-      if (m.nu == 0 || m.nv == 0) continue;
-      const std::vector<render::MapPanel> panel{map_panel(m, "side view", true)};
-      if (!has_finite(panel)) continue;
-      // The scale of the same response's face maps (one intensity scale for all panels of
-      // Fig. 2): the side view saturates near the source, above the shallowest map depth.
-      const std::vector<render::MapPanel> faces = depth_panels(r);
-      const auto range = has_finite(faces) ? shared_range(faces) : shared_range(panel);
-      for (const Variant& v : variants) {
-        const ComposedMaps maps = compose_maps(panel, v.kind, response_title(c, r), range);
-        out.push_back(write_maps(out_dir / ("side_" + response_token(c, r) + v.suffix + ".png"), maps,
-                                 png_text(results, "side",
-                                          response_text(c, r) + " vmin=" + number_token(range.first) +
-                                              " vmax=" + number_token(range.second) +
-                                              (has_finite(faces) ? " scale=face maps" : " scale=side view"))));
-      }
+      std::vector<const DepthSummary*> depths;
+      for (const DepthSummary& d : r.depths)
+        if (has_map(d)) depths.push_back(&d);
+      if (depths.empty()) continue;
+      const std::string stem = "maps_" + response_token(c, r);
+      jobs.push_back({"maps", stem, [&in, &c, &r, depths, style] {
+                        return depth_page(in, c, r, depths, style, response_title(c, r));
+                      }, {}});
     }
-  if (out.empty()) throw NothingToDraw("figure 'side': the results hold no side view");
-  return out;
+  // Per (method, delta_d, depth) held by two or more configurations: the configurations.
+  for (const ResponseKey& k : response_keys(in.results)) {
+    std::vector<AtDepth> entries;
+    for (const ConfigSummary& c : in.results.configs)
+      for (const ResponseSummary& r : c.responses)
+        if (r.method == k.method && r.delta_d == k.delta_d)
+          if (const DepthSummary* d = find_depth(r, k.depth); d && has_map(*d)) entries.push_back({&c, &r, d});
+    if (entries.size() < 2) continue;
+    const std::string stem = "maps_" + k.method + "_dd" + number_token(k.delta_d) + "_h" + number_token(k.depth);
+    const std::string title = k.method + ", δd = " + delta_label(k.delta_d) + ", " + depth_label(k.depth);
+    jobs.push_back({"maps", stem, [&in, entries, style, title] { return configs_page(in, entries, style, title); }, {}});
+  }
+  if (jobs.empty()) throw NothingToDraw("figure 'maps': the results hold no response maps");
+  return jobs;
+}
+
+Jobs plan_side(const FigureInput& in) {
+  Jobs jobs;
+  const MapStyle style = in.options.map_style;
+  for (const ConfigSummary& c : in.results.configs)
+    for (const ResponseSummary& r : c.responses) {
+      if (r.side.mean.nu == 0 || r.side.mean.nv == 0) continue;
+      const std::string stem = "side_" + response_token(c, r);
+      jobs.push_back({"side", stem, [&in, &c, &r, style] {
+                        return map_page(map_figure(in, {{side_panel(in, c, r, style, "side view")}}, response_title(c, r)),
+                                        response_text(c, r) + " " + style_text(style));
+                      }, {}});
+    }
+  if (jobs.empty()) throw NothingToDraw("figure 'side': the results hold no side view");
+  return jobs;
 }
 
 }  // namespace gp::figures::detail

@@ -1,16 +1,63 @@
-// Figs. 3 and 7: rescaled central cuts sigma h^2 / F, and their comparison with Boussinesq.
+// Figs. 3 and 7 and the profiles and boussinesq families: rescaled central cuts sigma h^2 / F
+// against x, and their comparison with the isotropic-elastic models.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <set>
 
-#include "analysis/boussinesq.hpp"
 #include "figures/figure_common.hpp"
+#include "figures/figure_models.hpp"
 
 namespace gp::figures::detail {
 namespace {
 
-constexpr const char* kRescaled = "σ h#u2#d / F";
+constexpr double kSqrt2 = std::numbers::sqrt2;
+const render::AxisLabel kX{"x", "d"};
+const render::AxisLabel kRescaled{"σ h² / F", "", true};
+constexpr render::Rgb kGrey{150, 150, 150};
+
+// Depth k of a cut plot: its colour (black is kept for single-depth plots) and marker.
+render::SeriesStyle depth_style(std::size_t k) {
+  static const render::Marker markers[5] = {render::Marker::circle, render::Marker::square, render::Marker::diamond,
+                                            render::Marker::triangle_up, render::Marker::triangle_down};
+  return {series_colour(k + 1), markers[k % 5], false, render::LineStyle::none};
+}
+
+// Fig. 3's encoding of delta_d: open markers, filled markers, a grey line (then dashed, dotted).
+render::SeriesStyle delta_style(std::size_t j, render::SeriesStyle depth) {
+  switch (j) {
+    case 0: depth.open = true; return depth;
+    case 1: return depth;
+    default:
+      return {kGrey, render::Marker::none, false, j == 2 ? render::LineStyle::solid
+                                                  : j == 3 ? render::LineStyle::dashed
+                                                           : render::LineStyle::dotted, 1.0};
+  }
+}
+
+// The cuts of one configuration and method for every (delta_d, depth) given, with the legend
+// factorised: one entry per depth (colour, marker) and one per delta_d (fill or line).
+render::LinePlot cuts_plot(const std::vector<const ResponseSummary*>& responses,
+                           const std::vector<double>& depths, std::string title) {
+  render::LinePlot plot;
+  plot.title = std::move(title);
+  plot.x = kX;
+  plot.y = kRescaled;
+  for (std::size_t j = 0; j < responses.size(); ++j)
+    for (std::size_t k = 0; k < depths.size(); ++k) {
+      const DepthSummary* d = find_depth(*responses[j], depths[k]);
+      if (!d || !has_cut(*d)) continue;
+      render::Series s = profile_series(d->cut, "", delta_style(j, depth_style(k)));
+      if (s.style.marker == render::Marker::none) s.y_error.clear();  // a line: its band would hide the markers
+      plot.series.push_back(std::move(s));
+    }
+  for (std::size_t k = 0; k < depths.size(); ++k) plot.legend.push_back({depth_label(depths[k]), depth_style(k)});
+  if (responses.size() > 1) {
+    const render::SeriesStyle black{render::kBlack, render::Marker::circle, false, render::LineStyle::none};
+    for (std::size_t j = 0; j < responses.size(); ++j)
+      plot.legend.push_back({"δd = " + delta_label(responses[j]->delta_d), delta_style(j, black)});
+  }
+  return plot;
+}
 
 std::vector<double> dense(double lo, double hi, int n = 241) {
   std::vector<double> x(n);
@@ -18,110 +65,136 @@ std::vector<double> dense(double lo, double hi, int n = 241) {
   return x;
 }
 
-bool finite_cut(const DepthSummary& d) {
-  for (std::size_t i = 0; i < d.cut.x.size() && i < d.cut.value.size(); ++i)
-    if (std::isfinite(d.cut.x[i]) && std::isfinite(d.cut.value[i])) return true;
-  return false;
+// One cut with the model curves over it (Fig. 7).
+render::LinePlot model_plot(const ConfigSummary& c, const ResponseSummary& r, const DepthSummary& d,
+                            std::string title) {
+  render::LinePlot plot;
+  plot.title = std::move(title);
+  plot.x = kX;
+  plot.y = kRescaled;
+  render::Series data = profile_series(d.cut, c.name + ", mean of " + std::to_string(r.realisations),
+                                       {render::kBlack, render::Marker::circle, false, render::LineStyle::none});
+  const std::vector<double> x = dense(data.x.front(), data.x.back());
+  plot.series.push_back(std::move(data));
+  std::size_t k = 0;
+  for (const ModelCurve& m : isotropic_models(x, d.depth, r.force)) {
+    render::Series s;
+    s.label = m.label;
+    s.x = x;
+    s.y = m.rescaled;
+    s.data = false;
+    s.style = {series_colour(1 + k), render::Marker::none, false, k == 0 ? render::LineStyle::dashed
+                                                                           : render::LineStyle::dotted, 1.1};
+    plot.series.push_back(std::move(s));
+    ++k;
+  }
+  return plot;
+}
+
+std::string delta_list(const std::vector<const ResponseSummary*>& rs) {
+  std::string s = "delta_d=";
+  for (const ResponseSummary* r : rs) append_item(s, number_token(r->delta_d), ",");
+  return s;
 }
 
 }  // namespace
 
-Paths profiles_figure(const EnsembleResults& results, const std::filesystem::path& out_dir) {
-  Paths out;
-  for (const ConfigSummary& c : results.configs) {
+Jobs plan_fig3(const FigureInput& in) {
+  const ConfigSummary* c = find_config(in.results, "C2");
+  if (!c) throw NothingToDraw("figure 'fig3': the results hold no configuration C2");
+  std::vector<const ResponseSummary*> responses;
+  for (double dd : {1e-4, 1e-3, 1e-2})
+    if (const ResponseSummary* r = find_response(*c, dd)) responses.push_back(r);
+  std::vector<double> depths;
+  for (double m : {2.0, 3.0, 5.0}) {
+    bool any = false;
+    for (const ResponseSummary* r : responses)
+      if (const DepthSummary* d = find_depth(*r, m * kSqrt2)) any |= has_cut(*d);
+    if (any) depths.push_back(m * kSqrt2);
+  }
+  if (depths.empty()) throw NothingToDraw("figure 'fig3': C2 has no central cut at h = 2√2, 3√2 or 5√2");
+  return {{"fig3", "fig3", [responses, depths] {
+             return plot_page({cuts_plot(responses, depths, "")}, {62},
+                              "config=C2 method=" + responses.front()->method + " " + delta_list(responses));
+           }, {}}};
+}
+
+Jobs plan_fig7(const FigureInput& in) {
+  const ConfigSummary* c = find_config(in.results, "C12");
+  const ResponseSummary* r = c ? find_response(*c, 1e-3) : nullptr;
+  const DepthSummary* d = r ? find_depth(*r, 3 * kSqrt2) : nullptr;
+  if (!d || !has_cut(*d) || !(r->force > 0))
+    throw NothingToDraw("figure 'fig7': the results hold no C12 cut at h = 3√2, delta_d = 1e-3");
+  return {{"fig7", "fig7", [c, r, d] {
+             return plot_page({model_plot(*c, *r, *d, "")}, {62},
+                              "config=C12 method=" + r->method + " delta_d=" + number_token(r->delta_d) +
+                                  " h=" + number_token(d->depth) + " F=" + number_token(r->force));
+           }, {}}};
+}
+
+Jobs plan_profiles(const FigureInput& in) {
+  Jobs jobs;
+  for (const ConfigSummary& c : in.results.configs) {
     std::vector<std::string> methods;
     for (const ResponseSummary& r : c.responses)
       if (std::find(methods.begin(), methods.end(), r.method) == methods.end()) methods.push_back(r.method);
     for (const std::string& method : methods) {
-      // Colour by depth (in order of first appearance), marker by delta_d.
-      std::vector<double> depths, deltas;
+      std::vector<const ResponseSummary*> responses;
+      std::vector<double> depths;
       for (const ResponseSummary& r : c.responses) {
         if (r.method != method) continue;
-        if (std::find(deltas.begin(), deltas.end(), r.delta_d) == deltas.end()) deltas.push_back(r.delta_d);
-        for (const DepthSummary& d : r.depths) {
-          bool seen = false;
-          for (double h : depths) seen |= std::abs(h - d.depth) < 1e-9;
-          if (!seen) depths.push_back(d.depth);
-        }
+        responses.push_back(&r);
+        for (const DepthSummary& d : r.depths)
+          if (has_cut(d) && std::none_of(depths.begin(), depths.end(), [&](double h) { return std::abs(h - d.depth) < 1e-9; }))
+            depths.push_back(d.depth);
       }
-      render::LinePlot plot;
-      std::string params = "config=" + c.name + " method=" + method + " delta_d=";
-      for (std::size_t i = 0; i < deltas.size(); ++i) append_item(params, number_token(deltas[i]), ",");
-      for (std::size_t id = 0; id < deltas.size(); ++id)
-        for (const ResponseSummary& r : c.responses) {
-          if (r.method != method || r.delta_d != deltas[id]) continue;
-          for (const DepthSummary& d : r.depths) {
-            if (!finite_cut(d)) continue;
-            std::size_t ih = 0;
-            while (std::abs(depths[ih] - d.depth) >= 1e-9) ++ih;
-            std::string label = depth_label(d.depth);
-            if (deltas.size() > 1) label += ", δd = " + delta_label(r.delta_d);
-            // Open-looking crosses over filled markers keep collapsed curves visible.
-            static const render::Marker by_delta[] = {render::Marker::circle, render::Marker::cross,
-                                                      render::Marker::triangle, render::Marker::square};
-            render::Series s = profile_series(d.cut, label, series_colour(ih), by_delta[id % 4]);
-            plot.series.push_back(std::move(s));
-          }
-        }
-      if (plot.series.empty()) continue;
-      plot.title = c.name + ", " + method + " response: rescaled central cuts" +
-                   (deltas.size() == 1 ? ", δd = " + delta_label(deltas.front()) : std::string());
-      plot.x_label = "x / d";
-      plot.y_label = kRescaled;
-      plot.y_range = range_with_legend_room(plot.series, plot.series.size());
-      plot.text = png_text(results, "profiles", params);
-      const auto path = out_dir / ("profiles_" + c.name + "_" + method + ".png");
-      render::write_line_plot(path, plot);
-      out.push_back(path);
+      if (depths.empty()) continue;
+      std::sort(depths.begin(), depths.end());
+      // At most five depths (marker shapes) and three delta_d (encodings) per panel.
+      const std::string stem = "profiles_" + c.name + "_" + method;
+      jobs.push_back({"profiles", stem, [&c, method, responses, depths] {
+                        std::vector<render::LinePlot> plots;
+                        for (std::size_t a = 0; a < depths.size(); a += 5) {
+                          const std::vector<double> part(depths.begin() + a,
+                                                         depths.begin() + std::min(depths.size(), a + 5));
+                          for (std::size_t b = 0; b < responses.size(); b += 3) {
+                            const std::vector<const ResponseSummary*> some(
+                                responses.begin() + b, responses.begin() + std::min(responses.size(), b + 3));
+                            plots.push_back(cuts_plot(some, part, c.name + ", " + method + " response"));
+                          }
+                        }
+                        const std::vector<double> heights(plots.size(), 66.0);
+                        return plot_page(std::move(plots), heights,
+                                         "config=" + c.name + " method=" + method + " " + delta_list(responses));
+                      }, {}});
     }
   }
-  if (out.empty()) throw NothingToDraw("figure 'profiles': the results hold no central cut");
-  return out;
+  if (jobs.empty()) throw NothingToDraw("figure 'profiles': the results hold no central cut");
+  return jobs;
 }
 
-Paths boussinesq_figure(const EnsembleResults& results, const std::filesystem::path& out_dir) {
-  Paths out;
-  for (const ConfigSummary& c : results.configs)
+Jobs plan_boussinesq(const FigureInput& in) {
+  Jobs jobs;
+  for (const ConfigSummary& c : in.results.configs)
     for (const ResponseSummary& r : c.responses) {
       if (!(r.force > 0)) continue;
-      render::LinePlot plot;
-      std::string params = "config=" + c.name + " method=" + r.method + " delta_d=" + number_token(r.delta_d) +
-                           " F=" + number_token(r.force) + " depths=";
-      std::size_t entries = 0;
-      for (std::size_t k = 0; k < r.depths.size(); ++k) {
-        const DepthSummary& d = r.depths[k];
-        if (!finite_cut(d) || !(d.depth > 0)) continue;
-        std::string label = depth_label(d.depth);
-        if (std::isfinite(d.boussinesq_l2)) {
-          char buf[64];
-          std::snprintf(buf, sizeof buf, " (rel. L#d2#u = %.2f)", d.boussinesq_l2);
-          label += buf;
-        }
-        render::Series data = profile_series(d.cut, label, series_colour(k), series_marker(k));
-        data.line = false;
-        // Boussinesq rescaled the same way: sigma h^2 / F = (3 / 2 pi) h^5 / (h^2 + x^2)^(5/2).
-        const double lo = data.x.front(), hi = data.x.back();
-        analysis::Profile model = analysis::boussinesq_profile(dense(lo, hi), d.depth, r.force);
-        for (double& v : model.value) v *= d.depth * d.depth / r.force;
-        render::Series curve{entries == 0 ? "Boussinesq (dashed)" : "", model.x, model.value, {}, true, true,
-                             render::Marker::none, series_colour(k)};
-        plot.series.push_back(std::move(data));
-        plot.series.push_back(std::move(curve));
-        entries += entries == 0 ? 2 : 1;
-        append_item(params, number_token(d.depth), ",");
-      }
-      if (plot.series.empty()) continue;
-      plot.title = response_title(c, r) + ": against Boussinesq";
-      plot.x_label = "x / d";
-      plot.y_label = kRescaled;
-      plot.y_range = range_with_legend_room(plot.series, entries);
-      plot.text = png_text(results, "boussinesq", params);
-      const auto path = out_dir / ("boussinesq_" + response_token(c, r) + ".png");
-      render::write_line_plot(path, plot);
-      out.push_back(path);
+      std::vector<const DepthSummary*> depths;
+      for (const DepthSummary& d : r.depths)
+        if (has_cut(d) && d.depth > 0) depths.push_back(&d);
+      if (depths.empty()) continue;
+      const std::string stem = "boussinesq_" + response_token(c, r);
+      jobs.push_back({"boussinesq", stem, [&c, &r, depths] {
+                        std::vector<render::LinePlot> plots;
+                        for (const DepthSummary* d : depths)
+                          plots.push_back(model_plot(c, r, *d, response_title(c, r) + ", " + depth_label(d->depth)));
+                        const std::vector<double> heights(plots.size(), 52.0);
+                        return plot_page(std::move(plots), heights,
+                                         "config=" + c.name + " method=" + r.method + " delta_d=" +
+                                             number_token(r.delta_d) + " F=" + number_token(r.force));
+                      }, {}});
     }
-  if (out.empty()) throw NothingToDraw("figure 'boussinesq': the results hold no central cut");
-  return out;
+  if (jobs.empty()) throw NothingToDraw("figure 'boussinesq': the results hold no central cut");
+  return jobs;
 }
 
 }  // namespace gp::figures::detail

@@ -1,15 +1,40 @@
 #include "figures/figures.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <map>
 
 #include "figures/figure_common.hpp"
+#include "figures/figure_manifest.hpp"
+#include "figures/figure_particles.hpp"
+#include "io/hdf5_file.hpp"
+#include "render/colour_maps.hpp"
+#include "render/render_error.hpp"
 
 namespace gp::figures {
+namespace {
+
+using Planner = detail::Jobs (*)(const detail::FigureInput&);
+
+const std::vector<std::pair<std::string, Planner>>& planners() {
+  static const std::vector<std::pair<std::string, Planner>> all = {
+      {"fig1", detail::plan_fig1},         {"fig2", detail::plan_fig2},
+      {"fig3", detail::plan_fig3},         {"fig4", detail::plan_fig4},
+      {"fig5", detail::plan_fig5},         {"fig6", detail::plan_fig6},
+      {"fig7", detail::plan_fig7},         {"schematic", detail::plan_schematic},
+      {"maps", detail::plan_maps},         {"side", detail::plan_side},
+      {"profiles", detail::plan_profiles}, {"peaks", detail::plan_peaks},
+      {"cw", detail::plan_cw},             {"boussinesq", detail::plan_boussinesq},
+      {"table", detail::plan_table},
+  };
+  return all;
+}
+
+}  // namespace
 
 std::vector<std::string> figure_names() {
-  return {"schematic", "maps", "side", "profiles", "peaks", "cw", "boussinesq", "table"};
+  std::vector<std::string> names;
+  for (const auto& [name, plan] : planners()) names.push_back(name);
+  return names;
 }
 
 void check_figure_name(const std::string& name) {
@@ -20,25 +45,57 @@ void check_figure_name(const std::string& name) {
   throw std::invalid_argument("unknown figure '" + name + "'; choose one of: " + list);
 }
 
-std::vector<std::filesystem::path> make_figure(const std::string& name, const EnsembleResults& results,
-                                               const std::filesystem::path& run_dir,
-                                               const std::filesystem::path& out_dir,
-                                               const FigureOptions& options) {
-  using namespace detail;
-  const std::map<std::string, std::function<Paths()>> families = {
-      {"schematic", [&] { return schematic_figure(results, run_dir, out_dir, options); }},
-      {"maps", [&] { return maps_figure(results, out_dir); }},
-      {"side", [&] { return side_figure(results, out_dir); }},
-      {"profiles", [&] { return profiles_figure(results, out_dir); }},
-      {"peaks", [&] { return peaks_figure(results, out_dir); }},
-      {"cw", [&] { return cw_figure(results, out_dir); }},
-      {"boussinesq", [&] { return boussinesq_figure(results, out_dir); }},
-      {"table", [&] { return table_figure(results, out_dir); }},
-  };
-  check_figure_name(name);
-  const auto it = families.find(name);
+RenderReport render_figures(const std::vector<std::string>& names, const EnsembleResults& results,
+                            const std::filesystem::path& run_dir, const std::filesystem::path& out_dir,
+                            const FigureOptions& options, const FigureProgress& progress) {
+  for (const std::string& n : names) check_figure_name(n);
+  try {
+    render::colour_map(options.colormap);
+  } catch (const render::RenderError& e) {
+    throw std::invalid_argument(e.what());
+  }
+  const bool only_one = names.size() == 1;
+  detail::ParticleData particles(run_dir);
+  const detail::FigureInput in{results, run_dir, options, particles};
+  RenderReport report;
+
+  detail::Jobs jobs;
+  for (const std::string& name : names) {
+    const Planner plan = std::find_if(planners().begin(), planners().end(), [&](auto& p) { return p.first == name; })->second;
+    try {
+      detail::Jobs more = plan(in);
+      jobs.insert(jobs.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+    } catch (const NothingToDraw& e) {
+      if (only_one) throw;
+      report.skipped.push_back(name + ": " + e.what());
+    }
+  }
+
   std::filesystem::create_directories(out_dir);
-  return it->second();
+  std::map<std::string, std::vector<std::string>> files;
+  std::size_t done = 0;
+  if (progress) progress(0, jobs.size());
+  for (const detail::FigureJob& job : jobs) {
+    try {
+      for (const auto& path : detail::write_job(in, job, out_dir)) {
+        report.written.push_back(path);
+        files[job.family].push_back(path.filename().string());
+      }
+    } catch (const NothingToDraw& e) {
+      if (only_one && jobs.size() == 1) throw;
+      report.skipped.push_back(job.stem + ": " + e.what());
+    } catch (const io::FileError& e) {  // e.g. the run did not keep its packing or response files
+      if (only_one && jobs.size() == 1) throw;
+      report.skipped.push_back(job.stem + ": " + e.what());
+    }
+    if (progress) progress(++done, jobs.size());
+  }
+
+  report.removed = detail::remove_stale(out_dir, names, report.written);
+  std::vector<detail::ManifestEntry> drawn;
+  for (const std::string& n : names) drawn.push_back({n, files[n]});
+  detail::write_manifest(out_dir, "workflow " + results.workflow_name + " in " + run_dir.string(), drawn);
+  return report;
 }
 
 }  // namespace gp::figures

@@ -1,15 +1,28 @@
 #pragma once
-// The paper's figures (PROTOCOL.md, "The paper's figures"), drawn from a run's results
-// (results/ensemble_results.hpp) and generalised over whatever configurations, delta_d and
-// depths the results hold. `greenpack render` calls these; docs/rendering.md has the list.
+// The paper's figures (PROTOCOL.md, "The paper's figures"; docs/rendering.md), drawn from a
+// run's results (results/ensemble_results.hpp), and the extra families that show every
+// configuration, delta_d and depth the results hold.
 //
-// Every PNG carries tEXt chunks: Software (greenpack version), workflow (the workflow name),
-// figure (its family) and parameters (cells, phi, k and what the figure shows).
+//  - fig1 ... fig7: the paper's Figs. 1-7 as their captions describe them (fig2 and fig6 also
+//    in the other map rendering, fig2_pixels / fig6_pixels, see docs/rendering.md);
+//  - schematic, maps, side, profiles, peaks, cw, boussinesq, table: the extra families.
+//
+// Every figure is written as PNG (at FigureOptions::png_dpi, 300 by default, at its print
+// size: 8 cm wide, the paper's column), PDF and SVG, or the formats asked for; every file
+// carries the metadata Software (greenpack version), workflow, figure and parameters (PNG
+// tEXt chunks, PDF document information). A render also writes figures/manifest.json, the
+// files it made, and removes files of greenpack's own naming in the output folder that it did
+// not make for the figures it drew (stale ones of an earlier run), naming each.
+#include <cstddef>
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "render/page.hpp"
 #include "results/ensemble_results.hpp"
 
 namespace gp::figures {
@@ -20,25 +33,47 @@ struct NothingToDraw : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-struct FigureOptions {
-  int schematic_pixels = 1600;  // the schematic's width and height
+// The two renderings of a stress map (docs/rendering.md has the comparison).
+enum class MapStyle {
+  particles,  // each particle of the slab at its true position, coloured by its own stress
+              // change: one realisation, one face (the default)
+  pixels,     // the ensemble-mean six-face pixel map of the results
 };
 
-// {"schematic", "maps", "side", "profiles", "peaks", "cw", "boussinesq", "table"}.
+struct FigureOptions {
+  std::vector<render::Format> formats{render::Format::png, render::Format::pdf, render::Format::svg};
+  std::string colormap = "rdbu";  // render/colour_maps.hpp
+  // Colour range of every map, in the unit its colour bar shows; default: from the maps (zero
+  // at the centre for a diverging map).
+  std::optional<std::pair<double, double>> range;
+  double png_dpi = 300.0;
+  MapStyle map_style = MapStyle::particles;  // of the maps family and of fig2/fig6
+  int schematic_pixels = 1600;               // width and height of the schematic's rendering
+};
+
+// Progress of a render: `done` of `total` figure files (pages) made so far.
+using FigureProgress = std::function<void(std::size_t done, std::size_t total)>;
+
+// {"fig1", ..., "fig7", "schematic", "maps", "side", "profiles", "peaks", "cw", "boussinesq", "table"}.
 std::vector<std::string> figure_names();
 
 // Throws std::invalid_argument("unknown figure 'X'; choose one of: ...") unless name is one of
 // figure_names().
 void check_figure_name(const std::string& name);
 
-// Draws one figure family into out_dir (created if missing) and returns the files written.
-// run_dir resolves the results' relative paths (packing files, for the schematic).
-// Throws std::invalid_argument("unknown figure 'X'; choose one of: ...") for a bad name,
-// NothingToDraw when the results hold nothing for that figure, io::FileError for an
-// unreadable packing file and render::RenderError when drawing fails.
-std::vector<std::filesystem::path> make_figure(const std::string& name, const EnsembleResults& results,
-                                               const std::filesystem::path& run_dir,
-                                               const std::filesystem::path& out_dir,
-                                               const FigureOptions& options = {});
+struct RenderReport {
+  std::vector<std::filesystem::path> written;
+  std::vector<std::string> skipped;  // "fig4: <why>", for figures the results cannot support
+  std::vector<std::filesystem::path> removed;  // stale files of the drawn figures' naming
+};
+
+// Draws the named figures into out_dir (created if missing). run_dir resolves the results'
+// relative paths (packing and response files). A figure the results cannot support, or whose
+// input file is gone, is skipped and listed, unless it is the only one asked for: then that is
+// the error (NothingToDraw, io::FileError). Throws std::invalid_argument for an unknown name or
+// colour map, render::RenderError when drawing fails.
+RenderReport render_figures(const std::vector<std::string>& names, const EnsembleResults& results,
+                            const std::filesystem::path& run_dir, const std::filesystem::path& out_dir,
+                            const FigureOptions& options = {}, const FigureProgress& progress = {});
 
 }  // namespace gp::figures

@@ -16,7 +16,8 @@ namespace gp {
 namespace {
 
 // Known figure names; render/figures checks them again when drawing.
-const std::set<std::string> known_figures = {"schematic", "maps", "side", "profiles", "peaks", "cw", "boussinesq", "table"};
+const std::set<std::string> known_figures = {"fig1",     "fig2",  "fig3",  "fig4", "fig5",       "fig6",      "fig7",
+                                             "schematic", "maps", "side", "profiles", "peaks", "cw", "boussinesq", "table"};
 
 class Reader {
  public:

@@ -5,22 +5,31 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <sstream>
 
 #include "analysis/coordination_table.hpp"
 #include "figures/figure_common.hpp"
+#include "figures/figure_particles.hpp"
 #include "figures/figures.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/packing_file.hpp"
+#include "io/response_file.hpp"
 #include "io/results_file.hpp"
-#include "render/colour_map.hpp"
+#include "kernels/response/perturbation.hpp"
+#include "render/colour_maps.hpp"
 #include "render/png_reader.hpp"
+#include "stages/response_stage.hpp"
 #include "synthetic_results.hpp"
 
 namespace gp {
 namespace {
 
 namespace fs = std::filesystem;
+using figures::detail::BuiltPage;
+using figures::detail::FigureInput;
+using figures::detail::Jobs;
 
 // GREENPACK_FIGURE_TEST_OUT keeps the figures for a look; else a fresh temp directory.
 fs::path out_dir(const std::string& name) {
@@ -38,24 +47,11 @@ std::string value_of(const render::PngText& text, const std::string& key) {
   return "<missing " + key + ">";
 }
 
-// Every file exists, is a PNG of at most max_bytes with the figure's metadata.
-std::vector<render::PngFile> check_pngs(const std::vector<fs::path>& paths, const std::string& figure,
-                                        std::uintmax_t max_bytes = 600 * 1024) {
-  std::vector<render::PngFile> out;
-  for (const fs::path& p : paths) {
-    if (p.extension() != ".png") continue;
-    SCOPED_TRACE(p.string());
-    EXPECT_TRUE(fs::exists(p));
-    EXPECT_LE(fs::file_size(p), max_bytes);
-    render::PngFile png = render::read_png(p);
-    EXPECT_EQ(value_of(png.text, "workflow"), "synthetic");
-    EXPECT_EQ(value_of(png.text, "figure"), figure);
-    EXPECT_EQ(value_of(png.text, "Software").rfind("greenpack ", 0), 0u);
-    EXPECT_NE(value_of(png.text, "parameters").find("cells=16 phi=0.742 k=1"), std::string::npos);
-    out.push_back(std::move(png));
-  }
-  EXPECT_FALSE(out.empty());
-  return out;
+std::string read_text(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
 }
 
 bool contains(const std::vector<fs::path>& paths, const std::string& file) {
@@ -64,16 +60,59 @@ bool contains(const std::vector<fs::path>& paths, const std::string& file) {
   return false;
 }
 
+// The synthetic results with what the paper figures ask for: a delta_d = 0.01 response for
+// C2 and C6 (Fig. 5), and no per-realisation files (they do not exist).
+EnsembleResults paper_like_results() {
+  EnsembleResults r = test::synthetic_results();
+  r.configs[0].responses.push_back(test::synthetic_response("linear", 1e-2, {1.0, 0.2}, true));
+  r.configs[1].responses.push_back(test::synthetic_response("linear", 1e-2, {0.8, 0.25}, true));
+  for (ConfigSummary& c : r.configs) {
+    c.packing_files.clear();
+    c.response_files.clear();
+  }
+  return r;
+}
+
+// Everything the named planner makes, built (laid out) but not drawn.
+std::vector<std::pair<std::string, BuiltPage>> built_pages(const EnsembleResults& r, const figures::FigureOptions& o,
+                                                           Jobs (*plan)(const FigureInput&)) {
+  figures::detail::ParticleData particles(".");
+  const FigureInput in{r, ".", o, particles};
+  std::vector<std::pair<std::string, BuiltPage>> out;
+  for (const auto& job : plan(in)) {
+    try {
+      out.emplace_back(job.stem, job.build());
+    } catch (const figures::NothingToDraw&) {  // a per-particle rendering without its files
+    }
+  }
+  return out;
+}
+
+// The file stems a plan would write, built or not.
+std::vector<std::string> planned_stems(const EnsembleResults& r, const figures::FigureOptions& o,
+                                       Jobs (*plan)(const FigureInput&)) {
+  figures::detail::ParticleData particles(".");
+  const FigureInput in{r, ".", o, particles};
+  std::vector<std::string> stems;
+  for (const auto& job : plan(in)) stems.push_back(job.stem);
+  return stems;
+}
+
 TEST(Figures, NamesAndUnknownNameError) {
   EXPECT_EQ(figures::figure_names(),
-            (std::vector<std::string>{"schematic", "maps", "side", "profiles", "peaks", "cw", "boussinesq", "table"}));
+            (std::vector<std::string>{"fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "schematic", "maps", "side",
+                                      "profiles", "peaks", "cw", "boussinesq", "table"}));
   try {
-    figures::make_figure("fig9", test::synthetic_results(), ".", out_dir("unknown"));
+    figures::render_figures({"fig9"}, test::synthetic_results(), ".", out_dir("unknown"));
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "unknown figure 'fig9'; choose one of: schematic, maps, side, profiles, peaks, cw, boussinesq, table");
+    EXPECT_NE(std::string(e.what()).find("unknown figure 'fig9'; choose one of: fig1, fig2"), std::string::npos)
+        << e.what();
   }
+  figures::FigureOptions bad;
+  bad.colormap = "jet";
+  EXPECT_THROW(figures::render_figures({"fig3"}, test::synthetic_results(), ".", out_dir("jet"), bad),
+               std::invalid_argument);
 }
 
 TEST(Figures, EmptyResultsSayWhichFigureHasNothingToDraw) {
@@ -83,7 +122,7 @@ TEST(Figures, EmptyResultsSayWhichFigureHasNothingToDraw) {
   empty.configs.back().name = "C2";
   for (const std::string& name : figures::figure_names()) {
     try {
-      figures::make_figure(name, empty, dir, dir);
+      figures::render_figures({name}, empty, dir, dir);
       ADD_FAILURE() << "no error for " << name;
     } catch (const figures::NothingToDraw& e) {
       EXPECT_NE(std::string(e.what()).find("figure '" + name + "'"), std::string::npos) << e.what();
@@ -92,188 +131,331 @@ TEST(Figures, EmptyResultsSayWhichFigureHasNothingToDraw) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
-TEST(Figures, MapsShareOneIntensityScale) {
-  EnsembleResults r = test::synthetic_results();
-  ResponseSummary& resp = r.configs[0].responses[0];  // C2, linear, delta_d 1e-4
-  // The same value at different cells of the shallowest and the deepest map.
-  StressMap& shallow = resp.depths[0].map.mean;
-  StressMap& deep = resp.depths[2].map.mean;
-  double vmax = 0;
-  for (const auto& d : resp.depths)
-    for (double v : d.map.mean.value)
-      if (std::isfinite(v)) vmax = std::max(vmax, v);
-  const double probe = 0.6 * vmax;
-  const std::size_t i0 = 30, j0 = 10, i1 = 12, j1 = 33;
-  shallow.value[j0 * shallow.nu + i0] = probe;
-  deep.value[j1 * deep.nu + i1] = probe;
+// ---- legibility, on the layout data the figures compute ------------------------------------
 
-  const fs::path dir = out_dir("maps");
-  const auto paths = figures::make_figure("maps", r, dir, dir);
-  check_pngs(paths, "maps");
-  // Per configuration and (method, delta_d), gray and viridis; across configurations for
-  // (linear, 1e-3) at each depth (only C2 has 1e-4).
-  EXPECT_EQ(paths.size(), 4u * 2 + 3 * 2);
-  EXPECT_TRUE(contains(paths, "maps_C2_linear_dd0.0001.png"));
-  EXPECT_TRUE(contains(paths, "maps_C2_linear_dd0.0001_viridis.png"));
-  EXPECT_TRUE(contains(paths, "maps_linear_dd0.001_h4.243.png"));
-  EXPECT_FALSE(contains(paths, "maps_linear_dd0.0001_h4.243.png"));
-
-  // The file is the composition of the three depth panels on one scale [0, max]...
-  std::vector<render::MapPanel> panels;
-  for (const auto& d : resp.depths) panels.push_back(figures::detail::map_panel(d.map.mean, "", false));
-  const auto composed = figures::detail::compose_maps(panels, render::ColourMapKind::gray,
-                                                      "C2, linear, δd = 10⁻⁴: six-face mean maps");
-  EXPECT_EQ(composed.scale.vmin, 0.0);  // the synthetic maps have no negative value
-  EXPECT_EQ(composed.scale.vmax, vmax);
-  ASSERT_EQ(composed.plots.size(), 3u);
-  const render::PngFile png = render::read_png(dir / "maps_C2_linear_dd0.0001.png");
-  ASSERT_EQ(png.image.width, composed.image.width);
-  ASSERT_EQ(png.image.height, composed.image.height);
-  // ... whose panels show the probe value in the same colour, the colour of the shared scale.
-  auto cell_colour = [&](std::size_t panel, const StressMap& m, std::size_t i, std::size_t j) {
-    const render::PixelRect& rect = composed.plots[panel];
-    const int cp = composed.cell_pixels;
-    const int x = rect.left + static_cast<int>(i) * cp + cp / 2;
-    const int y = rect.top + static_cast<int>(m.nv - 1 - j) * cp + cp / 2;  // v upwards
-    return png.image.rgb(x, y);
-  };
-  const render::ColourMap gray(render::ColourMapKind::gray, 0.0, vmax);
-  EXPECT_EQ(cell_colour(0, shallow, i0, j0), gray(probe));
-  EXPECT_EQ(cell_colour(2, deep, i1, j1), gray(probe));
-  // The deepest map's own maximum is light on the shared scale, not black as on its own.
-  double deep_max = 0;
-  std::size_t deep_arg = 0;
-  for (std::size_t k = 0; k < deep.value.size(); ++k)
-    if (std::isfinite(deep.value[k]) && deep.value[k] > deep_max && deep.value[k] < probe) {
-      deep_max = deep.value[k];
-      deep_arg = k;
+// The legend box of an inside legend holds no point, error bar or line sample of any series.
+void expect_legend_clear(const render::LinePlot& plot, const render::LinePlotLayout& L, const std::string& where) {
+  if (L.legend.empty()) return;
+  if (!L.legend_inside) {
+    EXPECT_GE(L.legend_box.y, L.frame.box.bottom()) << where;
+    return;
+  }
+  const render::Frame& f = L.frame;
+  const render::RectMm& b = L.legend_box;
+  const double x0 = f.x0 + (b.x - f.box.x) * f.x_per_mm(), x1 = f.x0 + (b.right() - f.box.x) * f.x_per_mm();
+  const double y0 = f.y0 + (f.box.bottom() - b.bottom()) * f.y_per_mm(), y1 = f.y0 + (f.box.bottom() - b.y) * f.y_per_mm();
+  const auto inside = [&](double x, double y) { return x >= x0 && x <= x1 && y >= y0 && y <= y1; };
+  for (const render::Series& s : plot.series)
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const double e = s.y_error.empty() ? 0.0 : s.y_error[i];
+      for (double t = -1; t <= 1; t += 0.1) ASSERT_FALSE(inside(s.x[i], s.y[i] + t * e)) << where << ": " << s.label;
+      if (s.style.line != render::LineStyle::none && i + 1 < s.x.size()) {
+        for (double t = 0; t <= 1; t += 0.02)
+          ASSERT_FALSE(inside(s.x[i] + t * (s.x[i + 1] - s.x[i]), s.y[i] + t * (s.y[i + 1] - s.y[i])))
+              << where << ": " << s.label << " segment " << i;
+      }
     }
-  const render::Rgb c = cell_colour(2, deep, deep_arg % deep.nu, deep_arg / deep.nu);
-  EXPECT_EQ(c, gray(deep_max));
-  EXPECT_GT(c.r, 128);
-  // An empty pixel (the corners) is white.
-  EXPECT_EQ(cell_colour(1, resp.depths[1].map.mean, 0, 0), render::kWhite);
 }
 
-TEST(Figures, SideViewUsesTheFaceMapScale) {
-  const EnsembleResults r = test::synthetic_results();
-  const fs::path dir = out_dir("side");
-  const auto paths = figures::make_figure("side", r, dir, dir);
-  const auto pngs = check_pngs(paths, "side");
-  EXPECT_EQ(paths.size(), 4u * 2);
-  EXPECT_TRUE(contains(paths, "side_C12_linear_dd0.001.png"));
-  const auto& resp = r.configs[0].responses[0];
-  double vmax = 0;
-  for (const auto& d : resp.depths)
-    for (double v : d.map.mean.value)
-      if (std::isfinite(v)) vmax = std::max(vmax, v);
-  EXPECT_NE(value_of(pngs[0].text, "parameters").find("vmax=" + figures::detail::number_token(vmax)),
-            std::string::npos)
-      << value_of(pngs[0].text, "parameters");
+bool palette_colour(render::Rgb c) {
+  for (std::size_t i = 0; i < figures::detail::kMaxSeries; ++i)
+    if (figures::detail::series_colour(i) == c) return true;
+  return c == render::Rgb{150, 150, 150};  // the grey line of Fig. 3's delta_d = 0.01
 }
 
-TEST(Figures, LinePlotsAre800By600WithMetadata) {
-  const EnsembleResults r = test::synthetic_results();
-  for (const std::string name : {"profiles", "boussinesq", "peaks", "cw"}) {
-    SCOPED_TRACE(name);
-    const fs::path dir = out_dir(name);
-    const auto paths = figures::make_figure(name, r, dir, dir);
-    for (const auto& png : check_pngs(paths, name)) {
-      EXPECT_EQ(png.image.width, 800);
-      EXPECT_EQ(png.image.height, 600);
+void expect_legible(const std::string& stem, const BuiltPage& page) {
+  SCOPED_TRACE(stem);
+  // Printed at the paper's 8 cm column: every page is that wide (the table at least).
+  EXPECT_NEAR(page.size.width_mm, figures::detail::kColumnMm, 1e-9);
+  for (std::size_t k = 0; k < page.plots.size(); ++k) {
+    const render::LinePlot& plot = page.plots[k];
+    const render::LinePlotLayout& L = page.plot_layouts[k];
+    EXPECT_NO_THROW(plot.x.text());
+    EXPECT_NO_THROW(plot.y.text());
+    EXPECT_GE(std::min({L.fonts.label_pt, L.fonts.tick_pt, L.fonts.legend_pt}), 7.0);
+    expect_legend_clear(plot, L, stem + " panel " + std::to_string(k));
+    // At most 8 series a reader must tell apart: distinct styles, and legend entries.
+    std::vector<render::SeriesStyle> styles;
+    for (const render::Series& s : plot.series) {
+      EXPECT_TRUE(palette_colour(s.style.colour)) << s.label;
+      if (std::find(styles.begin(), styles.end(), s.style) == styles.end()) styles.push_back(s.style);
     }
-    if (name == "profiles") {
-      EXPECT_EQ(paths.size(), 3u);  // one per configuration and method
-      EXPECT_TRUE(contains(paths, "profiles_C2_linear.png"));
+    EXPECT_LE(styles.size(), figures::detail::kMaxSeries);
+    EXPECT_LE(L.legend.size(), figures::detail::kMaxSeries);
+    for (std::size_t a = 0; a < L.legend.size(); ++a)
+      for (std::size_t b = a + 1; b < L.legend.size(); ++b)
+        EXPECT_FALSE(L.legend[a].style == L.legend[b].style) << L.legend[a].label << " / " << L.legend[b].label;
+    // The axes hold the data series (robust to an outlier, which is then named off scale).
+    for (std::size_t i = 0; i < plot.series.size(); ++i) {
+      const render::Series& s = plot.series[i];
+      if (!s.data || std::find(L.off_scale.begin(), L.off_scale.end(), i) != L.off_scale.end()) continue;
+      for (std::size_t j = 0; j < s.x.size(); ++j) {
+        EXPECT_GE(s.y[j], L.frame.y0) << s.label;
+        EXPECT_LE(s.y[j], L.frame.y1) << s.label;
+      }
     }
-    if (name == "boussinesq") {
-      EXPECT_EQ(paths.size(), 4u);
-    }
-    if (name == "peaks") {
-      // C2 and C6 are double-peaked at every depth, C12 nowhere.
-      EXPECT_EQ(paths.size(), 3u);
-      EXPECT_TRUE(contains(paths, "peaks_C6_linear_dd0.001.png"));
-      EXPECT_FALSE(contains(paths, "peaks_C12_linear_dd0.001.png"));
-    }
-    if (name == "cw") {
-      // (a) and (b) per (method, delta_d, depth) with a converged fit: 2 delta_d x 3 depths.
-      EXPECT_EQ(paths.size(), 12u);
-      EXPECT_TRUE(contains(paths, "cw_linear_dd0.01_h4.243_profiles.png") ||
-                  contains(paths, "cw_linear_dd0.001_h4.243_profiles.png"));
-      EXPECT_TRUE(contains(paths, "cw_linear_dd0.001_h4.243_parameters.png"));
+  }
+  if (page.map) {
+    const render::MapFigureLayout& L = *page.map_layout;
+    EXPECT_GE(std::min(L.fonts.label_pt, L.fonts.tick_pt), 7.0);
+    EXPECT_FALSE(page.map->scale.label.empty());
+    for (const auto& row : page.map->rows)
+      for (const render::MapPanel& p : row) {
+        EXPECT_NO_THROW(p.x.text());
+        EXPECT_NO_THROW(p.y.text());
+      }
+    if (page.map->scale.map->diverging) {
+      EXPECT_DOUBLE_EQ(page.map->scale.lo, -page.map->scale.hi);
     }
   }
 }
 
-TEST(Figures, PeaksNeedADoublePeakedDepth) {
+TEST(Figures, EveryPlotIsLegible) {
+  const EnsembleResults r = paper_like_results();
+  figures::FigureOptions o;
+  o.map_style = figures::MapStyle::pixels;  // the synthetic results have no per-particle files
+  std::size_t pages = 0;
+  for (auto plan : {figures::detail::plan_fig2, figures::detail::plan_fig3, figures::detail::plan_fig4,
+                    figures::detail::plan_fig5, figures::detail::plan_fig6, figures::detail::plan_fig7,
+                    figures::detail::plan_maps, figures::detail::plan_side, figures::detail::plan_profiles,
+                    figures::detail::plan_peaks, figures::detail::plan_cw, figures::detail::plan_boussinesq}) {
+    for (const auto& [stem, page] : built_pages(r, o, plan)) {
+      expect_legible(stem, page);
+      ++pages;
+    }
+  }
+  EXPECT_GT(pages, 20u);
+}
+
+// The Fig. 5 had 13 curves on a 0-15 axis: a plot's y range now follows its data,
+// and a panel never holds more than 8 configurations.
+TEST(Figures, ManyConfigurationsAreSplitOverPanels) {
   EnsembleResults r = test::synthetic_results();
-  r.configs.erase(r.configs.begin(), r.configs.begin() + 2);  // C12 only: single peaks
-  const fs::path dir = out_dir("peaks-none");
-  EXPECT_THROW(figures::make_figure("peaks", r, dir, dir), figures::NothingToDraw);
+  r.configs.clear();
+  for (int k = 0; k < 13; ++k)
+    r.configs.push_back(test::synthetic_config("C" + std::to_string(k), 500 * k, {0.8, 0.2 + 0.01 * k}, {1e-2}));
+  figures::FigureOptions o;
+  const auto pages = built_pages(r, o, figures::detail::plan_cw);
+  ASSERT_FALSE(pages.empty());
+  for (const auto& [stem, page] : pages) {
+    expect_legible(stem, page);
+    ASSERT_EQ(page.plots.size(), 3u);  // 7 + 6 configurations, then the parameters
+    double top = 0;
+    for (const auto& s : page.plots[0].series)
+      for (double y : s.y) top = std::max(top, y);
+    EXPECT_LT(page.plot_layouts[0].frame.y1, 1.2 * top);  // no headroom for a legend of 8
+  }
 }
 
-TEST(Figures, CwFitsComeFromTheAnalysisLibrary) {
-  // The synthetic cuts are the CW form itself, so the fits recover the parameters that made them.
-  const EnsembleResults r = test::synthetic_results();
-  const auto& d = r.configs[1].responses[0].depths[1];  // C6: c' = 0.8, omega = 0.25
-  ASSERT_TRUE(d.cw && d.cw->converged) << (d.cw ? d.cw->status : "no fit");
-  EXPECT_NEAR(d.cw->c_prime, 0.8, 1e-6);
-  EXPECT_NEAR(d.cw->omega, 0.25, 1e-6);
+TEST(Figures, PaperFiguresFollowTheCaptions) {
+  const EnsembleResults r = paper_like_results();
+  figures::FigureOptions o;
+  o.map_style = figures::MapStyle::pixels;
+  // Fig. 2: three depths (2, 3, 5 sqrt2) and the side view, on one scale; both renderings
+  // planned (the per-particle one needs response files, which the synthetic results lack).
+  EXPECT_EQ(planned_stems(r, o, figures::detail::plan_fig2), (std::vector<std::string>{"fig2", "fig2_particles"}));
+  const auto fig2 = built_pages(r, o, figures::detail::plan_fig2);
+  ASSERT_EQ(fig2.size(), 1u);
+  EXPECT_EQ(fig2[0].first, "fig2");
+  ASSERT_EQ(fig2[0].second.map->rows.size(), 2u);
+  EXPECT_EQ(fig2[0].second.map->rows[0].size(), 3u);
+  EXPECT_EQ(fig2[0].second.map->rows[0][2].title, "h = 5√2 d");
+  EXPECT_EQ(fig2[0].second.map->rows[1][0].title, "side view");
+  EXPECT_TRUE(fig2[0].second.map->rows[1][0].y_down);
+  // Fig. 3: circles, squares, diamonds by depth; open, filled, grey line by delta_d.
+  const auto fig3 = built_pages(r, o, figures::detail::plan_fig3);
+  ASSERT_EQ(fig3.size(), 1u);
+  const auto& legend = fig3[0].second.plots[0].legend;
+  ASSERT_EQ(legend.size(), 6u);  // 3 depths, then delta_d = 1e-4, 1e-3, 1e-2
+  EXPECT_EQ(legend[0].style.marker, render::Marker::circle);
+  EXPECT_EQ(legend[1].style.marker, render::Marker::square);
+  EXPECT_EQ(legend[2].style.marker, render::Marker::diamond);
+  EXPECT_TRUE(legend[3].style.open);
+  EXPECT_FALSE(legend[4].style.open);
+  EXPECT_EQ(legend[5].style.marker, render::Marker::none);
+  EXPECT_EQ(legend[5].style.line, render::LineStyle::solid);
+  EXPECT_EQ(legend[5].style.colour, (render::Rgb{150, 150, 150}));
+  // Fig. 5: (a) the cuts of C2..C8 present with the C6 fit as (+), (b) c' and omega per configuration.
+  const auto fig5 = built_pages(r, o, figures::detail::plan_fig5);
+  ASSERT_EQ(fig5[0].second.plots.size(), 2u);
+  const render::Series& fit = fig5[0].second.plots[0].series.back();
+  EXPECT_EQ(fit.style.marker, render::Marker::plus);
+  EXPECT_NE(fit.label.find("C6: CW fit"), std::string::npos) << fit.label;
+  EXPECT_EQ(fig5[0].second.plots[1].x_categories, (std::vector<std::string>{"C2", "C6"}));
+  // Fig. 7: the C12 cut and Boussinesq, dashed.
+  const auto fig7 = built_pages(r, o, figures::detail::plan_fig7);
+  ASSERT_EQ(fig7[0].second.plots[0].series.size(), 2u);
+  EXPECT_EQ(fig7[0].second.plots[0].series[1].style.line, render::LineStyle::dashed);
+  EXPECT_FALSE(fig7[0].second.plots[0].series[1].data);
 }
 
-TEST(Figures, TableIsMarkdownAndPng) {
-  const EnsembleResults r = test::synthetic_results();
-  const fs::path dir = out_dir("table");
-  const auto paths = figures::make_figure("table", r, dir, dir);
-  ASSERT_EQ(paths.size(), 2u);
-  EXPECT_EQ(paths[0], dir / "table1.md");
-  std::ifstream f(paths[0]);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  const std::string md = ss.str();
-  EXPECT_NE(md.find(analysis::to_markdown(r.table)), std::string::npos) << md;
-  EXPECT_NE(md.find("workflow synthetic"), std::string::npos);
-  const auto pngs = check_pngs(paths, "table");
-  ASSERT_EQ(pngs.size(), 1u);
-  EXPECT_GT(pngs[0].image.width, 300);
+// ---- files, formats, metadata, progress, stale files -----------------------------------------
+
+TEST(Figures, EachFigureInEveryFormatWithMetadataAndProgress) {
+  const EnsembleResults r = paper_like_results();
+  const fs::path dir = out_dir("formats");
+  figures::FigureOptions o;
+  o.map_style = figures::MapStyle::pixels;
+  std::vector<std::pair<std::size_t, std::size_t>> calls;
+  const figures::RenderReport report = figures::render_figures(
+      {"fig3", "fig7", "table"}, r, dir, dir, o, [&](std::size_t done, std::size_t total) { calls.push_back({done, total}); });
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(calls.front(), (std::pair<std::size_t, std::size_t>{0, 3}));
+  EXPECT_EQ(calls.back(), (std::pair<std::size_t, std::size_t>{3, 3}));
+  for (std::size_t k = 1; k < calls.size(); ++k) EXPECT_EQ(calls[k].first, calls[k - 1].first + 1);
+  for (const char* stem : {"fig3", "fig7", "table1"})
+    for (const char* ext : {".png", ".pdf", ".svg"}) EXPECT_TRUE(contains(report.written, std::string(stem) + ext)) << stem << ext;
+  EXPECT_TRUE(contains(report.written, "table1.md"));
+  const render::PngFile png = render::read_png(dir / "fig3.png");
+  EXPECT_EQ(png.image.width, 946);  // 80 mm (227 pt) at 300 dpi
+  EXPECT_EQ(value_of(png.text, "workflow"), "synthetic");
+  EXPECT_EQ(value_of(png.text, "figure"), "fig3");
+  EXPECT_EQ(value_of(png.text, "Software").rfind("greenpack ", 0), 0u);
+  EXPECT_NE(value_of(png.text, "parameters").find("cells=16 phi=0.742 k=1; config=C2"), std::string::npos);
+  const std::string pdf = read_text(dir / "fig3.pdf");
+  EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+  EXPECT_NE(pdf.find("/Title (fig3)"), std::string::npos);
+  EXPECT_NE(read_text(dir / "fig3.svg").find("<svg"), std::string::npos);
+  EXPECT_NE(read_text(dir / "table1.md").find(analysis::to_markdown(r.table)), std::string::npos);
+  // A chosen format only.
+  o.formats = {render::Format::pdf};
+  const fs::path pdf_only = out_dir("pdf-only");
+  const auto only = figures::render_figures({"fig7"}, r, pdf_only, pdf_only, o);
+  EXPECT_EQ(only.written, std::vector<fs::path>{pdf_only / "fig7.pdf"});
 }
 
-TEST(Figures, SchematicFromThePackingFile) {
-  const fs::path run = out_dir("schematic-run");
+TEST(Figures, StaleFilesOfTheDrawnFiguresAreRemovedAndNamed) {
+  const EnsembleResults r = paper_like_results();
+  const fs::path dir = out_dir("stale");
+  figures::FigureOptions o;
+  o.formats = {render::Format::png};
+  for (const char* f : {"fig3_old.png", "fig3.pdf", "fig3.png.123-0.tmp", "fig30.png", "maps_old.png", "notes.txt"})
+    std::ofstream(dir / f) << "old";
+  fs::create_symlink(dir / "notes.txt", dir / "fig3_link.png");
+  const figures::RenderReport report = figures::render_figures({"fig3"}, r, dir, dir, o);
+  EXPECT_EQ(report.removed, (std::vector<fs::path>{dir / "fig3.pdf", dir / "fig3.png.123-0.tmp", dir / "fig3_old.png"}));
+  for (const char* kept : {"fig30.png", "maps_old.png", "notes.txt", "fig3_link.png", "fig3.png", "manifest.json"})
+    EXPECT_TRUE(fs::exists(fs::symlink_status(dir / kept))) << kept;
+  const std::string manifest = read_text(dir / "manifest.json");
+  EXPECT_NE(manifest.find("\"fig3\""), std::string::npos);
+  EXPECT_NE(manifest.find("fig3.png"), std::string::npos);
+  EXPECT_EQ(manifest.find("fig3_old.png"), std::string::npos);
+}
+
+// ---- per-particle maps from real files -------------------------------------------------------
+
+struct RealRun {
+  fs::path dir;
+  EnsembleResults results;
+  RelaxedPacking packing;
+  ResponseResult response;
+};
+
+// A 4-cell FCC crystal with two vacancies, its linear response at delta_d = 1e-4 on disk, and
+// the synthetic results pointing at the files, with one depth of 2.0.
+RealRun real_run(const std::string& name) {
+  RealRun run;
+  run.dir = out_dir(name);
   PackingSpec spec;
-  spec.cells = 3;
-  spec.remove = 4;
-  io::write_packing_file(run / "packings" / "C2_0.h5", make_relaxed_packing(spec, "test"));
-  EnsembleResults r = test::synthetic_results();
-  r.configs[0].packing_files = {"packings/C2_0.h5"};
-  const fs::path dir = out_dir("schematic");
-  figures::FigureOptions options;
-  options.schematic_pixels = 320;
-  const auto paths = figures::make_figure("schematic", r, run, dir, options);
-  ASSERT_EQ(paths, std::vector<fs::path>{dir / "schematic.png"});
-  const auto pngs = check_pngs(paths, "schematic");
-  EXPECT_EQ(pngs[0].image.width, 320);
-  EXPECT_EQ(pngs[0].image.height, 320);
-  EXPECT_NE(value_of(pngs[0].text, "parameters").find("packing=packings/C2_0.h5"), std::string::npos);
-  // The source is drawn in red.
-  int red = 0;
-  for (int y = 0; y < 320; ++y)
-    for (int x = 0; x < 320; ++x) {
-      const render::Rgb c = pngs[0].image.rgb(x, y);
-      red += c.r > 150 && c.g < 80 && c.b < 80;
-    }
-  EXPECT_GT(red, 20);
-  // A packing file that is not there is a FileError naming it.
-  r.configs[0].packing_files = {"packings/missing.h5"};
-  try {
-    figures::make_figure("schematic", r, run, dir, options);
-    ADD_FAILURE() << "no error";
-  } catch (const io::FileError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.h5"), std::string::npos) << e.what();
-  }
+  spec.cells = 4;
+  spec.remove = 2;
+  run.packing = make_relaxed_packing(spec, "test");
+  ResponseSpec rs;
+  rs.methods = {ResponseMethod::linear};
+  rs.delta_d = {1e-4};
+  rs.depths = {2.0};
+  run.response = compute_response(run.packing, rs, "test");
+  io::write_packing_file(run.dir / "p0.h5", run.packing);
+  io::write_response_file(run.dir / "r0.h5", run.response, rs, run.packing, "p0.h5");
+  run.results = test::synthetic_results();
+  run.results.configs.resize(1);
+  ConfigSummary& c = run.results.configs[0];
+  c.packing_files = {"p0.h5"};
+  c.response_files = {"r0.h5"};
+  c.responses.resize(1);
+  c.responses[0].depths.resize(1);
+  c.responses[0].depths[0].depth = 2.0;
+  return run;
 }
 
-// The command line: `greenpack render` on a results file.
+TEST(Figures, ParticleMapsPoolTheFacesOfALatticeSiteBySite) {
+  const RealRun run = real_run("particles");
+  figures::detail::ParticleData data(run.dir);
+  const auto& samples = data.get(run.results.configs[0], "linear", 1e-4);
+  ASSERT_EQ(samples.size(), 1u);
+  const figures::detail::SlabDiscs discs = figures::detail::face_discs(samples, 2.0, samples[0].sample.box.L / 2);
+  ASSERT_TRUE(discs.pooled);
+  EXPECT_EQ(discs.slabs, 6u);
+  // Independently: the disc nearest a site is the mean over the six faces of the particle
+  // nearest that site in each face's slab, times h^2 / F.
+  const auto& s = samples[0];
+  const double F = run.response.runs[0].force;
+  std::size_t checked = 0;
+  for (const render::Disc& d : discs.discs) {
+    if (std::abs(d.x) > 2.5 || std::abs(d.y) > 2.5) continue;  // inner sites: no periodic images involved
+    double sum = 0;
+    int faces = 0;
+    for (Face f : all_faces) {
+      double best = 0.3 * 0.3, value = NAN;
+      for (const SlabParticle& q : face_slab(s.sample, f, 2.0, s.slab)) {
+        const double r2 = (q.u - d.x) * (q.u - d.x) + (q.v - d.y) * (q.v - d.y);
+        if (r2 < best) best = r2, value = q.sigma;
+      }
+      if (std::isfinite(value)) sum += value, ++faces;
+    }
+    ASSERT_GT(faces, 0);
+    EXPECT_NEAR(d.value, sum / faces * 4.0 / F, 1e-9 * std::abs(sum / faces * 4.0 / F) + 1e-12);
+    ++checked;
+  }
+  EXPECT_GT(checked, 5u);
+  // The file data: the particle rendering of the maps family draws them.
+  figures::FigureOptions o;
+  o.formats = {render::Format::png};
+  const auto report = figures::render_figures({"maps"}, run.results, run.dir, run.dir / "figures", o);
+  EXPECT_TRUE(contains(report.written, "maps_C2_linear_dd0.0001.png"));
+}
+
+TEST(Figures, SchematicPicksTheSourceAsThePerturbStageDoes) {
+  const fs::path dir = out_dir("schematic");
+  PackingSpec spec;
+  spec.cells = 4;
+  RelaxedPacking rp = make_relaxed_packing(spec, "test");
+  // Shrink the particle nearest the centre until it touches nothing: a rattler, which the
+  // perturb stage passes over.
+  const std::size_t centre = central_particle(rp.packing);
+  rp.packing.diameters[centre] = 0.5;
+  io::write_packing_file(dir / "p.h5", rp);
+  EnsembleResults r = paper_like_results();
+  r.configs[0].packing_files = {"p.h5"};
+  figures::FigureOptions o;
+  o.formats = {render::Format::png};
+  o.schematic_pixels = 300;
+  figures::render_figures({"fig1"}, r, dir, dir, o);
+  const std::string params = value_of(render::read_png(dir / "fig1.png").text, "parameters");
+  const std::size_t at = params.find("source=");
+  ASSERT_NE(at, std::string::npos) << params;
+  const std::size_t source = std::stoul(params.substr(at + 7));
+  EXPECT_NE(source, centre);
+  // Independently: the nearest particle to the centre with four or more contacts.
+  const Packing& p = rp.packing;
+  double best = INFINITY;
+  std::size_t expected = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    int contacts = 0;
+    for (std::size_t j = 0; j < p.size(); ++j)
+      if (j != i && norm(p.box.separation(load3(p.positions, i), load3(p.positions, j))) <
+                        0.5 * (p.diameters[i] + p.diameters[j]))
+        ++contacts;
+    if (contacts < 4) continue;
+    const Vec3 c{p.box.L / 2, p.box.L / 2, p.box.L / 2};
+    const double d = norm(p.box.separation(c, load3(p.positions, i)));
+    if (d < best) best = d, expected = i;
+  }
+  EXPECT_EQ(source, expected);
+}
+
+// ---- the command line ------------------------------------------------------------------------
+
 struct CommandRun {
   int status;
   std::string out;
@@ -290,22 +472,38 @@ CommandRun run_greenpack(const std::string& args) {
 
 TEST(Figures, RenderCommand) {
   const fs::path run_dir = out_dir("cli");
-  io::write_results_file(run_dir / "results.h5", test::synthetic_results());
-  const CommandRun table = run_greenpack("render " + (run_dir / "results.h5").string() + " --figure table");
+  io::write_results_file(run_dir / "results.h5", paper_like_results());
+  const std::string results = (run_dir / "results.h5").string();
+  // The folder works as RESULTS; progress is a count, not a line per file.
+  const CommandRun table = run_greenpack("render " + run_dir.string() + " --figure table --format png");
   EXPECT_EQ(table.status, 0) << table.out;
   EXPECT_NE(table.out.find((run_dir / "figures" / "table1.md").string()), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("greenpack: figures 1/1"), std::string::npos) << table.out;
   EXPECT_TRUE(fs::exists(run_dir / "figures" / "table1.png"));
+  EXPECT_FALSE(fs::exists(run_dir / "figures" / "table1.pdf"));
 
-  const CommandRun all = run_greenpack("render " + (run_dir / "results.h5").string() + " --out " + (run_dir / "all").string());
-  EXPECT_EQ(all.status, 0) << all.out;
-  EXPECT_NE(all.out.find("skipped schematic"), std::string::npos) << all.out;  // no packing file there
-  EXPECT_TRUE(fs::exists(run_dir / "all" / "peaks_C2_linear_dd0.0001.png"));
-  EXPECT_TRUE(fs::exists(run_dir / "all" / "profiles_C2_linear.png"));
+  const CommandRun two = run_greenpack("render " + results + " --figure fig3,fig7 --format pdf,svg --maps pixels --out " +
+                                       (run_dir / "two").string() + " --colormap puor --range=-0.5,0.5 --quiet");
+  EXPECT_EQ(two.status, 0) << two.out;
+  EXPECT_TRUE(fs::exists(run_dir / "two" / "fig3.pdf"));
+  EXPECT_TRUE(fs::exists(run_dir / "two" / "fig7.svg"));
+  EXPECT_EQ(two.out.find("greenpack: figures"), std::string::npos) << two.out;
 
-  const CommandRun bad = run_greenpack("render " + (run_dir / "results.h5").string() + " --figure fig9");
-  EXPECT_EQ(bad.status, 2) << bad.out;
-  EXPECT_NE(bad.out.find("unknown figure 'fig9'; choose one of: schematic"), std::string::npos) << bad.out;
-
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--figure fig9", "unknown figure 'fig9'; choose one of: fig1"},
+           {"--format png,gif", "unknown format 'gif'"},
+           {"--colormap jet", "--colormap"},
+           {"--range 1", "--range 1: expected LO,HI"},
+           {"--range 2,1", "needs finite LO < HI"},
+           {"--figure fig5 --format png --out " + (run_dir / "none").string(), ""}}) {
+    const CommandRun bad = run_greenpack("render " + results + " " + args);
+    if (message.empty()) {  // the synthetic C2 and C6 have delta_d = 0.01: fig5 draws
+      EXPECT_EQ(bad.status, 0) << args << ": " << bad.out;
+      continue;
+    }
+    EXPECT_EQ(bad.status, 2) << args << ": " << bad.out;
+    EXPECT_NE(bad.out.find(message), std::string::npos) << args << ": " << bad.out;
+  }
   const fs::path foreign = run_dir / "foreign.h5";
   io::write_atomically(foreign, [](H5::H5File&) {});
   const CommandRun f = run_greenpack("render " + foreign.string());

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 
 #include "render/line_plot.hpp"
 #include "render/png_reader.hpp"
@@ -11,80 +12,192 @@
 namespace gp::render {
 namespace {
 
-LinePlot profiles() {
-  LinePlot plot;
-  plot.title = "C2, h = 3√2";
-  plot.x_label = "x / d";
-  plot.y_label = "σ h#u2#d / F";
-  plot.width = 640;
-  plot.height = 480;
-  plot.text = {{"workflow", "fig3_profiles"}, {"delta_d", "1e-4"}};
-  Series data{"simulation", {}, {}, {}, false, false, Marker::circle, {30, 60, 200}};
-  Series fit{"CW fit", {}, {}, {}, true, true, Marker::none, {200, 30, 30}};
+constexpr RectMm kPanel{0, 0, 80, 60};
+
+Series curve(std::string label, double centre, double height, Rgb colour, Marker m, LineStyle line = LineStyle::none) {
+  Series s;
+  s.label = std::move(label);
+  s.style = {colour, m, false, line};
   for (int i = -20; i <= 20; ++i) {
     const double x = 0.5 * i;
-    const double y = std::exp(-(x - 4) * (x - 4) / 2) + std::exp(-(x + 4) * (x + 4) / 2);
-    data.x.push_back(x);
-    data.y.push_back(y + 0.02 * std::sin(7.0 * x));
-    data.y_error.push_back(0.05);
-    fit.x.push_back(x);
-    fit.y.push_back(y);
+    s.x.push_back(x);
+    s.y.push_back(height * (std::exp(-(x - centre) * (x - centre) / 2) + std::exp(-(x + centre) * (x + centre) / 2)));
+    s.y_error.push_back(0.03 * height);
   }
-  plot.series = {data, fit};
+  return s;
+}
+
+LinePlot double_peaks(int n) {
+  LinePlot plot;
+  plot.x = {"x", "d"};
+  plot.y = {"σ h#u2#d / F", "", true};
+  for (int k = 0; k < n; ++k)
+    plot.series.push_back(curve("C" + std::to_string(2 + k), 3.0 + 0.3 * k, 1.0 - 0.08 * k,
+                                {static_cast<std::uint8_t>(30 * k), 80, 160}, Marker::circle, LineStyle::solid));
   return plot;
 }
 
-TEST(LinePlot, WritesAPngOfTheRequestedSizeWithMetadata) {
-  const auto path = test::output_path("plot_profiles.png");
-  const LinePlot plot = profiles();
-  write_line_plot(path, plot);
-  const PngFile back = read_png(path);
-  EXPECT_EQ(back.image.width, 640);
-  EXPECT_EQ(back.image.height, 480);
-  EXPECT_EQ(back.text, plot.text);
-  EXPECT_FALSE(std::filesystem::exists(path.string() + ".tmp"));
-  EXPECT_FALSE(std::filesystem::exists(path.string() + ".plplot.tmp"));
-  // Something was drawn in the series colours.
-  int blue = 0;
-  for (int y = 0; y < back.image.height; ++y)
-    for (int x = 0; x < back.image.width; ++x) {
-      const Rgb c = back.image.rgb(x, y);
-      if (c.b > 150 && c.r < 100) ++blue;
-    }
-  EXPECT_GT(blue, 100);
+// The legend box in data coordinates, computed here from the frame (not by the layout code).
+struct DataBox {
+  double x0, x1, y0, y1;
+};
+DataBox legend_in_data(const LinePlotLayout& L) {
+  const Frame& f = L.frame;
+  const RectMm& b = L.legend_box;
+  return {f.x0 + (b.x - f.box.x) / f.box.w * (f.x1 - f.x0), f.x0 + (b.right() - f.box.x) / f.box.w * (f.x1 - f.x0),
+          f.y0 + (f.box.bottom() - b.bottom()) / f.box.h * (f.y1 - f.y0),
+          f.y0 + (f.box.bottom() - b.y) / f.box.h * (f.y1 - f.y0)};
 }
 
-TEST(LinePlot, LogAxes) {
+// Every point, error bar end and line sample of every series is outside the legend box; line
+// segments are sampled finely, so one that crosses the box is caught too.
+void expect_legend_clear(const LinePlot& plot, const LinePlotLayout& L) {
+  if (!L.legend_inside) {
+    EXPECT_GE(L.legend_box.y, L.frame.box.bottom()) << "an outside legend sits below the axes";
+    return;
+  }
+  const DataBox b = legend_in_data(L);
+  const auto inside = [&](double x, double y) { return x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1; };
+  for (const Series& s : plot.series)
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const double e = s.y_error.empty() ? 0.0 : s.y_error[i];
+      for (double t = -1; t <= 1; t += 0.05) EXPECT_FALSE(inside(s.x[i], s.y[i] + t * e)) << s.label << " point " << i;
+      if (s.style.line != LineStyle::none && i + 1 < s.x.size()) {
+        for (double t = 0; t <= 1; t += 0.01)
+          EXPECT_FALSE(inside(s.x[i] + t * (s.x[i + 1] - s.x[i]), s.y[i] + t * (s.y[i + 1] - s.y[i])))
+              << s.label << " segment " << i;
+      }
+    }
+}
+
+TEST(LinePlot, LegendGoesWhereThereIsNoData) {
+  const LinePlot plot = double_peaks(4);
+  const LinePlotLayout L = layout_line_plot(plot, kPanel);
+  ASSERT_EQ(L.legend.size(), 4u);
+  EXPECT_TRUE(L.legend_inside);
+  expect_legend_clear(plot, L);
+  // The double peaks leave the top centre free only above the dip... the legend is at a corner
+  // or an edge of the axes, inside them.
+  EXPECT_GE(L.legend_box.x, L.frame.box.x);
+  EXPECT_LE(L.legend_box.right(), L.frame.box.right());
+}
+
+TEST(LinePlot, LegendLeavesTheAxesWhenDataFillThem) {
   LinePlot plot;
-  plot.x_label = "h / d";
-  plot.y_label = "W / d";
-  plot.log_x = plot.log_y = true;
-  Series s{"W", {2.8, 4.2, 7.1}, {1.1, 1.6, 2.7}, {0.1, 0.1, 0.2}, true, false, Marker::square,
-           {0, 0, 0}};
-  plot.series = {s};
-  const auto path = test::output_path("plot_log.png");
-  write_line_plot(path, plot);
-  EXPECT_EQ(read_png(path).image.width, 800);
+  plot.x = {"x", "d"};
+  plot.y = {"y", "k/d"};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  Series noise;
+  noise.label = "noise";
+  noise.style.marker = Marker::square;
+  for (int i = 0; i < 400; ++i) {
+    noise.x.push_back(u(rng));
+    noise.y.push_back(u(rng));
+  }
+  plot.series = {noise};
+  plot.x_range = std::pair{0.0, 1.0};
+  plot.y_range = std::pair{0.0, 1.0};
+  const LinePlotLayout L = layout_line_plot(plot, kPanel);
+  EXPECT_FALSE(L.legend_inside);
+  expect_legend_clear(plot, L);
+  EXPECT_LE(L.legend_box.bottom(), kPanel.bottom() + 1e-9);
+}
+
+TEST(LinePlot, RangesComeFromTheDataNotFromModelCurves) {
+  LinePlot plot = double_peaks(2);
+  Series model = curve("model", 3.0, 50.0, kBlack, Marker::none, LineStyle::dashed);
+  for (double& x : model.x) x *= 10;  // far wider and higher than the data
+  model.data = false;
+  plot.series.push_back(model);
+  const LinePlotLayout L = layout_line_plot(plot, kPanel);
+  EXPECT_NEAR(L.frame.x0, -10 - 1.0, 1e-9);  // data x in [-10, 10], padded 5 %
+  EXPECT_NEAR(L.frame.x1, 10 + 1.0, 1e-9);
+  EXPECT_LT(L.frame.y1, 2.0);
+  EXPECT_TRUE(L.off_scale.empty());
+}
+
+TEST(LinePlot, OneOutlierSeriesIsLeftOffScaleAndSaysSo) {
+  LinePlot plot = double_peaks(4);
+  plot.series[2].y[20] = 40.0;  // one series spikes far above the rest
+  const LinePlotLayout L = layout_line_plot(plot, kPanel);
+  ASSERT_EQ(L.off_scale, std::vector<std::size_t>{2});
+  EXPECT_LT(L.frame.y1, 3.0);
+  EXPECT_NE(L.legend[2].label.find("off scale"), std::string::npos) << L.legend[2].label;
+  // Two normal series and no outlier: nothing is left out.
+  const LinePlotLayout M = layout_line_plot(double_peaks(4), kPanel);
+  EXPECT_TRUE(M.off_scale.empty());
+}
+
+TEST(LinePlot, AxisLabelsNeedAQuantityAndAUnit) {
+  LinePlot plot = double_peaks(1);
+  EXPECT_NO_THROW(layout_line_plot(plot, kPanel));
+  plot.y = {"σ", ""};  // neither a unit nor declared dimensionless
+  EXPECT_THROW(layout_line_plot(plot, kPanel), RenderError);
+  plot.y = {"", "k/d"};
+  EXPECT_THROW(layout_line_plot(plot, kPanel), RenderError);
+  EXPECT_EQ((AxisLabel{"x", "d"}.text()), "x / d");
+  EXPECT_EQ((AxisLabel{"c′", "", true}.text()), "c′");
+}
+
+TEST(LinePlot, TextIsAtLeastSevenPointAtPrintSize) {
+  const LinePlotLayout L = layout_line_plot(double_peaks(3), kPanel);
+  EXPECT_GE(L.fonts.tick_pt, 7.0);
+  EXPECT_GE(L.fonts.legend_pt, 7.0);
+  EXPECT_GE(L.fonts.label_pt, 7.0);
+  // The axes leave room for their labels inside the panel.
+  EXPECT_GT(L.frame.box.x, kPanel.x + 5.0);
+  EXPECT_LT(L.frame.box.bottom(), kPanel.bottom() - 5.0);
 }
 
 TEST(LinePlot, BadInputGivesClearError) {
-  const auto path = test::output_path("plot_bad.png");
-  LinePlot plot = profiles();
-  plot.series.clear();
-  EXPECT_THROW(write_line_plot(path, plot), RenderError);
-  plot = profiles();
+  LinePlot plot = double_peaks(1);
   plot.series[0].y.pop_back();
-  EXPECT_THROW(write_line_plot(path, plot), RenderError);
-  plot = profiles();
-  plot.log_x = true;  // x <= 0 in the data
-  EXPECT_THROW(write_line_plot(path, plot), RenderError);
-  plot = profiles();
-  plot.width = 0;
-  EXPECT_THROW(write_line_plot(path, plot), RenderError);
-  plot = profiles();
-  plot.y_range = std::make_pair(1.0, 1.0);
-  EXPECT_THROW(write_line_plot(path, plot), RenderError);
-  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_THROW(layout_line_plot(plot, kPanel), RenderError);
+  plot = double_peaks(1);
+  plot.series[0].y[3] = NAN;
+  EXPECT_THROW(layout_line_plot(plot, kPanel), RenderError);
+  plot = double_peaks(1);
+  EXPECT_THROW(layout_line_plot(plot, {0, 0, 12, 10}), RenderError);  // no room for the labels
+  EXPECT_THROW(layout_line_plot(LinePlot{}, kPanel), RenderError);
+}
+
+TEST(LinePlot, LogAxesLabelDecades) {
+  LinePlot plot;
+  plot.x = {"δd", "d"};
+  plot.y = {"difference", "", true};
+  plot.log_x = plot.log_y = true;
+  Series s;
+  s.label = "data";
+  s.style.marker = Marker::circle;
+  for (double x : {1e-4, 1e-3, 1e-2}) {
+    s.x.push_back(x);
+    s.y.push_back(3 * x);
+  }
+  plot.series = {s};
+  const LinePlotLayout L = layout_line_plot(plot, kPanel);
+  EXPECT_NEAR(L.frame.x0, -4 - 0.1, 1e-9);  // log10, padded 5 % of the two decades
+  EXPECT_NEAR(L.frame.x1, -2 + 0.1, 1e-9);
+  EXPECT_EQ(L.x_ticks.labels, (std::vector<std::string>{"10#u−4#d", "10#u−3#d", "10#u−2#d"}));
+  plot.series[0].y[1] = 0.0;
+  EXPECT_THROW(layout_line_plot(plot, kPanel), RenderError);
+  plot.series[0].y[1] = 1e-3;
+  plot.series[0].y_error = {1e-4, 1e-4, 1e-4};
+  EXPECT_THROW(layout_line_plot(plot, kPanel), RenderError);
+}
+
+TEST(LinePlot, WritesPngPdfAndSvgAtPrintSize) {
+  const LinePlot plot = double_peaks(4);
+  const LinePlotLayout L = layout_line_plot(plot, kPanel);
+  PageOutput out;
+  out.stem = test::output_path("line_plot");
+  out.text = {{"figure", "test"}, {"workflow", "unit"}};
+  const auto paths = write_page(out, {80, 60}, [&](Page& page) { draw_line_plot(page, plot, L); });
+  ASSERT_EQ(paths.size(), 3u);
+  for (const auto& p : paths) EXPECT_GT(std::filesystem::file_size(p), 1000u) << p;
+  const PngFile png = read_png(paths[0]);
+  EXPECT_EQ(png.image.width, 946);  // 227 pt at 300 dpi
+  EXPECT_EQ(png.text.front().first, "figure");
 }
 
 }  // namespace

@@ -10,12 +10,16 @@
 namespace gp::render {
 namespace {
 
+// The contract of every backend this build has.
+class EveryBackend : public testing::TestWithParam<GlBackend> {};
+
 // ctest runs every TEST in its own process, so this is the first context of the process and
 // the thread budget given here is the one llvmpipe sees.
-TEST(OffscreenContext, RendersWithoutDisplayAndCapsRasteriserThreads) {
+TEST_P(EveryBackend, RendersWithoutDisplayAndCapsRasteriserThreads) {
   unsetenv("DISPLAY");
   unsetenv("WAYLAND_DISPLAY");
-  const auto context = create_offscreen_context(64, 32, 1);
+  const auto context = create_offscreen_context(GetParam(), 64, 32, 1);
+  EXPECT_EQ(context->backend(), GetParam());
   EXPECT_STREQ(rasteriser_thread_cap(), "1");
   EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "1");
   SphereRenderer renderer(*context);
@@ -29,15 +33,18 @@ TEST(OffscreenContext, RendersWithoutDisplayAndCapsRasteriserThreads) {
     for (int x = 0; x < image.width; ++x) ASSERT_EQ(image.rgb(x, y), options.background);
 }
 
-TEST(OffscreenContext, BadSizeGivesClearError) {
-  EXPECT_THROW(create_offscreen_context(0, 10), RenderError);
+TEST_P(EveryBackend, BadSizeGivesClearError) {
+  EXPECT_THROW(create_offscreen_context(GetParam(), 0, 10), RenderError);
   try {
-    create_offscreen_context(10, -1);
+    create_offscreen_context(GetParam(), 10, -1);
     FAIL() << "expected RenderError";
   } catch (const RenderError& e) {
     EXPECT_NE(std::string(e.what()).find("10 x -1"), std::string::npos) << e.what();
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Built, EveryBackend, testing::ValuesIn(built_gl_backends()),
+                         [](const testing::TestParamInfo<GlBackend>& info) { return to_string(info.param); });
 
 }  // namespace
 }  // namespace gp::render

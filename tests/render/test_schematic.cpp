@@ -37,8 +37,47 @@ TEST(Schematic, PlanesAndSourceAreMarked) {
   EXPECT_EQ(light, 72u);
   EXPECT_EQ(dark, 72u - 6u - 1u);  // less the shared line and the source
   EXPECT_EQ(spheres[in.source].colour, SchematicColours::source);
-  EXPECT_DOUBLE_EQ(spheres[in.source].radius, 0.5);
+  EXPECT_DOUBLE_EQ(spheres[in.source].radius, 0.5 * in.source_scale);
+  EXPECT_TRUE(spheres[in.source].on_top);
   EXPECT_EQ(reduced, spheres.size() - light - dark - 1);
+}
+
+// The source sits in the middle of the cube, behind other spheres from any view; drawn on top,
+// its whole disc shows: the red pixels cover (nearly) the area of its projected circle.
+TEST(Schematic, TheSourceIsNeverHidden) {
+  SchematicInput in = bench::fcc_schematic_input(6, 500, 500);
+  in.projection = Projection::orthographic;
+  const SchematicImage img = render_schematic(in);
+  const CameraTransform t(img.camera, in.width, in.height);
+  const double radius_px = 0.5 * in.source_scale * t.pixels_per_unit(1.0);
+  const double disc = 3.14159265 * radius_px * radius_px;
+  EXPECT_GT(reddish_pixels(img.image), 0.9 * disc) << "disc of " << disc << " pixels";
+  // Drawn like the others it is partly hidden: the test can tell.
+  std::vector<Sphere> spheres = schematic_spheres(in);
+  spheres[in.source].on_top = false;
+  const auto context = create_offscreen_context(in.width, in.height);
+  SphereRenderer renderer(*context);
+  renderer.draw(spheres, img.camera);
+  EXPECT_LT(reddish_pixels(context->read_pixels()), 0.75 * disc);
+}
+
+// The page: h runs from the source down to the light gray plane, and the files are written.
+TEST(Schematic, PageMarksHFromTheSourceToThePlane) {
+  SchematicInput in = bench::fcc_schematic_input(6, 500, 500);
+  const SchematicImage img = render_schematic(in);
+  SchematicMarks marks;
+  PageOutput out;
+  out.stem = test::output_path("schematic_page");
+  const double key = schematic_key_height(80, 7);
+  write_page(out, {80, 80 + key}, [&](Page& page) {
+    marks = draw_schematic(page, {0, 0, 80, 80}, in, img, {"h = 3√2 d", "L = 11.3 d"});
+    draw_schematic_key(page, {2, 80, 76, key}, 7);
+  });
+  // z points up on the page (the camera looks from above), so the plane is lower.
+  EXPECT_GT(marks.floor_y, marks.source_y + 5.0);
+  EXPECT_NEAR(marks.source_x, 40.0, 10.0);
+  const PngFile png = read_png(out.stem.string() + ".png");
+  EXPECT_GT(reddish_pixels(png.image), 20);
 }
 
 TEST(Schematic, RendersAPaperStyleFigureAndCullingChangesNoPixel) {
@@ -58,8 +97,13 @@ TEST(Schematic, RendersAPaperStyleFigureAndCullingChangesNoPixel) {
 }
 
 TEST(Schematic, BadInputGivesClearError) {
-  const SchematicInput good = bench::fcc_schematic_input(2, 64, 64);
+  SchematicInput good = bench::fcc_schematic_input(2, 64, 64);
+  good.depth = 0.5 * good.box_side;  // the deepest plane a two-cell box has
+  ASSERT_NO_THROW(schematic_spheres(good));
   SchematicInput in = good;
+  in.depth = 0.51 * good.box_side;
+  EXPECT_THROW(schematic_spheres(in), RenderError);
+  in = good;
   in.positions.pop_back();
   EXPECT_THROW(schematic_spheres(in), RenderError);
   in = good;

@@ -1,0 +1,63 @@
+#pragma once
+// Per-particle data for the per-particle map renderings: each realisation's positions and
+// diameters (its packing file) with the stress change of one run (its response file), read
+// once and kept for the next few figures, and the discs of the slabs a map shows.
+//
+// A particle is drawn as its section by the map's plane (radius sqrt(r^2 - offset^2)), at its
+// in-plane position in the face frame of PROTOCOL "Stress" (the same frame as the pixel maps),
+// coloured by its own sigma^{ee} rescaled like the pixel maps.
+//
+// On a lattice with vacancies (C2-like) every face of every realisation puts its slab's
+// particles on the same sites, so the rendering is the mean per site over the six faces (the
+// twelve side-view orientations) and all realisations, like the pixel map's mean but without
+// its empty pixels. When the particles do not share sites (disordered packings), pooling has
+// no meaning and the rendering is the first realisation's -z face (the light gray plane of
+// Fig. 1), respectively its side slab y = y_s.
+#include <cstddef>
+#include <filesystem>
+#include <list>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "figures/figure_common.hpp"
+#include "kernels/stress/stress_maps.hpp"
+#include "render/map_plot.hpp"
+
+namespace gp::figures::detail {
+
+struct ParticleSample {
+  StressSample sample;
+  std::vector<double> diameters;
+  double slab = 0;   // of the response's maps
+  double force = 0;  // F of the run
+};
+
+class ParticleData {
+ public:
+  explicit ParticleData(std::filesystem::path run_dir) : run_dir_(std::move(run_dir)) {}
+  // Every realisation of the configuration with its run (method, delta_d), in the results'
+  // order. NothingToDraw when the results list no response file; io::FileError when a file is
+  // gone, does not hold the run or does not match its packing.
+  const std::vector<ParticleSample>& get(const ConfigSummary& config, const std::string& method, double delta_d);
+
+ private:
+  using Key = std::tuple<std::string, std::string, double>;
+  std::filesystem::path run_dir_;
+  std::list<std::pair<Key, std::vector<ParticleSample>>> recent_;  // the last few, newest first
+};
+
+struct SlabDiscs {
+  std::vector<render::Disc> discs;
+  bool pooled = false;     // per-site means over faces and realisations
+  std::size_t slabs = 1;   // slabs (face x realisation) drawn from
+};
+
+// The face slabs at depth h: discs in (u, v), values sigma h^2 / F, with the periodic images
+// that reach into the window [-half_width, half_width]^2.
+SlabDiscs face_discs(const std::vector<ParticleSample>& samples, double h, double half_width);
+// The side slabs through the source: discs in (along, depth), values sigma z^2 / F with z the
+// depth, depths in [0, depth_max].
+SlabDiscs side_discs(const std::vector<ParticleSample>& samples, double half_width, double depth_max);
+
+}  // namespace gp::figures::detail
