@@ -5,12 +5,12 @@
 #include <memory>
 #include <sstream>
 
-#include "cli/figure_progress.hpp"
 #include "figures/figures.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/results_file.hpp"
 #include "render/colour_maps.hpp"
 #include "render/render_error.hpp"
+#include "run/progress.hpp"
 
 namespace gp::cli {
 namespace {
@@ -64,8 +64,11 @@ void run(const RenderOptions& o) {
   const std::filesystem::path out = o.out.empty() ? run_dir / "figures" : std::filesystem::path(o.out);
   const std::vector<std::string> names = o.figures.empty() ? figures::figure_names() : o.figures;
 
-  const figures::RenderReport report =
-      figures::render_figures(names, results, run_dir, out, options, figure_progress(o.quiet));
+  Progress progress({}, 0, o.quiet);
+  const figures::RenderReport report = figures::render_figures(
+      names, results, run_dir, out, options,
+      [&progress](std::size_t done, std::size_t total) { progress.figures(done, total); });
+  progress.finish();
   for (const auto& p : report.written) std::cout << p.string() << '\n';
   for (const auto& s : report.skipped) std::cerr << "greenpack render: skipped " << s << '\n';
   for (const auto& p : report.removed) std::cerr << "greenpack render: removed stale " << p.string() << '\n';

@@ -478,7 +478,7 @@ TEST(Figures, RenderCommand) {
   const CommandRun table = run_greenpack("render " + run_dir.string() + " --figure table --format png");
   EXPECT_EQ(table.status, 0) << table.out;
   EXPECT_NE(table.out.find((run_dir / "figures" / "table1.md").string()), std::string::npos) << table.out;
-  EXPECT_NE(table.out.find("greenpack: figures 1/1"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("[figures] 1/1"), std::string::npos) << table.out;
   EXPECT_TRUE(fs::exists(run_dir / "figures" / "table1.png"));
   EXPECT_FALSE(fs::exists(run_dir / "figures" / "table1.pdf"));
 
