@@ -78,7 +78,7 @@ Profile1D coarse_grained_cut(const StressSample& sample, const ProfileSpec& spec
   Smoother smooth(-K, static_cast<std::size_t>(2 * K + 1), spec.width);
   std::size_t count = 0;
   for (Face face : all_faces)
-    for (const SlabParticle& q : slab_particles(sample, face, spec.depth, spec.slab)) {
+    for (const SlabParticle& q : face_slab(sample, face, spec.depth, spec.slab)) {
       if (!(std::abs(q.v) < spec.strip / 2)) continue;
       ++count;
       // u in [-L/2, L/2) and the grid in [-L/2, L/2]: image m is at least (|m| - 1) L away,
@@ -98,7 +98,7 @@ Profile1D coarse_grained_radial(const StressSample& sample, const ProfileSpec& s
   require_spec(spec, sample.box.L);
   Smoother smooth(0, static_cast<std::size_t>(half_points(sample.box.L) + 1), spec.width);
   for (Face face : all_faces)
-    for (const SlabParticle& q : slab_particles(sample, face, spec.depth, spec.slab))
+    for (const SlabParticle& q : face_slab(sample, face, spec.depth, spec.slab))
       smooth.add(std::hypot(q.u, q.v), q.weight, q.sigma);
   return std::move(smooth).finish();
 }
@@ -117,7 +117,7 @@ double slab_background(const StressSample& sample, double depth, double slab) {
   double sum_wb = 0, sum_w = 0;
   for (std::size_t f = 0; f < 6; ++f) {
     const std::size_t axis = f / 2;  // all_faces: +x, -x, +y, -y, +z, -z
-    for (const SlabParticle& q : slab_particles(sample, all_faces[f], depth, slab)) {
+    for (const SlabParticle& q : face_slab(sample, all_faces[f], depth, slab)) {
       sum_wb += q.weight * b[axis];
       sum_w += q.weight;
     }

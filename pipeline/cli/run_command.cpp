@@ -13,6 +13,7 @@
 #include "io/stale_temporaries.hpp"
 #include "run/cache_dir.hpp"
 #include "run/interrupt.hpp"
+#include "run/progress.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_workflow.hpp"
 
@@ -42,21 +43,31 @@ io::FileLock lock_output(const std::filesystem::path& out) {
 // Figures the workflow asks for; one the results cannot support (e.g. peaks without a
 // double-peaked depth) is noted and skipped, any other error fails the run. Stops between
 // figures once interrupted. Returns whether one failed.
+// Figures the workflow asks for, in the formats and style `render` uses by default; one the
+// results cannot support (e.g. peaks without a double-peaked depth) is noted and skipped, any
+// other error fails the run. An interrupt stops the phase after the figure being drawn.
 bool draw_figures(const Workflow& w, const RunReport& report, const RunOptions& ro, bool quiet) {
-  bool failed = false;
-  for (const std::string& name : w.figures) {
-    if (interrupt_requested()) break;
-    try {
-      for (const auto& path : figures::make_figure(name, report.results, ro.out_dir, ro.out_dir / "figures"))
-        if (!quiet) std::cerr << "greenpack: figure " << path.string() << '\n';
-    } catch (const figures::NothingToDraw& e) {
-      std::cerr << "greenpack: note: " << e.what() << '\n';
-    } catch (const std::exception& e) {
-      std::cerr << "greenpack: failed: figure " << name << ": " << e.what() << '\n';
-      failed = true;
-    }
+  if (w.figures.empty()) return false;
+  struct Interrupted {};
+  try {
+    Progress progress({}, 0, quiet);
+    const figures::RenderReport fr = figures::render_figures(
+        w.figures, report.results, ro.out_dir, ro.out_dir / "figures", {}, [&progress](std::size_t done, std::size_t total) {
+          progress.figures(done, total);
+          if (interrupt_requested()) throw Interrupted{};
+        });
+    progress.finish();
+    for (const auto& s : fr.skipped) std::cerr << "greenpack: note: figure " << s << '\n';
+    for (const auto& p : fr.removed) std::cerr << "greenpack: removed stale figure " << p.string() << '\n';
+  } catch (const Interrupted&) {
+    return false;
+  } catch (const figures::NothingToDraw& e) {
+    std::cerr << "greenpack: note: " << e.what() << '\n';
+  } catch (const std::exception& e) {
+    std::cerr << "greenpack: failed: figures: " << e.what() << '\n';
+    return true;
   }
-  return failed;
+  return false;
 }
 
 // Exit status: docs/exit-codes.md.

@@ -148,7 +148,7 @@ TEST(PlaneSumRule, CrystalLayerMeansAwayFromTheSourceSitAtTheBackground) {
   for (Face face : all_faces)
     for (double h : {a, 1.5 * a, 2 * a, 3 * a}) {
       double sum = 0, w = 0;
-      for (const SlabParticle& q : slab_particles(sample, face, h, a / 2)) {
+      for (const SlabParticle& q : face_slab(sample, face, h, a / 2)) {
         sum += q.weight * q.sigma;
         w += q.weight;
       }
