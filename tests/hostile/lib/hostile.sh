@@ -63,14 +63,14 @@ tiny_packing() {
 }
 
 # tiny_workflow FILE [EXTRA TOML...]: a workflow of two 3-cell configurations, two realisations
-# each, linear response, no figures; EXTRA lines are appended (later keys of a table need
+# each, linear response, coarse-grained at widths that fit L/4, no figures; EXTRA lines are appended (later keys of a table need
 # their [section] header again).
 tiny_workflow() {
   local file=$1
   shift
   {
     printf 'name = "tiny"\n[packing]\ncells = 3\nconfigs = { C2 = 5, C6 = 20 }\n'
-    printf '[ensemble]\nrealisations = 2\n[perturb]\ndelta_d = [1e-4]\n[stress]\ndepths = [1.5]\n'
+    printf '[ensemble]\nrealisations = 2\n[perturb]\ndelta_d = [1e-4]\n[stress]\ndepths = [1.5]\ncoarse_graining = [0.5, 0.75]\n'
     printf '[output]\nfigures = []\n'
     printf '%s\n' "$@"
   } > "$file"
