@@ -36,7 +36,9 @@ FeatureErrors feature_errors(const FigureInput& in, const ConfigSummary& c, cons
     for (const ResponseRun& run : rr.runs) {
       if (to_string(run.method) != r.method || run.delta_d != r.delta_d) continue;
       for (std::size_t k = 0; k < r.depths.size() && k < run.depths.size(); ++k) {
-        const CutFeatures f = cut_features(run.depths[k].cut);
+        // Above the same baseline as the mean cut's features (0 exactly means baseline "none").
+        const Baseline baseline = r.depths[k].features.baseline == 0 ? Baseline::none : Baseline::global;
+        const CutFeatures f = cut_features(run.depths[k], run.depths[k].cut, run.force, baseline);
         if (f.shape != "double") continue;
         w[k].push_back(f.width);
         s[k].push_back(f.delta_r_peak);
@@ -151,8 +153,12 @@ render::LinePlot cw_profiles_plot(const std::vector<Entry>& entries, const Entry
                                       {render::kBlack, render::Marker::plus, false, render::LineStyle::none});
     s.y_error.clear();
     s.data = false;
+    // With per-depth amplitudes the fit's own amplitude is NaN: this depth's is the one drawn.
+    double a = f.amplitude;
+    if (!std::isfinite(a) && f.depth_amplitudes.size() == 1) a = f.depth_amplitudes.front();
+    if (!std::isfinite(a)) a = F;
     for (std::size_t k = 0; k < s.x.size(); ++k)
-      s.y[k] = analysis::convection_wave_stress(s.x[k], h, f.amplitude, f.c_prime, f.omega) * h * h / F;
+      s.y[k] = analysis::convection_wave_stress(s.x[k], h, a, f.c_prime, f.omega) * h * h / F;
     plot.series.push_back(std::move(s));
   }
   return plot;

@@ -133,7 +133,7 @@ const std::vector<ParticleSample>& ParticleData::get(const ConfigSummary& c, con
     throw NothingToDraw(c.name + ": the results list no response file for each packing (a per-particle map needs both)");
   std::vector<ParticleSample> samples;
   for (std::size_t k = 0; k < c.response_files.size(); ++k) {
-    const RelaxedPacking rp = io::read_packing_file(run_dir_ / c.packing_files[k]);
+    const RelaxedPacking rp = io::read_packing_file(run_dir_ / c.packing_files[k], {.require_equilibrium = false});
     const io::ResponseParticles rs = io::read_response_particles(run_dir_ / c.response_files[k], method, delta_d);
     if (rs.stress.size() != rp.packing.size() || rs.source >= rp.packing.size())
       throw io::FileError(c.response_files[k] + ": " + std::to_string(rs.stress.size()) + " particles, but " +

@@ -48,7 +48,8 @@ Jobs plan(const FigureInput& in, const std::string& family, const std::string& s
   if (!c) throw NothingToDraw("figure '" + family + "': the results list no packing file");
   Jobs jobs;
   jobs.push_back({family, stem, [&in, c] {
-                    const RelaxedPacking rp = io::read_packing_file(in.run_dir / c->packing_files.front());
+                    // Drawn, not computed on: a packing shown as it is stored, balanced or not.
+                    const RelaxedPacking rp = io::read_packing_file(in.run_dir / c->packing_files.front(), {.require_equilibrium = false});
                     render::SchematicInput s;
                     s.box_side = rp.packing.box.L;
                     s.positions = rp.packing.positions;

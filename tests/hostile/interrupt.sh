@@ -47,7 +47,7 @@ expect_status figs 0
 "$GP" --threads 2 run figs.toml --out figs --cache cache 2> figure-phase.err &
 pid=$!
 for _ in $(seq 1 3000); do
-  grep -q "greenpack: figure " figure-phase.err && break
+  grep -q "\[figures\] [1-9]" figure-phase.err && break
   sleep 0.01
 done
 kill -TERM "$pid"
