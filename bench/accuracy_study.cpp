@@ -1,4 +1,4 @@
-// accuracy_study (issue 8): run time against error of the response solvers, the measurements
+// accuracy_study: run time against error of the response solvers, the measurements
 // behind the workflow's accuracy presets (pipeline/workflow/accuracy.hpp, docs/performance.md
 // "Accuracy against time").
 //

@@ -1,4 +1,4 @@
-// Relaxation benchmarks (issue 2): wall time of the protocol's relax stage, FIRE 2.0 from the
+// Relaxation benchmarks: wall time of the protocol's relax stage, FIRE 2.0 from the
 // unrelaxed start (generate_lattice + add_defects) to max_i |F_i| < 1e-13 k d, for C2 (remove
 // 1000 of the n = 16 FCC, N' = 15384) and C12 (remove 6000, N' = 10384), seed 1, on 1 and 2
 // threads. Counters: FIRE steps, force evaluations, neighbour builds, the final residual and z.

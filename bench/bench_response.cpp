@@ -1,4 +1,4 @@
-// bench_response (issue 3): time and error of the stress response of C2 (n = 16, 1000 sites
+// bench_response: time and error of the stress response of C2 (n = 16, 1000 sites
 // removed, seed 1) to an inflation delta_d = 1e-4 of the source, by the exact linear solve
 // (CG, with and without block-Jacobi preconditioning) and by the paper's nonlinear FIRE
 // re-relaxation, each over a range of tolerances, against two tightly converged references:

@@ -1,4 +1,4 @@
-// Scaling and limits (issue 8): the force kernel (compute_forces_only, FIRE's inner loop) and
+// Scaling and limits: the force kernel (compute_forces_only, FIRE's inner loop) and
 // the Hessian product (HessianOperator::apply, CG's inner loop), time per evaluation against
 // N = 4 n^3 for n = 8, 16, 32, 64 (2048 to 2^20 sites), on 1 and 2 threads; and the memory
 // per particle of the packing, the neighbour list, the force scratch and the Hessian at 2^20

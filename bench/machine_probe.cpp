@@ -1,4 +1,4 @@
-// Machine probe (issue 8): the ceilings the kernels are measured against in
+// Machine probe: the ceilings the kernels are measured against in
 // docs/performance.md.
 //  - Peak double-precision multiply + add rate: register-resident loops of independent
 //    multiplies and adds (6 multiply chains and 6 add chains, enough to cover the latencies),

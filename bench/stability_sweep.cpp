@@ -1,4 +1,4 @@
-// Numerical stability of the relax and response stages over the parameter space (issue 8):
+// Numerical stability of the relax and response stages over the parameter space:
 // k over five orders of magnitude, phi - phi_fcc over three, delta_d from 1e-6 to 1e-2.
 // For each case: converged or not (with the message), NaNs, FIRE iterations, z, and the
 // rescaled central cut sigma h^2 / F at one depth compared with the k = 1, phi = 0.742
@@ -9,7 +9,7 @@
 //
 // Exit 0 unless a case other than the deliberate "unscaled f_tol at k = 1e3" row fails.
 //
-// The f_tol of PROTOCOL.md is absolute (1e-13 k d at k = 1); every case here uses
+// The f_tol of docs/protocol.md is absolute (1e-13 k d at k = 1); every case here uses
 // f_tol = 1e-13 k, except the rows marked "unscaled", which keep 1e-13 to show what happens.
 #include <cmath>
 #include <cstdio>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 3's benchmark: the response of C2 (n = 16, 1000 removed, seed 1) to delta_d = 1e-4 by
+# The response benchmark: the response of C2 (n = 16, 1000 removed, seed 1) to delta_d = 1e-4 by
 # greenpack's linear solve and FIRE re-relaxation (bench_response) and by LAMMPS re-relaxing the
 # same relaxed packing with the source as atom type 2 (perturb.in), every method scored against
 # the same two references. See docs/response-benchmarks.md.

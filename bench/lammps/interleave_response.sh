@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 3's ratio at one matched setting, with the two tools interleaved: ROUNDS times, LAMMPS
+# The response ratio at one matched setting, with the two tools interleaved: ROUNDS times, LAMMPS
 # re-relaxes C2 (perturb.in, LMP_RANKS ranks, ftol LMP_FTOL; its "Loop time") and then
 # bench_response solves the linear response (CG rel_tol CG_TOL, block Jacobi; the median of its
 # REPS warm calls). The machine's speed drifts by up to 1.5x over minutes, which a run of all

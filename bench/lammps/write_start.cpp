@@ -2,7 +2,7 @@
 // docs/response-benchmarks.md).
 //
 // Default: writes the UNRELAXED start of a packing, exactly the state greenpack's relax stage
-// starts from (generate_lattice + add_defects, PROTOCOL.md "Packings" 1-2), as a LAMMPS data file
+// starts from (generate_lattice + add_defects, docs/protocol.md "Packings" 1-2), as a LAMMPS data file
 // (atom_style atomic, box 0..L, one type of mass 1, positions to 17 digits so that they read
 // back bit for bit), and the pair table of the one-sided Hookean spring
 //

@@ -1,6 +1,6 @@
 #pragma once
 // Generation protocols for defected FCC packings: how the state handed to the final FIRE
-// relaxation is prepared after sites are removed (PROTOCOL.md "Packings" 2, and the paragraph
+// relaxation is prepared after sites are removed (docs/protocol.md "Packings" 2, and the paragraph
 // after Table 1: the plain protocol leaves the vacancies in place, z ~ 12 (1 - M/N)).
 // Measured against the paper's Table 1 in docs/protocols.md (bench/protocol_study.cpp).
 //
@@ -23,7 +23,7 @@ namespace gp {
 
 struct GenerationProtocol {
   enum class Kind {
-    plain,     // remove at phi, rescale affinely (remove_sites): the PROTOCOL.md reading
+    plain,     // remove at phi, rescale affinely (remove_sites): the docs/protocol.md reading
     jitter,    // plain, then displace every coordinate uniformly in [-jitter, jitter)
     anneal,    // plain (+ jitter if > 0), then damped MD from Maxwell-Boltzmann velocities at T
     stepwise,  // remove at phi_start (+ jitter, + anneal if set), compress in steps of phi_step

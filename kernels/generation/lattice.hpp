@@ -1,5 +1,5 @@
 #pragma once
-// Packing generation and defects, exactly as ../shared/PROTOCOL.md "Packings" 1-2 says.
+// Packing generation and defects, exactly as docs/protocol.md "Packings" 1-2 says.
 #include <cstdint>
 
 #include "kernels/core/packing.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Contact network statistics of a packing (PROTOCOL.md "Packings" 4).
+// Contact network statistics of a packing (docs/protocol.md "Packings" 4).
 //
 // Two particles are in contact when r_ij < d_ij. Rattlers are found iteratively: a particle
 // with fewer than 4 contacts (the minimum for a frictionless sphere to be stable in 3D) is

@@ -1,5 +1,5 @@
 #pragma once
-// Exact linear response (PROTOCOL.md "Perturb", beyond the paper): at the relaxed state solve
+// Exact linear response (docs/protocol.md "Perturb", beyond the paper): at the relaxed state solve
 // H u = g for the displacement per unit delta_d, with rattlers excluded and translations
 // projected out, then the first-order stress change. Being linear, one solve serves every
 // delta_d: the response to delta_d is delta_d times these rates. It is the delta_d -> 0 limit

@@ -1,5 +1,5 @@
 #pragma once
-// The perturbation of PROTOCOL.md "Perturb": the source particles, their inflation, the
+// The perturbation of docs/protocol.md "Perturb": the source particles, their inflation, the
 // first-order force it creates, the nonlinear re-relaxation, and the contact changes.
 #include <cstddef>
 #include <span>

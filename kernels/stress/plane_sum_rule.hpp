@@ -1,5 +1,5 @@
 #pragma once
-// The plane sum rule (PROTOCOL.md "Stress", docs/analysis.md "Plane sum rule"): in a periodic
+// The plane sum rule (docs/protocol.md "Stress", docs/analysis.md "Plane sum rule"): in a periodic
 // box in equilibrium, the total normal force transmitted through any plane normal to axis e is
 // the same for every plane, T_e = W_ee / L (W the global virial). Integrating T_e(X) over the
 // plane position X counts each bond f |n^e| over its extent |r^e| along e, which gives W_ee;

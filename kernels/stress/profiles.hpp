@@ -1,5 +1,5 @@
 #pragma once
-// One-dimensional stress profiles from the particles' true positions (PROTOCOL.md "Profiles
+// One-dimensional stress profiles from the particles' true positions (docs/protocol.md "Profiles
 // and fits"; docs/maps.md, "Profiles").
 //
 // A profile is a Gaussian coarse-graining of the six face slabs at depth h, evaluated on a
@@ -11,7 +11,7 @@
 // direction), x_i its own in-plane coordinate (never a pixel centre), G_w a Gaussian of
 // standard deviation w truncated at gaussian_reach * w. The six faces are pooled, as in
 // six_face_mean. The central cut takes the strip |v_i| < strip/2 and smooths along u only
-// (no weighting in v: the strip selects, as PROTOCOL's "strip |y| < strip/2" reads); the
+// (no weighting in v: the strip selects, as docs/protocol.md's "strip |y| < strip/2" reads); the
 // azimuthal profile smooths the in-plane radius r_i = sqrt(u_i^2 + v_i^2) of every slab
 // particle. Pixel maps (stress_maps.hpp) stay for pictures.
 //
@@ -65,7 +65,7 @@ Profile1D coarse_grained_radial(const StressSample& sample, const ProfileSpec& s
 std::array<double, 3> mean_normal_stress(const StressSample& sample);
 double slab_background(const StressSample& sample, double depth, double slab);
 
-// The rescaled profile of PROTOCOL.md: value *= h^2 / F, h the depth (d), F the source force
+// The rescaled profile of docs/protocol.md: value *= h^2 / F, h the depth (d), F the source force
 // (k d, F = k delta_d / 2 > 0). Weights are unchanged.
 void rescale(Profile1D& profile, double h, double F);
 

@@ -4,7 +4,7 @@
 // sigma_i = (1 / (2 V)) sum_j r_ij (x) f_ij, V = L^3 / N, with r_ij = r_j - r_i and f_ij the
 // force of i on j (positive trace in compression). Each contact's tensor is split evenly
 // between its two particles, so sum_i sigma_i V = W (the virial of forces.hpp) and the MEAN
-// of sigma_i over particles is the global virial stress W / L^3. (PROTOCOL.md says "the sum";
+// of sigma_i over particles is the global virial stress W / L^3. (docs/protocol.md says "the sum";
 // with V = L^3/N it is the mean, see docs/response.md.) Units k/d.
 #include <span>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Face maps and side views of a per-particle stress field about a source (PROTOCOL.md
+// Face maps and side views of a per-particle stress field about a source (docs/protocol.md
 // "Stress"; exact conventions in docs/maps.md).
 //
 // Units: lengths in d, stress in k/d, weights in d^3 (particle volumes). Every map is a
@@ -38,7 +38,7 @@ struct StressSample {
   Vec3 source;                    // source position x_s
 };
 
-// pi d_i^3 / 6 for each diameter: the volume weighting of PROTOCOL.md.
+// pi d_i^3 / 6 for each diameter: the volume weighting of docs/protocol.md.
 std::vector<double> volume_weights(const std::vector<double>& diameters);
 
 enum class Face { px, mx, py, my, pz, mz };  // +x, -x, +y, -y, +z, -z
@@ -113,7 +113,7 @@ std::vector<SlabParticle> side_slab(const StressSample& sample, Face face, SideA
 // with e the face direction (the depth axis). first_v = 0.
 StressMap side_view(const StressSample& sample, Face face, SideAxis horizontal, const MapGrid& grid);
 
-// PROTOCOL's side view: the 12 orientations (6 faces x 2 horizontal axes) pooled as in
+// docs/protocol.md's side view: the 12 orientations (6 faces x 2 horizontal axes) pooled as in
 // six_face_mean.
 StressMap side_view(const StressSample& sample, const MapGrid& grid);
 

@@ -1,5 +1,5 @@
 #pragma once
-// The convection-wave (CW) profile in 3D, the paper's Eq. (2) as fixed by PROTOCOL.md:
+// The convection-wave (CW) profile in 3D, the paper's Eq. (2) as fixed by docs/protocol.md:
 //
 //   sigma(r, h) = A / (2 (2 pi)^{3/2} omega^2 h^2)
 //                 * (exp(-(r - c'h)^2 / (2 omega^2 h^2)) + exp(-(r + c'h)^2 / (2 omega^2 h^2)))

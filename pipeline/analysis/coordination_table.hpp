@@ -1,7 +1,7 @@
 #pragma once
 // The paper's Table 1 (mean coordination number z of each configuration, five realisations each)
 // as data, and our own table built from per-realisation contact statistics
-// (PROTOCOL.md, "Packings", step 4) for comparison with it.
+// (docs/protocol.md, "Packings", step 4) for comparison with it.
 #include <array>
 #include <cstddef>
 #include <string>

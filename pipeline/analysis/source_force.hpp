@@ -1,5 +1,5 @@
 #pragma once
-// The force scale of the perturbation (PROTOCOL.md, "Perturb"): growing the source diameter by
+// The force scale of the perturbation (docs/protocol.md, "Perturb"): growing the source diameter by
 // delta_d compresses each of its contacts by delta_d / 2, so F = k delta_d / 2. Boussinesq and
 // convection-wave predictions are normalised by this F; defined once here so that every caller
 // uses the same convention.

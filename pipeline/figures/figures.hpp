@@ -1,5 +1,5 @@
 #pragma once
-// The paper's figures (PROTOCOL.md, "The paper's figures"; docs/rendering.md), drawn from a
+// The paper's figures (docs/protocol.md, "The paper's figures"; docs/rendering.md), drawn from a
 // run's results (results/ensemble_results.hpp), and the extra families that show every
 // configuration, delta_d and depth the results hold.
 //

@@ -1,7 +1,7 @@
 #pragma once
 // The perturb and stress stages: inflate the source, compute the response by the exact
 // linear solve and/or the paper's nonlinear re-relaxation, and map the stress change on the
-// face planes at each depth (PROTOCOL.md "Perturb", "Stress", "Profiles").
+// face planes at each depth (docs/protocol.md "Perturb", "Stress", "Profiles").
 #include <array>
 #include <cmath>
 #include <cstddef>

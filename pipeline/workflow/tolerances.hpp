@@ -12,7 +12,7 @@
 // A relaxation stopped at max|F| < f_tol leaves residual forces up to f_tol, so every tolerance
 // that shapes the response, the packing's f_tol and (nonlinear) perturb.f_tol, must be at most
 // tolerance_to_force * F for the smallest delta_d. The tolerances are absolute forces: with
-// packing.k != 1 they must be scaled with k (PROTOCOL's 1e-13 becomes 1e-13 k).
+// packing.k != 1 they must be scaled with k (docs/protocol.md's 1e-13 becomes 1e-13 k).
 #include <optional>
 #include <string>
 

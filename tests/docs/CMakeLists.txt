@@ -1,7 +1,7 @@
 # The documents' own tests (label `docs`):
 # - docs.links: every relative link in a tracked Markdown file resolves to a file inside the
 #   repository, and no tracked file refers to a path outside it.
-# - docs.present: no tracked file speaks of the work's history ("issue 3", "the lead").
+# - docs.present: no tracked file speaks of the work's history (an issue number, "the lead").
 # - docs.quick_commands: every command the documents mark as quick runs as written (exit 0).
 #   Markers: a fenced block whose info string is `sh quick` in Markdown, each line a command
 #   (a trailing backslash continues it); a `# Quick: COMMAND` comment in a workflow file.

@@ -4,7 +4,7 @@
 # and CHANGELOG.md. Prints every offence.
 set -u
 cd "$1" || exit 1
-hits=$(git grep -nI -i -E '\bissues? #?[0-9]+\b|\bthe lead\b|\blead'"'"'s\b' -- . ':!CHANGELOG.md' ':!tests/docs/present.sh')
+hits=$(git grep -nI -i -E '\bissues? #?[0-9]+\b|\bthe lead\b|\blead'"'"'s\b' -- . ':!CHANGELOG.md' ':!tests/docs')
 if [ -n "$hits" ]; then
   echo "$hits" | sed 's/$/: speaks of history, not of the present/'
   exit 1

@@ -296,7 +296,7 @@ TEST(StressMaps, UniformFieldStaysUniform) {
 }
 
 // The per-particle slabs are the particles the maps bin, in the maps' frames: checked against a
-// selection written out here from the PROTOCOL's definitions, and by binning the listed
+// selection written out here from the docs/protocol.md's definitions, and by binning the listed
 // particles again into the map's pixels.
 TEST(StressMaps, SlabParticlesAreWhatTheMapsBin) {
   const StressSample s = fcc_sample(4, chiral_field);
