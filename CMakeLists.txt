@@ -39,6 +39,12 @@ find_package(PkgConfig REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
+# Ensembles over MPI ranks (docs/scaling.md); without it, or not launched by mpirun, one process.
+find_package(MPI COMPONENTS C QUIET)
+option(GREENPACK_WITH_MPI "Spread `greenpack run` over MPI ranks (OpenMPI)" ${MPI_C_FOUND})
+if(GREENPACK_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+endif()
 
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/pipeline/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/greenpack/version.hpp @ONLY)

@@ -44,7 +44,15 @@ add_library(greenpack_pipeline STATIC
   run/ensemble.cpp
   run/run_workflow.cpp
   run/run_outputs.cpp
+  run/rank_records.cpp
 )
+# The MPI job (run/ranks.hpp): one implementation or the other, chosen here.
+if(GREENPACK_WITH_MPI)
+  target_sources(greenpack_pipeline PRIVATE run/ranks_mpi.cpp)
+  target_link_libraries(greenpack_pipeline PRIVATE MPI::MPI_C)
+else()
+  target_sources(greenpack_pipeline PRIVATE run/ranks_single.cpp)
+endif()
 target_include_directories(greenpack_pipeline PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_include_directories(greenpack_pipeline SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libplplot-dev plplot-driver-cairo
+  libopenmpi-dev openmpi-bin
 )
 # The peer used by the benchmarks only; tests never need it.
 if [[ "${GREENPACK_WITH_LAMMPS:-0}" == 1 ]]; then packages+=(lammps); fi

@@ -18,6 +18,7 @@
 #include "io/hdf5_file.hpp"
 #include "kernels/core/heap_reuse.hpp"
 #include "run/interrupt.hpp"
+#include "run/ranks.hpp"
 
 namespace {
 
@@ -29,7 +30,7 @@ int report(const char* kind, const std::string& what, int status) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_cli(int argc, char** argv) {
   gp::retain_freed_memory();  // stages and realisations reuse their pages (kernels/core/heap_reuse.hpp)
   gp::install_interrupt_handlers();  // SIGINT, SIGTERM: stop within an iteration, exit 130
   CLI::App app{"greenpack: Green's-function stress response of soft-sphere packings"};
@@ -79,3 +80,6 @@ int main(int argc, char** argv) {
   }
   return exit_done;
 }
+
+// An MPI job (run/ranks.hpp) is left once the command is over, whatever its outcome.
+int main(int argc, char** argv) { return gp::leave_job(run_cli(argc, argv)); }

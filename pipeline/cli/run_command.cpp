@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/common_options.hpp"
 #include "cli/exit_codes.hpp"
@@ -13,6 +14,7 @@
 #include "io/stale_temporaries.hpp"
 #include "run/cache_dir.hpp"
 #include "run/interrupt.hpp"
+#include "run/ranks.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_workflow.hpp"
 
@@ -71,13 +73,20 @@ int run(const RunCommandOptions& o) {
   ro.quiet = o.quiet;
   for (const char* name : {"summary.json", "profiles.csv", "results.h5"})
     io::check_output_path(ro.out_dir / name, {o.workflow});
-  const io::FileLock output_lock = lock_output(ro.out_dir);
-  std::size_t stale = 0;
-  for (const auto& folder : {ro.out_dir, ro.out_dir / "figures"}) stale += io::remove_stale_temporaries(folder, true);
-  if (stale && !o.quiet)
-    std::cerr << "greenpack: removed " << stale << " temporary files of ended runs from " << ro.out_dir.string() << '\n';
+  // In an MPI job (run/ranks.hpp) rank 0 alone writes the output folder.
+  const bool writes_outputs = join_job().rank == 0;
+  std::optional<io::FileLock> output_lock;
+  if (writes_outputs) {
+    output_lock = lock_output(ro.out_dir);
+    std::size_t stale = 0;
+    for (const auto& folder : {ro.out_dir, ro.out_dir / "figures"}) stale += io::remove_stale_temporaries(folder, true);
+    if (stale && !o.quiet)
+      std::cerr << "greenpack: removed " << stale << " temporary files of ended runs from " << ro.out_dir.string()
+                << '\n';
+  }
 
   const RunReport report = run_workflow(w, ro);
+  if (report.summarised_elsewhere) return report.interrupted ? exit_interrupted : exit_done;
   if (report.interrupted) {  // the previous outputs, if any, stay as they were
     std::cerr << "greenpack: interrupted; finished stages are kept, rerun the same command to resume\n";
     return exit_interrupted;

@@ -19,6 +19,7 @@ namespace gp {
 struct Realisation {
   std::size_t config = 0;        // index into Workflow::configs
   std::size_t index = 0;         // realisation number within the config
+  int rank = 0;                  // the MPI rank that computes it (run/ranks.hpp); 0 in one process
   std::string label;             // "C2, realisation 3" for messages (the seed is in the packing file)
   PackingSpec spec;              // with remove and seed set
   StageKey packing_key, response_key;

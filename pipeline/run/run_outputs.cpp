@@ -34,7 +34,12 @@ nlohmann::json power_json(const std::optional<analysis::PowerLawFit>& f) {
 nlohmann::json summary_json(const RunReport& report) {
   const EnsembleResults& r = report.results;
   nlohmann::json configs = nlohmann::json::array();
-  for (const ConfigSummary& c : r.configs) {
+  for (std::size_t ci = 0; ci < r.configs.size(); ++ci) {
+    const ConfigSummary& c = r.configs[ci];
+    nlohmann::json realisations = nlohmann::json::array();  // which MPI rank computed each
+    if (ci < report.realisation_ranks.size())
+      for (std::size_t i = 0; i < report.realisation_ranks[ci].size(); ++i)
+        realisations.push_back({{"index", i}, {"rank", report.realisation_ranks[ci][i]}});
     nlohmann::json responses = nlohmann::json::array();
     for (const ResponseSummary& s : c.responses) {
       nlohmann::json depths = nlohmann::json::array();
@@ -71,7 +76,8 @@ nlohmann::json summary_json(const RunReport& report) {
                        {"f_av", estimate(c.f_av)},
                        {"rattlers", estimate(c.rattlers)},
                        {"relax_seconds", estimate(c.relax_seconds)},
-                       {"responses", responses}});
+                       {"responses", responses},
+                       {"realisations", realisations}});
   }
   nlohmann::json outcomes = report.outcomes;
   return {{"workflow", r.workflow_name},
@@ -81,7 +87,8 @@ nlohmann::json summary_json(const RunReport& report) {
           {"wall_seconds", report.wall_seconds},
           {"failed", report.failed},
           {"failures", r.failures},
-          {"interrupted", report.interrupted}};
+          {"interrupted", report.interrupted},
+          {"ranks", report.ranks}};
 }
 
 std::string profiles_csv(const EnsembleResults& results) {

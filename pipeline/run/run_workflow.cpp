@@ -14,6 +14,8 @@
 #include "run/ensemble.hpp"
 #include "run/interrupt.hpp"
 #include "run/progress.hpp"
+#include "run/rank_records.hpp"
+#include "run/ranks.hpp"
 #include "run/stage_cache.hpp"
 
 namespace gp {
@@ -57,6 +59,7 @@ void take_results(Realisation& u) {
   u.response = first.response;
   u.features = first.features;
   u.seconds = first.seconds;
+  u.rank = first.rank;
   for (const auto& [stage, how] : first.outcome) u.outcome[stage] = how == "computed" ? "cached" : how;
   if (!first.failure.empty()) u.failure = "as " + first.label + " (the same parameters): " + first.failure;
 }
@@ -83,7 +86,8 @@ std::string claim_entry(StageCache& cache, Realisation& u, const std::string& st
 
 class StageRunner {
  public:
-  StageRunner(Progress& progress) : progress_(progress) {}
+  StageRunner(Progress& progress) : progress_(&progress) {}
+  void report_to(Progress& progress) { progress_ = &progress; }
 
   // Runs body (returning "computed", "cached", "skipped" or "deferred") unless the realisation
   // already failed, was deferred, or the run was interrupted; records time and outcome (not for
@@ -110,7 +114,7 @@ class StageRunner {
         u.failure = std::string(e.what()).find(u.label) != std::string::npos
                         ? stage + ": " + e.what()
                         : stage + " (" + u.label + "): " + e.what();
-        progress_.message("greenpack: failed: " + u.failure);
+        progress_->message("greenpack: failed: " + u.failure);
       }
     }
     if (how == "deferred") return;
@@ -121,11 +125,11 @@ class StageRunner {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     u.seconds[stage] += s;
     u.outcome[stage] = how;
-    progress_.done(stage, u.label, how, s);
+    progress_->done(stage, u.label, how, s);
   }
 
  private:
-  Progress& progress_;
+  Progress* progress_;
 };
 
 }  // namespace
@@ -139,9 +143,18 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
   std::vector<RealisationPtr> firsts;
   for (const RealisationPtr& u : units)
     if (!u->same_as) firsts.push_back(u);
-  Progress progress(stage_names, firsts.size(), o.quiet);
+  // Dealt round-robin in (config, index) order (run/ranks.hpp); a copy (same_as) goes with its first.
+  const RankJob job = join_job();
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < firsts.size(); ++i) {
+    firsts[i]->rank = static_cast<int>(i % static_cast<std::size_t>(job.size));
+    if (firsts[i]->rank == job.rank) mine.push_back(i);
+  }
+  Progress progress(stage_names, mine.size(), o.quiet);
   StageCache cache(o.cache_dir, [&](const std::string& line) { progress.message(line); });
-  const std::size_t stale = io::remove_stale_temporaries(o.cache_dir, false);
+  // A temporary's pid names a process on the writer's node only: with ranks on other nodes
+  // sharing the cache, a live writer's file could look stale, so a multi-rank job leaves them.
+  const std::size_t stale = job.size > 1 ? 0 : io::remove_stale_temporaries(o.cache_dir, false);
   if (stale && !o.quiet)
     progress.message("greenpack: removed " + std::to_string(stale) + " temporary files of ended runs from " +
                      o.cache_dir.string());
@@ -256,38 +269,85 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
   tbb::flow::make_edge(perturb, stress);
   tbb::flow::make_edge(stress, fit);
   tbb::flow::make_edge(fit, ensemble);
-  for (const RealisationPtr& u : firsts) generate.try_put(u);
-  g.wait_for_all();
-  // Realisations whose entry another process was computing, one at a time, each resumed once
-  // it holds the entry's lock. This waits with no lock held (every other realisation has
-  // finished), so two runs can never wait for each other.
-  while (true) {
-    const auto next = std::find_if(firsts.begin(), firsts.end(), [](const RealisationPtr& u) { return !u->deferred.empty(); });
-    if (next == firsts.end()) break;
-    const RealisationPtr u = *next;
-    const std::string at = std::exchange(u->deferred, {});
-    const bool packing = at == "relax";
-    const std::filesystem::path& file = packing ? u->packing_path : u->response_path;
-    try {
-      (packing ? u->packing_lock : u->response_lock) = cache.wait_for(file, &interrupt_flag(), [&] {
-        progress.message("greenpack: waiting for another greenpack run that is computing " + file.string());
-      });
-    } catch (const Cancelled&) {
-      // the stage sees the interrupt and records it
-    }
-    (packing ? relax : perturb).try_put(u);
+  // Runs `batch` through the graph. Then realisations whose entry another process was
+  // computing, one at a time, each resumed once it holds the entry's lock. This waits with no
+  // lock held (every other realisation has finished), so two runs can never wait for each other.
+  std::size_t sent = 0;
+  auto run_batch = [&](const std::vector<RealisationPtr>& batch) {
+    sent += batch.size();
+    for (const RealisationPtr& u : batch) generate.try_put(u);
     g.wait_for_all();
-  }
+    while (true) {
+      const auto next =
+          std::find_if(batch.begin(), batch.end(), [](const RealisationPtr& u) { return !u->deferred.empty(); });
+      if (next == batch.end()) break;
+      const RealisationPtr u = *next;
+      const std::string at = std::exchange(u->deferred, {});
+      const bool packing = at == "relax";
+      const std::filesystem::path& file = packing ? u->packing_path : u->response_path;
+      try {
+        (packing ? u->packing_lock : u->response_lock) = cache.wait_for(file, &interrupt_flag(), [&] {
+          progress.message("greenpack: waiting for another greenpack run that is computing " + file.string());
+        });
+      } catch (const Cancelled&) {
+        // the stage sees the interrupt and records it
+      }
+      (packing ? relax : perturb).try_put(u);
+      g.wait_for_all();
+    }
+  };
+  std::vector<RealisationPtr> my_share;
+  for (std::size_t i : mine) my_share.push_back(firsts[i]);
+  run_batch(my_share);
   progress.finish();
-  if (arrived != firsts.size()) throw std::logic_error("run graph lost realisations");  // an invariant
+  RunReport report;
+  report.ranks = job.size;
+  if (job.size > 1) {
+    if (job.rank != 0) {  // rank 0 summarises; this rank's results are in the cache
+      send_to_root(rank_records(firsts, mine, interrupt_requested()));
+      mark_records_exchanged();
+      report.interrupted = interrupt_requested();
+      report.summarised_elsewhere = true;
+      return report;
+    }
+    bool interrupted = false;
+    for (int from = 1; from < job.size; ++from) interrupted |= apply_rank_records(receive_from(from), from, firsts);
+    mark_records_exchanged();
+    if (interrupted || interrupt_requested()) {
+      report.interrupted = true;
+      return report;
+    }
+    // The other ranks' results, from the cache as a rerun reads them; their own outcomes and
+    // timings are kept. A failed one is not read (nothing of it was stored).
+    std::vector<RealisationPtr> theirs;
+    for (const RealisationPtr& u : firsts)
+      if (u->rank != 0 && u->failure.empty()) theirs.push_back(u);
+    std::map<const Realisation*, std::pair<decltype(Realisation::outcome), decltype(Realisation::seconds)>> told;
+    for (const RealisationPtr& u : theirs) told[u.get()] = {std::exchange(u->outcome, {}), std::exchange(u->seconds, {})};
+    if (!o.quiet)
+      progress.message("greenpack: reading the " + std::to_string(theirs.size()) + " realisations of " +
+                       (job.size == 2 ? std::string("rank 1") : "ranks 1-" + std::to_string(job.size - 1)) +
+                       " from " + o.cache_dir.string());
+    Progress reading(stage_names, theirs.size(), true);
+    stage.report_to(reading);
+    run_batch(theirs);
+    reading.finish();
+    for (const RealisationPtr& u : theirs) {
+      const auto& [outcome, seconds] = told.at(u.get());
+      u->outcome = outcome;
+      u->seconds = seconds;
+    }
+  }
+  if (arrived != sent) throw std::logic_error("run graph lost realisations");  // an invariant
   for (const RealisationPtr& u : units)
     if (u->same_as) take_results(*u);
 
-  RunReport report;
   const auto t0 = std::chrono::steady_clock::now();
   report.results = summarise(w, units, o.out_dir);
   report.results.stage_seconds["ensemble"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.realisation_ranks.resize(w.configs.size());
   for (const RealisationPtr& u : units) {
+    report.realisation_ranks[u->config].push_back(u->rank);
     report.failed += !u->failure.empty();
     for (const auto& [s, how] : u->outcome) ++report.outcomes[s][how];
   }

@@ -6,7 +6,8 @@
 // Realisations flow through concurrently and each stage's kernels are parallel inside; TBB
 // nests both in one thread pool, so the process never runs more threads than its budget
 // (--threads). A realisation is the unit of work, keyed by (config, index): nothing in a stage
-// depends on another realisation, so the same units could be spread over processes.
+// depends on another realisation, so the units are spread over the ranks of an MPI job
+// (run/ranks.hpp, docs/scaling.md) with the same results.
 //
 // Caching and resume: the relax stage stores its packing, and the stress stage its response,
 // in the cache directory under a key of all parameters that determine them (stage_keys.hpp),
@@ -21,6 +22,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "results/ensemble_results.hpp"
 #include "workflow/workflow.hpp"
@@ -39,9 +41,15 @@ struct RunReport {
   std::size_t failed = 0;           // realisations with a failed stage
   bool interrupted = false;
   double wall_seconds = 0;
+  int ranks = 1;                    // MPI ranks of the job (run/ranks.hpp)
+  std::vector<std::vector<int>> realisation_ranks;  // per config, per realisation: the rank that computed it
+  // A rank other than 0 of a multi-rank job: its realisations went to rank 0, which summarises
+  // and writes the outputs; nothing else here is set.
+  bool summarised_elsewhere = false;
 };
 
-// Runs every realisation of the workflow and summarises them. Never throws for a failing
+// Runs every realisation of the workflow and summarises them; in an MPI job (run/ranks.hpp)
+// this rank's share, rank 0 then reading the others' from the cache and summarising all. Never throws for a failing
 // realisation: it is reported in results.failures and counted in `failed`. Throws
 // io::WriteError if the output folder cannot be created; a cache that cannot be written is
 // only warned about (stage_cache.hpp).
