@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/common_options.hpp"
 #include "cli/exit_codes.hpp"
@@ -14,6 +15,7 @@
 #include "run/cache_dir.hpp"
 #include "run/interrupt.hpp"
 #include "run/progress.hpp"
+#include "run/ranks.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_workflow.hpp"
 
@@ -40,12 +42,10 @@ io::FileLock lock_output(const std::filesystem::path& out) {
   });
 }
 
-// Figures the workflow asks for; one the results cannot support (e.g. peaks without a
-// double-peaked depth) is noted and skipped, any other error fails the run. Stops between
-// figures once interrupted. Returns whether one failed.
 // Figures the workflow asks for, in the formats and style `render` uses by default; one the
 // results cannot support (e.g. peaks without a double-peaked depth) is noted and skipped, any
 // other error fails the run. An interrupt stops the phase after the figure being drawn.
+// Returns whether one failed.
 bool draw_figures(const Workflow& w, const RunReport& report, const RunOptions& ro, bool quiet) {
   if (w.figures.empty()) return false;
   struct Interrupted {};
@@ -82,13 +82,20 @@ int run(const RunCommandOptions& o) {
   ro.quiet = o.quiet;
   for (const char* name : {"summary.json", "profiles.csv", "results.h5"})
     io::check_output_path(ro.out_dir / name, {o.workflow});
-  const io::FileLock output_lock = lock_output(ro.out_dir);
-  std::size_t stale = 0;
-  for (const auto& folder : {ro.out_dir, ro.out_dir / "figures"}) stale += io::remove_stale_temporaries(folder, true);
-  if (stale && !o.quiet)
-    std::cerr << "greenpack: removed " << stale << " temporary files of ended runs from " << ro.out_dir.string() << '\n';
+  // In an MPI job (run/ranks.hpp) rank 0 alone writes the output folder.
+  const bool writes_outputs = join_job().rank == 0;
+  std::optional<io::FileLock> output_lock;
+  if (writes_outputs) {
+    output_lock = lock_output(ro.out_dir);
+    std::size_t stale = 0;
+    for (const auto& folder : {ro.out_dir, ro.out_dir / "figures"}) stale += io::remove_stale_temporaries(folder, true);
+    if (stale && !o.quiet)
+      std::cerr << "greenpack: removed " << stale << " temporary files of ended runs from " << ro.out_dir.string()
+                << '\n';
+  }
 
   const RunReport report = run_workflow(w, ro);
+  if (report.summarised_elsewhere) return report.interrupted ? exit_interrupted : exit_done;
   if (report.interrupted) {  // the previous outputs, if any, stay as they were
     std::cerr << "greenpack: interrupted; finished stages are kept, rerun the same command to resume\n";
     return exit_interrupted;

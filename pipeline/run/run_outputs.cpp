@@ -13,7 +13,12 @@ namespace gp {
 nlohmann::json summary_json(const RunReport& report) {
   const EnsembleResults& r = report.results;
   nlohmann::json configs = nlohmann::json::array();
-  for (const ConfigSummary& c : r.configs) {
+  for (std::size_t ci = 0; ci < r.configs.size(); ++ci) {
+    const ConfigSummary& c = r.configs[ci];
+    nlohmann::json realisations = nlohmann::json::array();  // which MPI rank computed each
+    if (ci < report.realisation_ranks.size())
+      for (std::size_t i = 0; i < report.realisation_ranks[ci].size(); ++i)
+        realisations.push_back({{"index", i}, {"rank", report.realisation_ranks[ci][i]}});
     nlohmann::json responses = nlohmann::json::array();
     for (const ResponseSummary& s : c.responses) responses.push_back(response_summary_json(s));
     configs.push_back({{"name", c.name},
@@ -25,7 +30,8 @@ nlohmann::json summary_json(const RunReport& report) {
                        {"f_av", estimate_json(c.f_av)},
                        {"rattlers", estimate_json(c.rattlers)},
                        {"relax_seconds", estimate_json(c.relax_seconds)},
-                       {"responses", responses}});
+                       {"responses", responses},
+                       {"realisations", realisations}});
   }
   nlohmann::json outcomes = report.outcomes;
   return {{"workflow", r.workflow_name},
@@ -36,7 +42,8 @@ nlohmann::json summary_json(const RunReport& report) {
           {"wall_seconds", report.wall_seconds},
           {"failed", report.failed},
           {"failures", r.failures},
-          {"interrupted", report.interrupted}};
+          {"interrupted", report.interrupted},
+          {"ranks", report.ranks}};
 }
 
 std::string profiles_csv(const EnsembleResults& results) {
