@@ -8,3 +8,7 @@ if(GREENPACK_WITH_MPI)
 else()
   greenpack_add_script_tests(mpi 300 "GREENPACK_WITH_MPI=0")
 endif()
+# Each job oversubscribes the cores with its ranks and the killed-rank case depends on when the
+# kill lands: run them alone, not beside other tests.
+get_property(mpi_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${mpi_tests} PROPERTIES RUN_SERIAL TRUE)
