@@ -11,6 +11,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libplplot-dev plplot-driver-cairo
   libopenmpi-dev openmpi-bin
+  jq hdf5-tools  # the MPI cases compare one-process and multi-rank outputs with jq and h5dump
 )
 # The peer used by the benchmarks only; tests never need it.
 if [[ "${GREENPACK_WITH_LAMMPS:-0}" == 1 ]]; then packages+=(lammps); fi
