@@ -56,6 +56,12 @@ void require_depth(double depth, double L) {
   if (depth > L / 2) throw std::invalid_argument("depth " + format_number(depth) + " exceeds L/2 = " + format_number(L / 2));
 }
 
+// The slab of the per-particle listings: a thickness in (0, L].
+void require_slab(double slab, double L) {
+  if (!(slab > 0 && slab <= L))
+    throw std::invalid_argument("slab " + format_number(slab) + " must lie in (0, L = " + format_number(L) + "]");
+}
+
 // Largest centre index: the smallest K with (K + 1/2) p > L/2, so the grid covers the box.
 std::ptrdiff_t half_count(double pixel, double L) {
   return static_cast<std::ptrdiff_t>(std::floor(L / (2 * pixel) + 0.5));
@@ -239,8 +245,7 @@ StressMap face_map(const StressSample& sample, Face face, double depth, const Ma
 std::vector<SlabParticle> face_slab(const StressSample& sample, Face face, double depth, double slab) {
   require_sample(sample);
   require_depth(depth, sample.box.L);
-  if (!(slab > 0 && slab <= sample.box.L))
-    throw std::invalid_argument("slab " + format_number(slab) + " must lie in (0, L = " + format_number(sample.box.L) + "]");
+  require_slab(slab, sample.box.L);
   std::vector<SlabParticle> out;
   for_face_slab(sample, face, depth, slab, [&](std::size_t i, const FramePoint& q, double offset) {
     out.push_back({i, q.u, q.v, offset, q.weight, q.sigma});
@@ -250,8 +255,7 @@ std::vector<SlabParticle> face_slab(const StressSample& sample, Face face, doubl
 
 std::vector<SlabParticle> side_slab(const StressSample& sample, Face face, SideAxis horizontal, double slab) {
   require_sample(sample);
-  if (!(slab > 0 && slab <= sample.box.L))
-    throw std::invalid_argument("slab " + format_number(slab) + " must be in (0, L]");
+  require_slab(slab, sample.box.L);
   std::vector<SlabParticle> out;
   for_side_slab(sample, face, horizontal, slab, [&](std::size_t i, const FramePoint& q, double along, double across) {
     out.push_back({i, along, q.depth, across, q.weight, q.sigma});
