@@ -30,9 +30,15 @@ std::string timing(double elapsed, std::size_t done, std::size_t total) {
 
 }  // namespace
 
-Progress::Progress(std::vector<std::string> stages, std::size_t total, bool quiet)
+Progress::Progress(std::vector<std::string> stages, std::size_t total, bool quiet, std::string prefix)
     : stages_(std::move(stages)), total_(total), quiet_(quiet), live_(!quiet && ::isatty(STDERR_FILENO)),
-      start_(std::chrono::steady_clock::now()) {}
+      prefix_(std::move(prefix)), start_(std::chrono::steady_clock::now()) {}
+
+void Progress::write_line(const std::string& text) const {
+  // One write per line: the ranks of an MPI job share one stderr, and a line written piecewise
+  // would interleave with another rank's.
+  std::cerr << (prefix_ + text + '\n') << std::flush;
+}
 
 double Progress::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -48,8 +54,8 @@ void Progress::done(const std::string& stage, const std::string& unit, const std
   }
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.2f s", seconds);
-  std::cerr << "[" << stage << "] " << unit << ": " << how << " (" << buf << "), " << done_[stage] << "/" << total_
-            << ", elapsed " << duration(elapsed()) << '\n';
+  write_line("[" + stage + "] " + unit + ": " + how + " (" + buf + "), " + std::to_string(done_[stage]) + "/" +
+             std::to_string(total_) + ", elapsed " + duration(elapsed()));
 }
 
 void Progress::figures(std::size_t done, std::size_t total) {
@@ -72,7 +78,7 @@ void Progress::figures(std::size_t done, std::size_t total) {
   if (done != 0 && done != total && tenth <= figures_logged_) return;
   figures_logged_ = tenth;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - figures_start_).count();
-  std::cerr << "[figures] " << done << "/" << total << ", " << timing(seconds, done, total) << '\n';
+  write_line("[figures] " + std::to_string(done) + "/" + std::to_string(total) + ", " + timing(seconds, done, total));
 }
 
 void Progress::redraw() {
@@ -94,7 +100,7 @@ void Progress::redraw() {
 void Progress::message(const std::string& text) {
   const std::lock_guard lock(mutex_);
   if (live_) std::cerr << "\r\033[K";
-  std::cerr << text << '\n';
+  write_line(text);
   if (live_) redraw();
 }
 

@@ -150,7 +150,7 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
     firsts[i]->rank = static_cast<int>(i % static_cast<std::size_t>(job.size));
     if (firsts[i]->rank == job.rank) mine.push_back(i);
   }
-  Progress progress(stage_names, mine.size(), o.quiet);
+  Progress progress(stage_names, mine.size(), o.quiet, job.size > 1 ? "rank " + std::to_string(job.rank) + ": " : "");
   StageCache cache(o.cache_dir, [&](const std::string& line) { progress.message(line); });
   // A temporary's pid names a process on the writer's node only: with ranks on other nodes
   // sharing the cache, a live writer's file could look stale, so a multi-rank job leaves them.
