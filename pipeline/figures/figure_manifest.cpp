@@ -59,7 +59,7 @@ void write_manifest(const std::filesystem::path& out_dir, const std::string& sou
   }
   for (const ManifestEntry& e : drawn)
     figures[e.family] = {{"results", source}, {"written_by", std::string("greenpack ") + version_string},
-                         {"files", e.files}};
+                         {"files", e.files}, {"render_seconds", e.seconds}};
   nlohmann::json j;
   j["figures"] = figures;
   const std::filesystem::path tmp = path.string() + ".tmp";

@@ -23,8 +23,10 @@ std::vector<std::filesystem::path> remove_stale(const std::filesystem::path& out
 struct ManifestEntry {
   std::string family;
   std::vector<std::string> files;  // names in the folder
+  double seconds = 0;               // wall time of this render's pages of the family, s
 };
-// Rewrites out_dir/manifest.json, {"figures": {family: {"results", "written_by", "files"}}}:
+// Rewrites out_dir/manifest.json,
+// {"figures": {family: {"results", "written_by", "files", "render_seconds"}}}:
 // the entries of the families drawn now replace theirs, the others' are kept. `source` names
 // the results drawn from.
 void write_manifest(const std::filesystem::path& out_dir, const std::string& source,

@@ -76,19 +76,28 @@ render::LinePlot model_plot(const ConfigSummary& c, const ResponseSummary& r, co
                                        {render::kBlack, render::Marker::circle, false, render::LineStyle::none});
   const std::vector<double> x = dense(data.x.front(), data.x.back());
   plot.series.push_back(std::move(data));
-  std::size_t k = 0;
-  for (const ModelCurve& m : isotropic_models(x, d.depth, r.force)) {
+  // Boussinesq at F dashed, fitted dotted in the same colour; the centre of dilatation solid.
+  for (const ModelCurve& m : isotropic_models(x, d, r.force)) {
     render::Series s;
     s.label = m.label;
     s.x = x;
     s.y = m.rescaled;
     s.data = false;
-    s.style = {series_colour(1 + k), render::Marker::none, false, k == 0 ? render::LineStyle::dashed
-                                                                           : render::LineStyle::dotted, 1.1};
+    const bool dilatation = m.model == Model::dilatation_fitted;
+    const bool fitted = m.model != Model::boussinesq_at_force;
+    s.style = {series_colour(dilatation ? 2 : 1), render::Marker::none, false,
+               dilatation ? render::LineStyle::solid : fitted ? render::LineStyle::dotted : render::LineStyle::dashed,
+               fitted ? 1.3 : 1.1};
     plot.series.push_back(std::move(s));
-    ++k;
   }
   return plot;
+}
+
+// Which amplitude each model curve uses, for the page's metadata.
+std::string models_text(const DepthSummary& d) {
+  return "models=boussinesq(amplitude F),boussinesq(fitted A/F=" + number_token(d.boussinesq.amplitude) +
+         "),dilatation_centre(fitted M/F=" + number_token(d.dilatation.amplitude) +
+         " d) fits_above_baseline=" + number_token(d.features.baseline);
 }
 
 std::string delta_list(const std::vector<const ResponseSummary*>& rs) {
@@ -128,7 +137,8 @@ Jobs plan_fig7(const FigureInput& in) {
   return {{"fig7", "fig7", [c, r, d] {
              return plot_page({model_plot(*c, *r, *d, "")}, {62},
                               "config=C12 method=" + r->method + " delta_d=" + number_token(r->delta_d) +
-                                  " h=" + number_token(d->depth) + " F=" + number_token(r->force));
+                                  " h=" + number_token(d->depth) + " F=" + number_token(r->force) + " " +
+                                  models_text(*d));
            }, {}}};
 }
 

@@ -1,6 +1,7 @@
 #include "figures/figures.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 
 #include "figures/figure_common.hpp"
@@ -73,9 +74,15 @@ RenderReport render_figures(const std::vector<std::string>& names, const Ensembl
 
   std::filesystem::create_directories(out_dir);
   std::map<std::string, std::vector<std::string>> files;
+  std::map<std::string, double> seconds;
   std::size_t done = 0;
   if (progress) progress(0, jobs.size());
   for (const detail::FigureJob& job : jobs) {
+    struct Clock {  // charges the job's time to its family however the job ends
+      double& total;
+      std::chrono::steady_clock::time_point start;
+      ~Clock() { total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+    } clock{seconds[job.family], std::chrono::steady_clock::now()};
     try {
       for (const auto& path : detail::write_job(in, job, out_dir)) {
         report.written.push_back(path);
@@ -93,7 +100,10 @@ RenderReport render_figures(const std::vector<std::string>& names, const Ensembl
 
   report.removed = detail::remove_stale(out_dir, names, report.written);
   std::vector<detail::ManifestEntry> drawn;
-  for (const std::string& n : names) drawn.push_back({n, files[n]});
+  for (const std::string& n : names) {
+    drawn.push_back({n, files[n], seconds[n]});
+    report.seconds.emplace_back(n, seconds[n]);
+  }
   detail::write_manifest(out_dir, "workflow " + results.workflow_name + " in " + run_dir.string(), drawn);
   return report;
 }

@@ -65,6 +65,9 @@ struct RenderReport {
   std::vector<std::filesystem::path> written;
   std::vector<std::string> skipped;  // "fig4: <why>", for figures the results cannot support
   std::vector<std::filesystem::path> removed;  // stale files of the drawn figures' naming
+  // Wall time of each drawn family's pages (building, reading their files, writing every
+  // format), s, in the order asked; also in figures/manifest.json as "render_seconds".
+  std::vector<std::pair<std::string, double>> seconds;
 };
 
 // Draws the named figures into out_dir (created if missing). run_dir resolves the results'

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <limits>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -282,11 +284,60 @@ TEST(Figures, PaperFiguresFollowTheCaptions) {
   EXPECT_EQ(fit.style.marker, render::Marker::plus);
   EXPECT_NE(fit.label.find("C6: CW fit"), std::string::npos) << fit.label;
   EXPECT_EQ(fig5[0].second.plots[1].x_categories, (std::vector<std::string>{"C2", "C6"}));
-  // Fig. 7: the C12 cut and Boussinesq, dashed.
+  // Fig. 7: the C12 cut, Boussinesq at F dashed, then the fitted Boussinesq and centre of dilatation.
   const auto fig7 = built_pages(r, o, figures::detail::plan_fig7);
-  ASSERT_EQ(fig7[0].second.plots[0].series.size(), 2u);
+  ASSERT_EQ(fig7[0].second.plots[0].series.size(), 4u);
   EXPECT_EQ(fig7[0].second.plots[0].series[1].style.line, render::LineStyle::dashed);
   EXPECT_FALSE(fig7[0].second.plots[0].series[1].data);
+}
+
+// Fig. 7's model series are the analytic fields, written out here from their formulas
+// (PROTOCOL "Profiles and fits", docs/analysis.md "Centre of dilatation"), at the amplitudes the
+// summary reports, on the baseline the fits were made above, at the plotted x.
+TEST(Figures, Fig7ModelsAreTheAnalyticFieldsAtTheFittedAmplitudes) {
+  EnsembleResults r = paper_like_results();
+  DepthSummary* d = nullptr;
+  double force = 0;
+  for (ConfigSummary& c : r.configs)
+    for (ResponseSummary& resp : c.responses)
+      for (DepthSummary& depth : resp.depths)
+        if (c.name == "C12" && resp.delta_d == 1e-3 && std::abs(depth.depth - 3 * std::numbers::sqrt2) < 1e-9)
+          d = &depth, force = resp.force;
+  ASSERT_NE(d, nullptr);
+  const double A = 0.37, M = 2.5, b = 0.04;  // A / F; M / F in d; baseline in sigma h^2 / F
+  d->boussinesq.amplitude = A;
+  d->dilatation.amplitude = M;
+  d->features.baseline = b;
+  figures::FigureOptions o;
+  const auto page = built_pages(r, o, figures::detail::plan_fig7);
+  ASSERT_EQ(page.size(), 1u);
+  const auto& series = page[0].second.plots[0].series;
+  ASSERT_EQ(series.size(), 4u);
+  const double h = d->depth, pi = std::numbers::pi;
+  const auto at_force = [&](double x) { return 3 / (2 * pi) * std::pow(h, 5) / std::pow(h * h + x * x, 2.5); };
+  const auto dilatation = [&](double x) {
+    return M * (2 * h * h - x * x) * h * h / (4 * pi * std::pow(x * x + h * h, 2.5));
+  };
+  EXPECT_NE(series[1].label.find("amplitude F"), std::string::npos) << series[1].label;
+  EXPECT_NE(series[2].label.find("fitted amplitude 0.37 F"), std::string::npos) << series[2].label;
+  EXPECT_NE(series[3].label.find("centre of dilatation, fitted M = 2.5 F d"), std::string::npos) << series[3].label;
+  for (const render::Series* s : {&series[1], &series[2], &series[3]}) {
+    EXPECT_FALSE(s->data);
+    ASSERT_GT(s->x.size(), 100u);
+    EXPECT_LE(s->x.front(), series[0].x.front() + 1e-12);  // over the whole cut
+    EXPECT_GE(s->x.back(), series[0].x.back() - 1e-12);
+  }
+  for (std::size_t i = 0; i < series[1].x.size(); ++i) {
+    const double x = series[1].x[i];
+    EXPECT_NEAR(series[1].y[i], at_force(x), 1e-12 * at_force(0));
+    EXPECT_NEAR(series[2].y[i], b + A * at_force(x), 1e-12 * at_force(0));
+    EXPECT_NEAR(series[3].y[i], b + dilatation(x), 1e-12 * std::abs(dilatation(0)));
+  }
+  EXPECT_NE(page[0].second.parameters.find("dilatation_centre(fitted M/F=2.5 d)"), std::string::npos)
+      << page[0].second.parameters;
+  // A fit the summary does not hold is left out, not drawn at some default.
+  d->dilatation.amplitude = NAN;
+  EXPECT_EQ(built_pages(r, o, figures::detail::plan_fig7)[0].second.plots[0].series.size(), 3u);
 }
 
 // ---- files, formats, metadata, progress, stale files -----------------------------------------
@@ -340,6 +391,12 @@ TEST(Figures, StaleFilesOfTheDrawnFiguresAreRemovedAndNamed) {
   EXPECT_NE(manifest.find("\"fig3\""), std::string::npos);
   EXPECT_NE(manifest.find("fig3.png"), std::string::npos);
   EXPECT_EQ(manifest.find("fig3_old.png"), std::string::npos);
+  // The family's render time, in the report and the manifest (parsed: a number, > 0).
+  ASSERT_EQ(report.seconds.size(), 1u);
+  EXPECT_EQ(report.seconds[0].first, "fig3");
+  EXPECT_GT(report.seconds[0].second, 0.0);
+  const nlohmann::json j = nlohmann::json::parse(manifest);
+  EXPECT_DOUBLE_EQ(j["figures"]["fig3"]["render_seconds"].get<double>(), report.seconds[0].second);
 }
 
 // ---- per-particle maps from real files -------------------------------------------------------
