@@ -22,7 +22,8 @@ void validate(const MapPanel& p) {
   (void)p.y.text();
   if (!(p.x_min < p.x_max && p.y_min < p.y_max))
     throw RenderError("map panel '" + p.title + "': the window needs min < max on both axes");
-  if (!p.pixels && p.discs.empty()) throw RenderError("map panel '" + p.title + "': neither pixels nor particles");
+  if (!p.pixels && p.discs.empty() && p.cells.empty())
+    throw RenderError("map panel '" + p.title + "': neither pixels nor particles");
   if (p.pixels) {
     const PixelGrid& g = *p.pixels;
     if (g.nx <= 0 || g.ny <= 0 || g.values.size() != static_cast<std::size_t>(g.nx) * g.ny)
@@ -34,6 +35,9 @@ void validate(const MapPanel& p) {
   for (const Disc& d : p.discs)
     if (!(d.radius > 0) || !std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.value))
       throw RenderError("map panel '" + p.title + "': a particle with a non-finite value or a radius <= 0");
+  for (const Cell& c : p.cells)
+    if (c.x.size() < 3 || c.x.size() != c.y.size() || !std::isfinite(c.value))
+      throw RenderError("map panel '" + p.title + "': a cell with fewer than 3 vertices or a non-finite value");
 }
 
 double aspect(const MapPanel& p) { return (p.y_max - p.y_min) / (p.x_max - p.x_min); }
@@ -58,6 +62,16 @@ void draw_content(const MapPanel& p, const ColourScale& s) {
     plcol1(to_fraction(s, d.value));
     plarc(d.x, d.y, d.radius, d.radius, 0.0, 360.0, 0.0, 1);
   }
+  plwidth(0.3);  // each cell is also stroked in its colour: that closes the seams between cells
+  for (const Cell& c : p.cells) {
+    plcol1(to_fraction(s, c.value));
+    const auto n = static_cast<PLINT>(c.x.size());
+    plfill(n, c.x.data(), c.y.data());
+    std::vector<PLFLT> x(c.x), y(c.y);
+    x.push_back(c.x.front());
+    y.push_back(c.y.front());
+    plline(n + 1, x.data(), y.data());
+  }
 }
 
 }  // namespace
@@ -73,6 +87,7 @@ ColourScale colour_scale(const ColourMap& map, std::span<const MapPanel> panels,
       for (double v : p.pixels->values)
         if (std::isfinite(v)) values.push_back(v);
     for (const Disc& d : p.discs) values.push_back(d.value);
+    for (const Cell& c : p.cells) values.push_back(c.value);
   }
   if (range) {
     if (!(std::isfinite(range->first) && std::isfinite(range->second) && range->first < range->second))

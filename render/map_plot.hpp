@@ -33,13 +33,20 @@ struct Disc {
   double value = 0;
 };
 
+// A filled polygon in the panel's coordinates (d): a particle's in-plane cell.
+struct Cell {
+  std::vector<double> x, y;  // vertices in order, at least 3
+  double value = 0;
+};
+
 struct MapPanel {
   std::string title;  // above the panel (PLplot text)
   AxisLabel x, y;
   bool y_down = false;  // y_min at the top (a side view with depth downwards)
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // the window, d
   std::optional<PixelGrid> pixels;  // a pixel map, or
-  std::vector<Disc> discs;          // a per-particle map
+  std::vector<Disc> discs;          // a per-particle map: discs, and/or
+  std::vector<Cell> cells;          // cells (figure_particles.hpp)
   std::vector<std::pair<double, double>> marks;  // points marked with a small black cross (the source)
 };
 

@@ -48,7 +48,7 @@ render::MapPanel face_panel(const FigureInput& in, const ConfigSummary& c, const
   } else {
     const std::vector<ParticleSample>& s = in.particles.get(c, r.method, r.delta_d);
     const double half = s.front().sample.box.L / 2;
-    p.discs = face_discs(s, d.depth, half).discs;
+    p.cells = particle_cells(face_discs(s, d.depth, half).discs);
     p.x_min = p.y_min = -half;
     p.x_max = p.y_max = half;
   }
@@ -68,7 +68,7 @@ render::MapPanel side_panel(const FigureInput& in, const ConfigSummary& c, const
   } else {
     const std::vector<ParticleSample>& s = in.particles.get(c, r.method, r.delta_d);
     const double half = s.front().sample.box.L / 2;
-    p.discs = side_discs(s, half, half).discs;
+    p.cells = particle_cells(side_discs(s, half, half).discs);
     p.x_min = -half;
     p.x_max = half;
     p.y_min = 0.0;

@@ -1,6 +1,8 @@
 #include "figures/figure_particles.hpp"
 
 #include <cmath>
+#include <map>
+#include <numbers>
 #include <unordered_map>
 
 #include "io/hdf5_file.hpp"
@@ -120,7 +122,62 @@ SlabDiscs discs_in_window(const std::vector<Point>& points, std::size_t slabs, d
   return out;
 }
 
+// The convex polygon (x, y) cut by the half-plane {p : (p - m) . n <= 0}.
+void clip(std::vector<double>& x, std::vector<double>& y, double mx, double my, double nx, double ny) {
+  std::vector<double> cx, cy;
+  const std::size_t n = x.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    const double di = (x[i] - mx) * nx + (y[i] - my) * ny, dj = (x[j] - mx) * nx + (y[j] - my) * ny;
+    if (di <= 0) cx.push_back(x[i]), cy.push_back(y[i]);
+    if ((di < 0) != (dj < 0) && di != dj) {
+      const double t = di / (di - dj);
+      cx.push_back(x[i] + t * (x[j] - x[i]));
+      cy.push_back(y[i] + t * (y[j] - y[i]));
+    }
+  }
+  x = std::move(cx);
+  y = std::move(cy);
+}
+
 }  // namespace
+
+std::vector<render::Cell> particle_cells(const std::vector<render::Disc>& discs, double reach) {
+  constexpr int kSides = 32;  // of the polygon standing for the circle of reach
+  // Neighbours within 2 reach, found on a grid of cells that wide.
+  const double cell = 2 * reach;
+  const auto key = [cell](double x, double y) {
+    return std::pair{static_cast<long>(std::floor(x / cell)), static_cast<long>(std::floor(y / cell))};
+  };
+  std::map<std::pair<long, long>, std::vector<std::size_t>> grid;
+  for (std::size_t i = 0; i < discs.size(); ++i) grid[key(discs[i].x, discs[i].y)].push_back(i);
+  std::vector<render::Cell> out;
+  out.reserve(discs.size());
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    const render::Disc& d = discs[i];
+    render::Cell c;
+    c.value = d.value;
+    for (int k = 0; k < kSides; ++k) {
+      // The polygon circumscribes the circle of reach: its sides touch it.
+      const double a = 2 * std::numbers::pi * (k + 0.5) / kSides, r = reach / std::cos(std::numbers::pi / kSides);
+      c.x.push_back(d.x + r * std::cos(a));
+      c.y.push_back(d.y + r * std::sin(a));
+    }
+    const auto [gi, gj] = key(d.x, d.y);
+    for (long di = -1; di <= 1; ++di)
+      for (long dj = -1; dj <= 1; ++dj) {
+        const auto it = grid.find({gi + di, gj + dj});
+        if (it == grid.end()) continue;
+        for (std::size_t j : it->second) {
+          const double nx = discs[j].x - d.x, ny = discs[j].y - d.y;
+          if (j == i || nx * nx + ny * ny >= cell * cell || c.x.size() < 3) continue;
+          clip(c.x, c.y, d.x + 0.5 * nx, d.y + 0.5 * ny, nx, ny);  // the half nearer to d
+        }
+      }
+    if (c.x.size() >= 3) out.push_back(std::move(c));
+  }
+  return out;
+}
 
 const std::vector<ParticleSample>& ParticleData::get(const ConfigSummary& c, const std::string& method, double delta_d) {
   const Key key{c.name, method, delta_d};

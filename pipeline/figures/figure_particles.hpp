@@ -3,9 +3,10 @@
 // diameters (its packing file) with the stress change of one run (its response file), read
 // once and kept for the next few figures, and the discs of the slabs a map shows.
 //
-// A particle is drawn as its section by the map's plane (radius sqrt(r^2 - offset^2)), at its
+// A particle's disc is its section by the map's plane (radius sqrt(r^2 - offset^2)), at its
 // in-plane position in the face frame of PROTOCOL "Stress" (the same frame as the pixel maps),
-// coloured by its own sigma^{ee} rescaled like the pixel maps.
+// with its own sigma^{ee} rescaled like the pixel maps; the maps draw its cell around that
+// position (particle_cells) in the colour of that value.
 //
 // On a lattice with vacancies (C2-like) every face of every realisation puts its slab's
 // particles on the same sites, so the rendering is the mean per site over the six faces (the
@@ -52,6 +53,15 @@ struct SlabDiscs {
   bool pooled = false;     // per-site means over faces and realisations
   std::size_t slabs = 1;   // slabs (face x realisation) drawn from
 };
+
+// The per-particle maps draw each disc as its particle's cell: the part of the map's plane
+// nearer to its centre than to any other disc's (the in-plane Voronoi cell), within kCellReach
+// of its centre. On a (001) layer of FCC the cells (squares of diagonal a/sqrt2 ~ 1 d) tile the
+// plane, where the discs of true section leave 21 % of it between them, a grey lattice of gaps
+// that at the 8 cm width reads as a hatch over the pale particles; vacancies, voids and the
+// outside of a slab stay empty (the no-data colour), as no centre lies within reach.
+inline constexpr double kCellReach = 0.75;  // d: beyond a (001) cell's half diagonal, 0.707 d
+std::vector<render::Cell> particle_cells(const std::vector<render::Disc>& discs, double reach = kCellReach);
 
 // The face slabs at depth h: discs in (u, v), values sigma h^2 / F, with the periodic images
 // that reach into the window [-half_width, half_width]^2.

@@ -1,18 +1,20 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
 #include <sstream>
 
 #include "analysis/coordination_table.hpp"
 #include "figures/figure_common.hpp"
+#include "figures/figure_map_pages.hpp"
 #include "figures/figure_particles.hpp"
 #include "figures/figures.hpp"
 #include "io/hdf5_file.hpp"
@@ -21,6 +23,8 @@
 #include "io/results_file.hpp"
 #include "kernels/response/perturbation.hpp"
 #include "render/colour_maps.hpp"
+#include "render/map_plot.hpp"
+#include "render/page.hpp"
 #include "render/png_reader.hpp"
 #include "stages/response_stage.hpp"
 #include "synthetic_results.hpp"
@@ -470,6 +474,73 @@ TEST(Figures, ParticleMapsPoolTheFacesOfALatticeSiteBySite) {
   o.formats = {render::Format::png};
   const auto report = figures::render_figures({"maps"}, run.results, run.dir, run.dir / "figures", o);
   EXPECT_TRUE(contains(report.written, "maps_C2_linear_dd0.0001.png"));
+}
+
+// The per-particle map of a lattice layer shows particles, not the gaps between them: the
+// panel's area covered by the particles' cells, found by testing points of a fine grid against
+// the drawn polygons, is above what the discs of true section cover (pi / 4 = 79 % of a (001)
+// layer), no point lies in two cells, and in the PNG each particle has the colour map's colour
+// at its value.
+TEST(Figures, ParticleMapsCoverTheLayerAndTakeTheMapsColours) {
+  const RealRun run = real_run("cells");
+  figures::FigureOptions o;
+  figures::detail::ParticleData particles(run.dir);
+  const FigureInput in{run.results, run.dir, o, particles};
+  const ConfigSummary& c = run.results.configs[0];
+  render::MapPanel panel = figures::detail::face_panel(in, c, c.responses[0], c.responses[0].depths[0],
+                                                       figures::MapStyle::particles, "");
+  panel.marks.clear();
+  ASSERT_GT(panel.cells.size(), 20u);
+  const auto inside = [](const render::Cell& cell, double x, double y) {  // convex, either orientation
+    int sign = 0;
+    for (std::size_t i = 0; i < cell.x.size(); ++i) {
+      const std::size_t j = (i + 1) % cell.x.size();
+      const double cross = (cell.x[j] - cell.x[i]) * (y - cell.y[i]) - (cell.y[j] - cell.y[i]) * (x - cell.x[i]);
+      const int s = cross > 0 ? 1 : cross < 0 ? -1 : 0;
+      if (s != 0 && sign != 0 && s != sign) return false;
+      if (s != 0) sign = s;
+    }
+    return true;
+  };
+  const int n = 150;
+  int covered = 0, twice = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double x = panel.x_min + (i + 0.5) * (panel.x_max - panel.x_min) / n;
+      const double y = panel.y_min + (j + 0.5) * (panel.y_max - panel.y_min) / n;
+      int hits = 0;
+      for (const render::Cell& cell : panel.cells) hits += inside(cell, x, y);
+      covered += hits > 0;
+      twice += hits > 1;
+    }
+  EXPECT_GT(covered, 0.9 * n * n) << "covered fraction " << static_cast<double>(covered) / (n * n);
+  EXPECT_LT(twice, n * n / 200);  // only points on shared edges, to rounding
+
+  render::MapFigure fig;
+  fig.rows = {{panel}};
+  fig.scale = render::colour_scale(render::colour_map("rdbu"), fig.rows[0], std::nullopt, "σ h² / F");
+  const render::MapFigureLayout L = render::layout_map_figure(fig, 80);
+  render::PageOutput out;
+  out.stem = out_dir("cells-png") / "panel";
+  out.formats = {render::Format::png};
+  render::write_page(out, {80, L.page_height_mm}, [&](render::Page& page) { render::draw_map_figure(page, fig, L); });
+  const render::PngFile png = render::read_png(out.stem.string() + ".png");
+  const double px_per_mm = png.image.width / 80.0;
+  const render::Frame& f = L.frames[0][0];
+  std::size_t checked = 0;
+  for (const render::Cell& cell : panel.cells) {
+    double cx = 0, cy = 0;
+    for (std::size_t k = 0; k < cell.x.size(); ++k) cx += cell.x[k] / cell.x.size(), cy += cell.y[k] / cell.y.size();
+    if (std::abs(cx) > 0.8 * panel.x_max || std::abs(cy) > 0.8 * panel.y_max) continue;  // away from the frame
+    const render::Rgb got = png.image.rgb(static_cast<int>(f.page_x(cx) * px_per_mm),
+                                          static_cast<int>(f.page_y(cy) * px_per_mm));
+    const render::Rgb want =
+        render::colour_at(*fig.scale.map, std::clamp((cell.value - fig.scale.lo) / (fig.scale.hi - fig.scale.lo), 0.0, 1.0));
+    EXPECT_LE(std::abs(got.r - want.r) + std::abs(got.g - want.g) + std::abs(got.b - want.b), 6)
+        << "cell at (" << cx << ", " << cy << ") value " << cell.value;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10u);
 }
 
 TEST(Figures, SchematicPicksTheSourceAsThePerturbStageDoes) {
