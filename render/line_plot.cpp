@@ -383,15 +383,19 @@ void draw_series(const Frame& f, const Series& s, double marker_mm) {
   const std::size_t n = s.x.size();
   std::vector<PLFLT> x(s.x.begin(), s.x.end()), y(s.y.begin(), s.y.end());
   if (!s.y_error.empty()) {
-    std::vector<PLFLT> lo(n), hi(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      lo[i] = s.y[i] - std::abs(s.y_error[i]);
-      hi[i] = s.y[i] + std::abs(s.y_error[i]);
-    }
+    // A zero error (one realisation) has no bar: plerry would still draw its caps, a dash
+    // through the marker.
+    std::vector<PLFLT> bx, lo, hi;
+    for (std::size_t i = 0; i < n; ++i)
+      if (s.y_error[i] != 0) {
+        bx.push_back(s.x[i]);
+        lo.push_back(s.y[i] - std::abs(s.y_error[i]));
+        hi.push_back(s.y[i] + std::abs(s.y_error[i]));
+      }
     set_colour(s.style.colour);
     plwidth(0.6);
     plstyl(0, nullptr, nullptr);
-    plerry(static_cast<PLINT>(n), x.data(), lo.data(), hi.data());
+    if (!bx.empty()) plerry(static_cast<PLINT>(bx.size()), bx.data(), lo.data(), hi.data());
   }
   if (s.style.line != LineStyle::none && n > 1) {
     set_colour(s.style.colour);

@@ -7,7 +7,8 @@
 //      `dilatation`, M / F in d).
 // The fits were made on the cut above the depth's baseline (the uniform finite-box background
 // of PROTOCOL "Plane sum rule", 0 for baseline "none"), so the fitted curves are drawn on that
-// baseline: baseline + A m(x). A fit the summary does not hold (NaN amplitude) is left out.
+// baseline: baseline + A m(x) (the page metadata gives the baseline; the legend, kept within
+// the 8 cm width, only the amplitudes). A fit the summary does not hold (NaN amplitude) is left out.
 #include <string>
 #include <vector>
 
