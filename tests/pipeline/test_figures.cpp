@@ -1,16 +1,20 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
+#include <numbers>
 #include <set>
 #include <sstream>
 
 #include "analysis/coordination_table.hpp"
 #include "figures/figure_common.hpp"
+#include "figures/figure_map_pages.hpp"
 #include "figures/figure_particles.hpp"
 #include "figures/figures.hpp"
 #include "io/hdf5_file.hpp"
@@ -19,6 +23,8 @@
 #include "io/results_file.hpp"
 #include "kernels/response/perturbation.hpp"
 #include "render/colour_maps.hpp"
+#include "render/map_plot.hpp"
+#include "render/page.hpp"
 #include "render/png_reader.hpp"
 #include "stages/response_stage.hpp"
 #include "synthetic_results.hpp"
@@ -282,11 +288,60 @@ TEST(Figures, PaperFiguresFollowTheCaptions) {
   EXPECT_EQ(fit.style.marker, render::Marker::plus);
   EXPECT_NE(fit.label.find("C6: CW fit"), std::string::npos) << fit.label;
   EXPECT_EQ(fig5[0].second.plots[1].x_categories, (std::vector<std::string>{"C2", "C6"}));
-  // Fig. 7: the C12 cut and Boussinesq, dashed.
+  // Fig. 7: the C12 cut, Boussinesq at F dashed, then the fitted Boussinesq and centre of dilatation.
   const auto fig7 = built_pages(r, o, figures::detail::plan_fig7);
-  ASSERT_EQ(fig7[0].second.plots[0].series.size(), 2u);
+  ASSERT_EQ(fig7[0].second.plots[0].series.size(), 4u);
   EXPECT_EQ(fig7[0].second.plots[0].series[1].style.line, render::LineStyle::dashed);
   EXPECT_FALSE(fig7[0].second.plots[0].series[1].data);
+}
+
+// Fig. 7's model series are the analytic fields, written out here from their formulas
+// (PROTOCOL "Profiles and fits", docs/analysis.md "Centre of dilatation"), at the amplitudes the
+// summary reports, on the baseline the fits were made above, at the plotted x.
+TEST(Figures, Fig7ModelsAreTheAnalyticFieldsAtTheFittedAmplitudes) {
+  EnsembleResults r = paper_like_results();
+  DepthSummary* d = nullptr;
+  double force = 0;
+  for (ConfigSummary& c : r.configs)
+    for (ResponseSummary& resp : c.responses)
+      for (DepthSummary& depth : resp.depths)
+        if (c.name == "C12" && resp.delta_d == 1e-3 && std::abs(depth.depth - 3 * std::numbers::sqrt2) < 1e-9)
+          d = &depth, force = resp.force;
+  ASSERT_NE(d, nullptr);
+  const double A = 0.37, M = 2.5, b = 0.04;  // A / F; M / F in d; baseline in sigma h^2 / F
+  d->boussinesq.amplitude = A;
+  d->dilatation.amplitude = M;
+  d->features.baseline = b;
+  figures::FigureOptions o;
+  const auto page = built_pages(r, o, figures::detail::plan_fig7);
+  ASSERT_EQ(page.size(), 1u);
+  const auto& series = page[0].second.plots[0].series;
+  ASSERT_EQ(series.size(), 4u);
+  const double h = d->depth, pi = std::numbers::pi;
+  const auto at_force = [&](double x) { return 3 / (2 * pi) * std::pow(h, 5) / std::pow(h * h + x * x, 2.5); };
+  const auto dilatation = [&](double x) {
+    return M * (2 * h * h - x * x) * h * h / (4 * pi * std::pow(x * x + h * h, 2.5));
+  };
+  EXPECT_NE(series[1].label.find("amplitude F"), std::string::npos) << series[1].label;
+  EXPECT_NE(series[2].label.find("fitted amplitude 0.37 F"), std::string::npos) << series[2].label;
+  EXPECT_NE(series[3].label.find("centre of dilatation, fitted M = 2.5 F d"), std::string::npos) << series[3].label;
+  for (const render::Series* s : {&series[1], &series[2], &series[3]}) {
+    EXPECT_FALSE(s->data);
+    ASSERT_GT(s->x.size(), 100u);
+    EXPECT_LE(s->x.front(), series[0].x.front() + 1e-12);  // over the whole cut
+    EXPECT_GE(s->x.back(), series[0].x.back() - 1e-12);
+  }
+  for (std::size_t i = 0; i < series[1].x.size(); ++i) {
+    const double x = series[1].x[i];
+    EXPECT_NEAR(series[1].y[i], at_force(x), 1e-12 * at_force(0));
+    EXPECT_NEAR(series[2].y[i], b + A * at_force(x), 1e-12 * at_force(0));
+    EXPECT_NEAR(series[3].y[i], b + dilatation(x), 1e-12 * std::abs(dilatation(0)));
+  }
+  EXPECT_NE(page[0].second.parameters.find("dilatation_centre(fitted M/F=2.5 d)"), std::string::npos)
+      << page[0].second.parameters;
+  // A fit the summary does not hold is left out, not drawn at some default.
+  d->dilatation.amplitude = NAN;
+  EXPECT_EQ(built_pages(r, o, figures::detail::plan_fig7)[0].second.plots[0].series.size(), 3u);
 }
 
 // ---- files, formats, metadata, progress, stale files -----------------------------------------
@@ -340,6 +395,12 @@ TEST(Figures, StaleFilesOfTheDrawnFiguresAreRemovedAndNamed) {
   EXPECT_NE(manifest.find("\"fig3\""), std::string::npos);
   EXPECT_NE(manifest.find("fig3.png"), std::string::npos);
   EXPECT_EQ(manifest.find("fig3_old.png"), std::string::npos);
+  // The family's render time, in the report and the manifest (parsed: a number, > 0).
+  ASSERT_EQ(report.seconds.size(), 1u);
+  EXPECT_EQ(report.seconds[0].first, "fig3");
+  EXPECT_GT(report.seconds[0].second, 0.0);
+  const nlohmann::json j = nlohmann::json::parse(manifest);
+  EXPECT_DOUBLE_EQ(j["figures"]["fig3"]["render_seconds"].get<double>(), report.seconds[0].second);
 }
 
 // ---- per-particle maps from real files -------------------------------------------------------
@@ -413,6 +474,73 @@ TEST(Figures, ParticleMapsPoolTheFacesOfALatticeSiteBySite) {
   o.formats = {render::Format::png};
   const auto report = figures::render_figures({"maps"}, run.results, run.dir, run.dir / "figures", o);
   EXPECT_TRUE(contains(report.written, "maps_C2_linear_dd0.0001.png"));
+}
+
+// The per-particle map of a lattice layer shows particles, not the gaps between them: the
+// panel's area covered by the particles' cells, found by testing points of a fine grid against
+// the drawn polygons, is above what the discs of true section cover (pi / 4 = 79 % of a (001)
+// layer), no point lies in two cells, and in the PNG each particle has the colour map's colour
+// at its value.
+TEST(Figures, ParticleMapsCoverTheLayerAndTakeTheMapsColours) {
+  const RealRun run = real_run("cells");
+  figures::FigureOptions o;
+  figures::detail::ParticleData particles(run.dir);
+  const FigureInput in{run.results, run.dir, o, particles};
+  const ConfigSummary& c = run.results.configs[0];
+  render::MapPanel panel = figures::detail::face_panel(in, c, c.responses[0], c.responses[0].depths[0],
+                                                       figures::MapStyle::particles, "");
+  panel.marks.clear();
+  ASSERT_GT(panel.cells.size(), 20u);
+  const auto inside = [](const render::Cell& cell, double x, double y) {  // convex, either orientation
+    int sign = 0;
+    for (std::size_t i = 0; i < cell.x.size(); ++i) {
+      const std::size_t j = (i + 1) % cell.x.size();
+      const double cross = (cell.x[j] - cell.x[i]) * (y - cell.y[i]) - (cell.y[j] - cell.y[i]) * (x - cell.x[i]);
+      const int s = cross > 0 ? 1 : cross < 0 ? -1 : 0;
+      if (s != 0 && sign != 0 && s != sign) return false;
+      if (s != 0) sign = s;
+    }
+    return true;
+  };
+  const int n = 150;
+  int covered = 0, twice = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double x = panel.x_min + (i + 0.5) * (panel.x_max - panel.x_min) / n;
+      const double y = panel.y_min + (j + 0.5) * (panel.y_max - panel.y_min) / n;
+      int hits = 0;
+      for (const render::Cell& cell : panel.cells) hits += inside(cell, x, y);
+      covered += hits > 0;
+      twice += hits > 1;
+    }
+  EXPECT_GT(covered, 0.9 * n * n) << "covered fraction " << static_cast<double>(covered) / (n * n);
+  EXPECT_LT(twice, n * n / 200);  // only points on shared edges, to rounding
+
+  render::MapFigure fig;
+  fig.rows = {{panel}};
+  fig.scale = render::colour_scale(render::colour_map("rdbu"), fig.rows[0], std::nullopt, "σ h² / F");
+  const render::MapFigureLayout L = render::layout_map_figure(fig, 80);
+  render::PageOutput out;
+  out.stem = out_dir("cells-png") / "panel";
+  out.formats = {render::Format::png};
+  render::write_page(out, {80, L.page_height_mm}, [&](render::Page& page) { render::draw_map_figure(page, fig, L); });
+  const render::PngFile png = render::read_png(out.stem.string() + ".png");
+  const double px_per_mm = png.image.width / 80.0;
+  const render::Frame& f = L.frames[0][0];
+  std::size_t checked = 0;
+  for (const render::Cell& cell : panel.cells) {
+    double cx = 0, cy = 0;
+    for (std::size_t k = 0; k < cell.x.size(); ++k) cx += cell.x[k] / cell.x.size(), cy += cell.y[k] / cell.y.size();
+    if (std::abs(cx) > 0.8 * panel.x_max || std::abs(cy) > 0.8 * panel.y_max) continue;  // away from the frame
+    const render::Rgb got = png.image.rgb(static_cast<int>(f.page_x(cx) * px_per_mm),
+                                          static_cast<int>(f.page_y(cy) * px_per_mm));
+    const render::Rgb want =
+        render::colour_at(*fig.scale.map, std::clamp((cell.value - fig.scale.lo) / (fig.scale.hi - fig.scale.lo), 0.0, 1.0));
+    EXPECT_LE(std::abs(got.r - want.r) + std::abs(got.g - want.g) + std::abs(got.b - want.b), 6)
+        << "cell at (" << cx << ", " << cy << ") value " << cell.value;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10u);
 }
 
 TEST(Figures, SchematicPicksTheSourceAsThePerturbStageDoes) {
