@@ -13,6 +13,24 @@ endif()
 option(GREENPACK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GREENPACK_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
+# Python: Debian's interpreter (the one with python3-numpy, python3-h5py and python3-pytest)
+# rather than whatever python3 comes first on PATH (often a pyenv shim without them);
+# -DPython3_EXECUTABLE=... picks another. The module and the pytest suite use the same one.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the module and its tests")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_Development.Module_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_Development.Module_FOUND AND pybind11_FOUND)
+  set(greenpack_python_default ON)
+else()
+  set(greenpack_python_default OFF)
+endif()
+option(GREENPACK_BUILD_PYTHON "Build the Python module greenpack (pybind11; on when Python and pybind11 are found)"
+       ${greenpack_python_default})
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Same bits on every x86-64 machine (determinism is a product promise, docs/ARCHITECTURE.md):
 # a * b + c is never contracted into an FMA, so the instruction set changes the speed of the

@@ -9,6 +9,10 @@ add_library(greenpack_pipeline STATIC
   io/response_file.cpp
   io/results_file.cpp
   io/parameter_record.cpp
+  io/particle_export.cpp
+  io/export_extxyz.cpp
+  io/export_lammps_dump.cpp
+  io/export_xdmf.cpp
   figures/figures.cpp
   figures/figure_common.cpp
   figures/figure_schematic.cpp
@@ -24,6 +28,7 @@ add_library(greenpack_pipeline STATIC
   cli/respond_command.cpp
   cli/run_command.cpp
   cli/inspect_command.cpp
+  cli/export_command.cpp
   workflow/accuracy.cpp
   workflow/derived_sizes.cpp
   workflow/names.cpp

@@ -10,8 +10,10 @@ packages=(
   libgtest-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libplplot-dev plplot-driver-cairo
+  python3-dev pybind11-dev python3-numpy python3-h5py python3-pytest
 )
-# The peer used by the benchmarks only; tests never need it.
+# The peer used by the benchmarks, and by the export test that reads a LAMMPS dump back in
+# LAMMPS itself (skipped where lmp is not installed).
 if [[ "${GREENPACK_WITH_LAMMPS:-0}" == 1 ]]; then packages+=(lammps); fi
 
 missing=()

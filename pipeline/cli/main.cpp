@@ -8,6 +8,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/common_options.hpp"
+#include "cli/export_command.hpp"
 #include "cli/inspect_command.hpp"
 #include "cli/packing_command.hpp"
 #include "cli/render_command.hpp"
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   gp::cli::add_run_command(app);
   gp::cli::add_inspect_command(app);
   gp::cli::add_render_command(app);
+  gp::cli::add_export_command(app);
   gp::cli::add_global_options(app, threads);
 
   try {

@@ -1,7 +1,6 @@
 #include "workflow/parameters.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -271,13 +270,6 @@ std::vector<ParameterSpec> make_table() {
 
 // ---- text ----------------------------------------------------------------------------------
 
-// The shortest text that reads back as v: what the user typed (0.9900000000000001, not 0.99).
-std::string shortest(double v) {
-  char buf[64];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, end) : format_number(v);
-}
-
 std::string hex(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%a", v);
@@ -427,7 +419,7 @@ std::optional<RangeProblem> range_problem(const ParameterSpec& p, const Paramete
     }
     case T::number: {
       const double v = std::get<double>(value);
-      return problem("", number_problem(p.range, v, shortest(v), box));
+      return problem("", number_problem(p.range, v, shortest_number(v), box));
     }
     case T::boolean: return std::nullopt;
     case T::choice: return problem("", choice_problem(p, std::get<std::string>(value)));
@@ -439,7 +431,7 @@ std::optional<RangeProblem> range_problem(const ParameterSpec& p, const Paramete
       const auto& v = std::get<std::vector<double>>(value);
       if (v.empty()) return problem("", "must not be empty");
       for (std::size_t i = 0; i < v.size(); ++i)
-        if (auto q = problem("[" + std::to_string(i) + "]", number_problem(p.range, v[i], shortest(v[i]), box)))
+        if (auto q = problem("[" + std::to_string(i) + "]", number_problem(p.range, v[i], shortest_number(v[i]), box)))
           return q;
       return duplicate_problem(v);
     }
