@@ -61,9 +61,19 @@ find_package(tomlplusplus REQUIRED)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/pipeline/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/greenpack/version.hpp @ONLY)
 
+# The extension links the static libraries into a shared object: they must be position
+# independent (it changes addressing, not arithmetic: the same bits). Tests and benchmarks
+# need not be.
+if(GREENPACK_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 add_subdirectory(kernels)
 add_subdirectory(render)
 add_subdirectory(pipeline)
+if(GREENPACK_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE OFF)
 
 if(GREENPACK_BUILD_TESTS)
   enable_testing()

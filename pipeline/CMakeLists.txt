@@ -10,6 +10,9 @@ add_library(greenpack_pipeline STATIC
   io/results_file.cpp
   io/parameter_record.cpp
   io/particle_export.cpp
+  io/particle_import.cpp
+  io/import_lammps_data.cpp
+  io/import_extxyz.cpp
   io/export_extxyz.cpp
   io/export_lammps_dump.cpp
   io/export_xdmf.cpp

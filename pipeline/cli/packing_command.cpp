@@ -46,15 +46,8 @@ nlohmann::json packing_json(const RelaxedPacking& rp, const std::string& out) {
 }
 
 void run(const PackingOptions& o) {
-  Workflow w;
-  BoxContext box;
-  o.flags->apply(w, *accuracy_preset(w.accuracy), box);  // cells first: --remove's bound is N
-  box.sites = w.packing.sites();
-  o.flags->apply(w, *accuracy_preset(w.accuracy), box);
-  const PackingSpec& spec = w.packing;
-  const std::string context = "cells " + std::to_string(spec.cells) + ", remove " + std::to_string(spec.remove) +
-                              ", seed " + std::to_string(spec.seed);
-  const RelaxedPacking rp = make_relaxed_packing(spec, context);
+  const PackingSpec spec = packing_spec(*o.flags);
+  const RelaxedPacking rp = make_relaxed_packing(spec, packing_context(spec));
   if (!o.out.empty()) io::write_packing_file(o.out, rp);
   const nlohmann::json j = packing_json(rp, o.out);
   if (o.json)
@@ -64,6 +57,20 @@ void run(const PackingOptions& o) {
 }
 
 }  // namespace
+
+PackingSpec packing_spec(const ParameterFlags& flags) {
+  Workflow w;
+  BoxContext box;
+  flags.apply(w, *accuracy_preset(w.accuracy), box);  // cells first: --remove's bound is N
+  box.sites = w.packing.sites();
+  flags.apply(w, *accuracy_preset(w.accuracy), box);
+  return w.packing;
+}
+
+std::string packing_context(const PackingSpec& spec) {
+  return "cells " + std::to_string(spec.cells) + ", remove " + std::to_string(spec.remove) + ", seed " +
+         std::to_string(spec.seed);
+}
 
 void add_packing_command(CLI::App& app) {
   auto opts = std::make_shared<PackingOptions>();

@@ -62,27 +62,7 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& out) {
 
 void run(RespondOptions& o) {
   const RelaxedPacking rp = io::read_packing_file(o.packing);
-  // The response parameters by the rules of a workflow's (workflows/README.md): flags as given,
-  // the others from the preset (--accuracy, default "default") or their defaults, ranges
-  // relative to this packing's box, the re-relaxation tolerance by the one rule of `run`.
-  Workflow w;
-  w.packing = rp.spec;
-  if (const auto a = o.flags->value("accuracy")) w.accuracy = std::get<std::string>(*a);
-  const ParameterSpec& accuracy = *find_parameter("accuracy");
-  check_range(accuracy, w.accuracy, {}, o.flags->origin("accuracy"));
-  const AccuracyPreset preset = *accuracy_preset(w.accuracy);
-  BoxContext box;
-  box.L = rp.packing.box.L;
-  box.L_of = "the packing's box";
-  box.sites = rp.spec.sites();
-  o.flags->apply(w, preset, box);
-  w.response.fire = rp.spec.fire;
-  w.response.fire.skin = std::get<double>(default_value(*find_parameter("relax.skin"), preset));
-  ToleranceInputs tolerances{std::nullopt, o.flags->origin("perturb.f_tol"), {o.packing, "f_tol"}, "the packing's f_tol"};
-  if (const auto f = o.flags->value("perturb.f_tol")) tolerances.rerelax = std::get<double>(*f);
-  resolve_response_tolerances(w, preset, tolerances);
-  check_response_sizes(w.response, {rp.packing.box.L}, [&](std::string_view key) { return o.flags->origin(key); });
-  const ResponseSpec& spec = w.response;
+  const ResponseSpec spec = response_spec(*o.flags, rp, o.packing);
   const ResponseResult result = compute_response(rp, spec, o.packing);
   if (!o.out.empty()) io::write_response_file(o.out, result, spec, rp, o.packing);
   const nlohmann::json j = summary_json(result, o.out);
@@ -100,6 +80,30 @@ void run(RespondOptions& o) {
 }
 
 }  // namespace
+
+ResponseSpec response_spec(const ParameterFlags& flags, const RelaxedPacking& rp, const std::string& packing_path) {
+  // The response parameters by the rules of a workflow's (workflows/README.md): flags as given,
+  // the others from the preset (--accuracy, default "default") or their defaults, ranges
+  // relative to this packing's box, the re-relaxation tolerance by the one rule of `run`.
+  Workflow w;
+  w.packing = rp.spec;
+  if (const auto a = flags.value("accuracy")) w.accuracy = std::get<std::string>(*a);
+  const ParameterSpec& accuracy = *find_parameter("accuracy");
+  check_range(accuracy, w.accuracy, {}, flags.origin("accuracy"));
+  const AccuracyPreset preset = *accuracy_preset(w.accuracy);
+  BoxContext box;
+  box.L = rp.packing.box.L;
+  box.L_of = "the packing's box";
+  box.sites = rp.spec.sites();
+  flags.apply(w, preset, box);
+  w.response.fire = rp.spec.fire;
+  w.response.fire.skin = std::get<double>(default_value(*find_parameter("relax.skin"), preset));
+  ToleranceInputs tolerances{std::nullopt, flags.origin("perturb.f_tol"), {packing_path, "f_tol"}, "the packing's f_tol"};
+  if (const auto f = flags.value("perturb.f_tol")) tolerances.rerelax = std::get<double>(*f);
+  resolve_response_tolerances(w, preset, tolerances);
+  check_response_sizes(w.response, {rp.packing.box.L}, [&](std::string_view key) { return flags.origin(key); });
+  return w.response;
+}
 
 void add_respond_command(CLI::App& app) {
   auto o = std::make_shared<RespondOptions>();

@@ -1,0 +1,141 @@
+// Packings: build (the FCC + vacancy protocol, the CLI's `packing`), load, save, relax any
+// positions, and NumPy views of positions (N x 3) and diameters (N) on the C++ arrays.
+#include "bindings.hpp"
+#include "cli/packing_command.hpp"
+#include "io/import_extxyz.hpp"
+#include "io/import_lammps_data.hpp"
+#include "io/packing_file.hpp"
+
+namespace gp::python {
+namespace {
+
+using PackingPtr = std::shared_ptr<RelaxedPacking>;
+
+py::dict stats_dict(const RelaxedPacking& rp) {
+  const ContactStats& s = rp.stats;
+  py::dict d;
+  d["N"] = rp.packing.size();
+  d["L"] = rp.packing.box.L;
+  d["phi"] = rp.packing.packing_fraction();
+  d["contacts"] = s.contacts;
+  d["z"] = s.z;
+  d["z_nr"] = s.z_nr;
+  d["rattlers"] = s.rattlers;
+  d["f_av"] = s.f_av;
+  d["mean_overlap"] = s.mean_overlap;
+  d["max_overlap"] = s.max_overlap;
+  d["max_force"] = rp.relax.final.max_force;
+  d["energy"] = rp.relax.final.energy;
+  d["iterations"] = rp.relax.iterations;
+  return d;
+}
+
+PackingPtr make_packing(std::optional<int> threads, const py::kwargs& kwargs) {
+  const CommandFlags flags(packing_command, kwargs, "make_packing");
+  const PackingSpec spec = cli::packing_spec(flags.flags());
+  const ThreadCap cap(threads);
+  py::gil_scoped_release unlocked;
+  return std::make_shared<RelaxedPacking>(make_relaxed_packing(spec, cli::packing_context(spec)));
+}
+
+// Relaxes any packing in a periodic cube with the settings of `packing` (k, f_tol, max_steps,
+// skin, newton_below); one that is not from the FCC protocol gets slab 1 d in its maps.
+PackingPtr relax_any(Packing p, std::optional<int> threads, const py::kwargs& kwargs, const char* function) {
+  for (const char* key : {"cells", "remove", "seed", "phi"})
+    if (kwargs.contains(key))
+      throw std::invalid_argument(std::string(function) + ": '" + key + "' belongs to make_packing");
+  const CommandFlags flags(packing_command, kwargs, function);
+  PackingSpec spec = cli::packing_spec(flags.flags());
+  // Not a lattice: one cell of 4 sites, all "removed" (slab_for's rule then gives 1 d).
+  spec.cells = 1;
+  spec.remove = spec.sites();
+  const ThreadCap cap(threads);
+  py::gil_scoped_release unlocked;
+  return std::make_shared<RelaxedPacking>(relax_packing(std::move(p), spec, function));
+}
+
+PackingPtr relax(const py::handle& positions, const py::handle& diameters, double L, std::optional<int> threads,
+                 const py::kwargs& kwargs) {
+  Packing p;
+  p.box.L = L;
+  p.positions = as_vector(positions, 3, "positions");
+  p.diameters = as_vector(diameters, 0, "diameters");
+  return relax_any(std::move(p), threads, kwargs, "relax");
+}
+
+// A foreign packing file, by its extension: LAMMPS data (.data, .lmp) or extended XYZ (.xyz,
+// .extxyz).
+Packing read_foreign(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext == ".data" || ext == ".lmp") return io::read_lammps_data(path);
+  if (ext == ".xyz" || ext == ".extxyz") return io::read_extxyz(path);
+  throw std::invalid_argument(path.string() + ": import reads LAMMPS data (.data, .lmp) or extended XYZ (.xyz, .extxyz)");
+}
+
+}  // namespace
+
+void bind_packing(py::module_& m) {
+  py::class_<RelaxedPacking, PackingPtr>(m, "Packing",
+                                         "A relaxed packing of soft spheres in a periodic cube [0, L)^3 (lengths in d)")
+      .def_property_readonly(
+          "positions",
+          [](py::object self) {
+            const auto& rp = self.cast<const RelaxedPacking&>();
+            return view(rp.packing.positions.data(), rp.packing.size(), 3, self);
+          },
+          "(N, 3) float64 view (read-only, no copy): centres in [0, L), d")
+      .def_property_readonly(
+          "diameters",
+          [](py::object self) {
+            const auto& rp = self.cast<const RelaxedPacking&>();
+            return view(rp.packing.diameters.data(), rp.packing.size(), 0, self);
+          },
+          "(N,) float64 view (read-only, no copy): diameters, d")
+      .def_property_readonly("L", [](const RelaxedPacking& rp) { return rp.packing.box.L; }, "box side, d")
+      .def_property_readonly("N", [](const RelaxedPacking& rp) { return rp.packing.size(); })
+      .def_property_readonly("k", [](const RelaxedPacking& rp) { return rp.spec.k; }, "spring stiffness")
+      .def_property_readonly("stats", &stats_dict,
+                             "contacts, z, z_nr, rattlers, f_av (k d), overlaps (d), max_force (k d), energy, ...")
+      .def(
+          "save", [](const RelaxedPacking& rp, const std::string& path) { io::write_packing_file(path, rp); },
+          py::arg("path"), "Writes a packing file (greenpack-packing/1, atomically)")
+      .def("__repr__", [](const RelaxedPacking& rp) {
+        return "<greenpack.Packing N=" + std::to_string(rp.packing.size()) + " L=" + std::to_string(rp.packing.box.L) +
+               " z=" + std::to_string(rp.stats.z) + ">";
+      });
+
+  m.def("make_packing", &make_packing, py::kw_only(), py::arg("threads") = py::none(),
+        "Generate, defect and relax one packing: the keywords are the flags of `greenpack packing`\n"
+        "(cells=16, phi=0.742, k=1, remove=0, seed=1, f_tol=1e-13, ...), same defaults, checks and bits.");
+  m.def(
+      "load_packing", [](const std::string& path) { return std::make_shared<RelaxedPacking>(io::read_packing_file(path)); },
+      py::arg("path"), "Reads a packing file (greenpack-packing/1)");
+  m.def(
+      "read_particles",
+      [](const std::string& path) {
+        const Packing p = read_foreign(path);
+        py::dict d;
+        py::array_t<double> pos({p.size(), std::size_t{3}});
+        std::copy(p.positions.begin(), p.positions.end(), pos.mutable_data());
+        d["positions"] = pos;
+        d["diameters"] = copy_of(p.diameters);
+        d["L"] = p.box.L;
+        return d;
+      },
+      py::arg("path"),
+      "The particles of a LAMMPS data (.data, .lmp) or extended XYZ (.xyz, .extxyz) file, checked:\n"
+      "{'positions': (N, 3) wrapped into [0, L), 'diameters': (N,), 'L'} (docs/FORMAT.md, 'Imports')");
+  m.def(
+      "import_packing",
+      [](const std::string& path, std::optional<int> threads, const py::kwargs& kwargs) {
+        return relax_any(read_foreign(path), threads, kwargs, "import_packing");
+      },
+      py::arg("path"), py::kw_only(), py::arg("threads") = py::none(),
+      "read_particles, then relax (keywords as relax): a foreign packing ready for respond");
+  m.def("relax", &relax, py::arg("positions"), py::arg("diameters"), py::arg("L"), py::kw_only(),
+        py::arg("threads") = py::none(),
+        "Relax any packing (positions (N, 3) in [0, L), diameters (N,), box side L) with FIRE 2.0;\n"
+        "keywords: k, f_tol, max_steps, skin, newton_below as in `greenpack packing`.");
+}
+
+}  // namespace gp::python

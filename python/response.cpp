@@ -1,0 +1,171 @@
+// Response: linear and nonlinear (the CLI's `respond`: every source it offers), per run the
+// displacement (N x 3) and stress change (N x 6, xx yy zz xy xz yz) as NumPy views, contacts
+// broken and made, maps and profiles; saving as a response file; export for visualisers.
+#include "bindings.hpp"
+#include "cli/respond_command.hpp"
+#include "io/export_extxyz.hpp"
+#include "io/export_lammps_dump.hpp"
+#include "io/export_xdmf.hpp"
+#include "io/particle_export.hpp"
+#include "io/response_file.hpp"
+
+namespace gp::python {
+namespace {
+
+struct Response {
+  std::shared_ptr<RelaxedPacking> packing;
+  std::string packing_path;  // where it was read from, for the file's provenance and messages
+  ResponseSpec spec;
+  ResponseResult result;
+};
+
+py::dict map_dict(const StressMap& m) {
+  py::dict d;
+  py::array_t<double> value({m.nv, m.nu}), weight({m.nv, m.nu});
+  std::copy(m.value.begin(), m.value.end(), value.mutable_data());
+  std::copy(m.weight.begin(), m.weight.end(), weight.mutable_data());
+  std::vector<double> u(m.nu), v(m.nv);
+  for (std::size_t i = 0; i < m.nu; ++i) u[i] = m.u_centre(i);
+  for (std::size_t j = 0; j < m.nv; ++j) v[j] = m.v_centre(j);
+  d["value"] = value;  // (nv, nu), k/d, NaN where empty
+  d["weight"] = weight;
+  d["u"] = copy_of(u);  // pixel centres, d
+  d["v"] = copy_of(v);
+  return d;
+}
+
+py::dict profile_dict(const Profile1D& p) {
+  py::dict d;
+  d["x"] = copy_of(p.x);
+  d["value"] = copy_of(p.value);
+  d["weight"] = copy_of(p.weight);
+  return d;
+}
+
+py::list depths_list(const ResponseRun& run) {
+  static const char* face_names[6] = {"px", "mx", "py", "my", "pz", "mz"};
+  py::list out;
+  for (const DepthMaps& dm : run.depths) {
+    py::dict d, faces;
+    d["depth"] = dm.depth;
+    d["mean"] = map_dict(dm.mean);
+    for (std::size_t f = 0; f < 6; ++f) faces[face_names[f]] = map_dict(dm.faces[f]);
+    d["faces"] = faces;
+    d["cut"] = profile_dict(dm.cut);
+    d["radial"] = profile_dict(dm.radial);
+    out.append(d);
+  }
+  return out;
+}
+
+std::shared_ptr<Response> respond(std::shared_ptr<RelaxedPacking> packing, const std::string& packing_path,
+                                  std::optional<int> threads, const py::kwargs& kwargs) {
+  const CommandFlags flags(respond_command, kwargs, "respond");
+  auto r = std::make_shared<Response>();
+  r->packing = std::move(packing);
+  r->packing_path = packing_path;
+  r->spec = cli::response_spec(flags.flags(), *r->packing, packing_path);
+  const ThreadCap cap(threads);
+  py::gil_scoped_release unlocked;
+  r->result = compute_response(*r->packing, r->spec, packing_path);
+  return r;
+}
+
+io::ParticleTable table_of(const Response& r, std::size_t run) {
+  if (run >= r.result.runs.size())
+    throw std::invalid_argument("run " + std::to_string(run) + " asked for, the response has " +
+                                std::to_string(r.result.runs.size()));
+  return io::particle_table(*r.packing, &r.result.runs[run], r.result.sources, "response run " + std::to_string(run));
+}
+
+// The exporters by the names of `greenpack export --format`.
+void write_table(const io::ParticleTable& t, const std::string& path, const std::string& format) {
+  if (format == "extxyz")
+    io::write_extxyz(path, t);
+  else if (format == "xdmf")
+    io::write_xdmf(path, t);
+  else if (format == "lammps-dump")
+    io::write_lammps_dump(path, t);
+  else
+    throw std::invalid_argument("export: format '" + format + "' is not one of extxyz, xdmf, lammps-dump");
+}
+
+}  // namespace
+
+void bind_response(py::module_& m) {
+  py::class_<ResponseRun>(m, "ResponseRun", "One (method, delta_d) of a response")
+      .def_property_readonly("method", [](const ResponseRun& r) { return to_string(r.method); })
+      .def_readonly("delta_d", &ResponseRun::delta_d, "source inflation, d")
+      .def_readonly("F", &ResponseRun::force, "force scale k delta_d / 2, k d")
+      .def_property_readonly(
+          "displacement",
+          [](py::object self) {
+            const auto& r = self.cast<const ResponseRun&>();
+            return view(r.displacement.data(), r.stress.size(), 3, self);
+          },
+          "(N, 3) float64 view: displacement of each particle, d")
+      .def_property_readonly(
+          "stress",
+          [](py::object self) {
+            const auto& r = self.cast<const ResponseRun&>();
+            return view(r.stress.empty() ? nullptr : r.stress.front().data(), r.stress.size(), 6, self);
+          },
+          "(N, 6) float64 view: per-particle stress change xx, yy, zz, xy, xz, yz, k/d")
+      .def_readonly("iterations", &ResponseRun::iterations)
+      .def_readonly("residual", &ResponseRun::residual)
+      .def_readonly("contacts_broken", &ResponseRun::contacts_broken)
+      .def_readonly("contacts_made", &ResponseRun::contacts_made)
+      .def_readonly("max_displacement", &ResponseRun::max_displacement)
+      .def_property_readonly("depths", &depths_list,
+                             "per depth: depth, mean map, faces (px ... mz), cut and radial profiles (sigma h^2 / F)")
+      .def_property_readonly("side", [](const ResponseRun& r) { return map_dict(r.side); }, "side view, k/d");
+
+  py::class_<Response, std::shared_ptr<Response>>(m, "Response", "The stress response of one packing")
+      .def_property_readonly("source", [](const Response& r) { return r.result.centre; }, "central source index")
+      .def_property_readonly("sources", [](const Response& r) { return r.result.sources; }, "inflated particles")
+      .def_property_readonly("slab", [](const Response& r) { return r.result.slab; }, "slab thickness used, d")
+      .def_property_readonly("packing", [](const Response& r) { return r.packing; })
+      .def_property_readonly(
+          "runs",
+          [](py::object self) {
+            auto& r = self.cast<Response&>();
+            py::list out;
+            for (const ResponseRun& run : r.result.runs)
+              out.append(py::cast(&run, py::return_value_policy::reference_internal, self));
+            return out;
+          },
+          "ResponseRun per (method, delta_d), methods outer")
+      .def(
+          "save",
+          [](const Response& r, const std::string& path) {
+            io::write_response_file(path, r.result, r.spec, *r.packing, r.packing_path);
+          },
+          py::arg("path"), "Writes a response file (greenpack-response/1)")
+      .def(
+          "export",
+          [](const Response& r, const std::string& path, const std::string& format, std::size_t run) {
+            write_table(table_of(r, run), path, format);
+          },
+          py::arg("path"), py::arg("format"), py::arg("run") = 0,
+          "Writes run `run` for a visualiser: format extxyz, xdmf or lammps-dump (as `greenpack export`)");
+
+  m.def("respond", &respond, py::arg("packing"), py::kw_only(), py::arg("packing_path") = "packing",
+        py::arg("threads") = py::none(),
+        "The stress response of a packing: the keywords are the flags of `greenpack respond`\n"
+        "(method='linear'|'nonlinear'|'both', delta_d=[1e-4], radius=0, depths=[...], accuracy=...),\n"
+        "same defaults, checks and bits. packing_path names the packing in messages and files.");
+  m.def(
+      "export",
+      [](const std::string& file, const std::string& path, const std::string& format, std::size_t run,
+         const std::string& packing) { write_table(io::particle_table_of_file(file, run, packing), path, format); },
+      py::arg("file"), py::arg("path"), py::arg("format"), py::arg("run") = 0, py::arg("packing") = "",
+      "`greenpack export FILE --format FORMAT --out PATH [--run R] [--packing P]` from Python");
+  m.def(
+      "export_packing",
+      [](const RelaxedPacking& rp, const std::string& path, const std::string& format) {
+        write_table(io::particle_table(rp, nullptr, {}, "packing"), path, format);
+      },
+      py::arg("packing"), py::arg("path"), py::arg("format"), "Writes a Packing for a visualiser");
+}
+
+}  // namespace gp::python
