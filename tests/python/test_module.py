@@ -1,6 +1,7 @@
 """The Python module against the command line (same seeds, same bits, same messages) and
 against independent truths (brute-force forces, synthetic profiles, closed-form laws)."""
 import threading
+import time
 
 import h5py
 import numpy as np
@@ -79,13 +80,20 @@ def test_bad_input_raises_the_cli_message():
 
 
 def test_computation_releases_the_gil():
-    ticks = 0
-    worker = threading.Thread(target=lambda: greenpack.make_packing(cells=5, remove=50, threads=1))
+    # While a relaxation runs in a worker thread, this thread keeps running: the longest pause
+    # between its steps stays far below the relaxation's time (holding the GIL, it would be all of it).
+    done = []
+    worker = threading.Thread(target=lambda: done.append(greenpack.make_packing(cells=6, remove=60, threads=1)))
+    start = time.perf_counter()
     worker.start()
+    last, longest = start, 0.0
     while worker.is_alive():
-        ticks += 1
+        now = time.perf_counter()
+        longest, last = max(longest, now - last), now
     worker.join()
-    assert ticks > 10000  # the interpreter ran on while the packing relaxed
+    elapsed = time.perf_counter() - start
+    assert done and elapsed > 0.03
+    assert longest < 0.25 * elapsed, (longest, elapsed)
 
 
 def brute_force_max_force(pos, diam, L, k=1.0):
