@@ -1,10 +1,12 @@
-// Analysis on arrays: the peak features of a central cut (as `respond` and `run` report them),
-// line and power-law fits W(h) = A h^p, and the Boussinesq and convection-wave laws.
+// Analysis on arrays, by the functions `respond` and `run` use (pipeline/analysis/): the peak
+// shapes and widths of a central cut above a baseline, line and power-law fits of W(h) with the
+// exponent's significance, convection-wave fits, and the Boussinesq and convection-wave laws.
 #include "analysis/boussinesq.hpp"
 #include "analysis/convection_wave.hpp"
+#include "analysis/convection_wave_fit.hpp"
 #include "analysis/fits.hpp"
+#include "analysis/peaks.hpp"
 #include "bindings.hpp"
-#include "run/ensemble.hpp"
 
 namespace gp::python {
 namespace {
@@ -17,64 +19,155 @@ analysis::Profile profile_of(const py::handle& x, const py::handle& value, const
   return p;
 }
 
+py::dict peak_dict(const analysis::Peak& p) {
+  py::dict d;
+  d["x"] = p.x;
+  d["height"] = p.height;
+  d["left"] = p.left;
+  d["right"] = p.right;
+  d["fwhm"] = p.fwhm;
+  d["inner_edge_at_dip"] = p.inner_edge_at_dip;
+  return d;
+}
+
+py::dict peaks_dict(const analysis::PeakAnalysis& a) {
+  py::dict d;
+  d["shape"] = std::string(analysis::to_string(a.shape));
+  py::list maxima;
+  for (const analysis::Peak& p : a.maxima) maxima.append(peak_dict(p));
+  d["maxima"] = maxima;
+  d["W"] = a.width;
+  d["delta_r_peak"] = a.dip ? a.separation() : NAN;
+  d["dip"] = a.dip ? py::object(py::make_tuple(a.dip->x, a.dip->height)) : py::object(py::none());
+  d["baseline"] = a.baseline;
+  d["axis_distance"] = a.axis_distance;
+  d["note"] = a.note;
+  return d;
+}
+
+py::dict line_dict(const analysis::LineFit& f) {
+  py::dict d;
+  d["intercept"] = f.intercept;
+  d["slope"] = f.slope;
+  d["intercept_error"] = f.intercept_error;
+  d["slope_error"] = f.slope_error;
+  d["residual_norm"] = f.residual_norm;
+  d["dof"] = f.dof;
+  return d;
+}
+
+py::dict exponent_test_dict(const analysis::ExponentTest& t) {
+  py::dict d;
+  d["target"] = t.target;
+  d["t"] = t.t;
+  d["p_value"] = t.p_value;
+  d["dof"] = t.dof;
+  d["verdict"] = t.verdict;
+  return d;
+}
+
+py::dict power_dict(const analysis::PowerLawFit& f) {
+  py::dict d;
+  d["prefactor"] = f.prefactor;
+  d["exponent"] = f.exponent;
+  d["prefactor_error"] = f.prefactor_error;
+  d["exponent_error"] = f.exponent_error;
+  d["residual_norm"] = f.residual_norm;
+  d["dof"] = f.dof;
+  d["against_1"] = exponent_test_dict(analysis::test_exponent(f, 1.0));
+  d["against_half"] = exponent_test_dict(analysis::test_exponent(f, 0.5));
+  return d;
+}
+
+py::dict cw_dict(const analysis::CwFit& f) {
+  py::dict d;
+  d["c_prime"] = f.c_prime;
+  d["omega"] = f.omega;
+  d["amplitude"] = f.amplitude;
+  d["c_prime_error"] = f.c_prime_error;
+  d["omega_error"] = f.omega_error;
+  d["amplitude_error"] = f.amplitude_error;
+  d["residual_norm"] = f.residual_norm;
+  d["samples"] = f.samples;
+  d["iterations"] = f.iterations;
+  d["converged"] = f.converged;
+  d["well_determined"] = analysis::well_determined(f);
+  d["status"] = f.status;
+  return d;
+}
+
+// The option words of the convection-wave fit, as the keywords spell them.
+analysis::CwFitOptions cw_options(const std::string& amplitude, const std::string& weighting, double kernel_width) {
+  analysis::CwFitOptions o;
+  if (amplitude == "fixed")
+    o.amplitude = analysis::CwAmplitude::fixed_by_force;
+  else if (amplitude == "free")
+    o.amplitude = analysis::CwAmplitude::free;
+  else
+    throw std::invalid_argument("fit_convection_wave: amplitude '" + amplitude + "' is not one of fixed, free");
+  if (weighting == "uniform")
+    o.weighting = analysis::CwWeighting::uniform;
+  else if (weighting == "peak")
+    o.weighting = analysis::CwWeighting::peak;
+  else if (weighting == "positive")
+    o.weighting = analysis::CwWeighting::positive;
+  else
+    throw std::invalid_argument("fit_convection_wave: weighting '" + weighting +
+                                "' is not one of uniform, peak, positive");
+  o.kernel_width = kernel_width;
+  return o;
+}
+
 }  // namespace
 
 void bind_analysis(py::module_& m) {
   m.def(
       "cut_features",
-      [](const py::handle& x, const py::handle& value) {
-        Profile1D cut;
-        cut.x = as_vector(x, 0, "x");
-        cut.value = as_vector(value, 0, "value");
-        if (cut.value.size() != cut.x.size()) throw std::invalid_argument("cut_features: x and value differ in length");
-        cut.weight.assign(cut.x.size(), 1.0);
-        const CutFeatures f = cut_features(cut);
-        py::dict d;
-        d["shape"] = f.shape;
-        d["note"] = f.note;
-        d["peak_x"] = copy_of(f.peak_x);
-        d["peak_height"] = copy_of(f.peak_height);
-        d["peak_fwhm"] = copy_of(f.peak_fwhm);
-        d["W"] = f.width;
-        d["delta_r_peak"] = f.delta_r_peak;
-        return d;
+      [](const py::handle& x, const py::handle& value, double h, double baseline, double axis_fraction,
+         double comparable_fraction, double dip_fraction) {
+        const analysis::Profile p = profile_of(x, value, py::none());
+        return peaks_dict(analysis::analyse_peaks(p, h, baseline, {axis_fraction, comparable_fraction, dip_fraction}));
       },
-      py::arg("x"), py::arg("value"),
-      "Peak features of a central cut (x in d, value e.g. sigma h^2 / F): shape 'single', 'double' or\n"
-      "'undetermined' (with note), peak_x, peak_height, peak_fwhm, W and delta_r_peak (NaN unless double)");
+      py::arg("x"), py::arg("value"), py::arg("h"), py::kw_only(), py::arg("baseline") = 0.0,
+      py::arg("axis_fraction") = analysis::PeakOptions{}.axis_fraction,
+      py::arg("comparable_fraction") = analysis::PeakOptions{}.comparable_fraction,
+      py::arg("dip_fraction") = analysis::PeakOptions{}.dip_fraction,
+      "Peak analysis of a central cut at depth h (x in d, ascending; value e.g. sigma h^2 / F) above\n"
+      "`baseline` (docs/analysis.md 'Peak shapes'): shape 'single', 'double', 'one-sided' or\n"
+      "'irregular', maxima (x, height, left, right, fwhm), W, delta_r_peak (NaN unless double), dip.\n"
+      "A profile that cannot be analysed raises ComputationError with the reason.");
   m.def(
       "fit_power_law",
       [](const py::handle& h, const py::handle& value, const py::handle& error) {
-        const analysis::PowerLawFit f = analysis::fit_power_law(profile_of(h, value, error));
-        py::dict d;
-        d["prefactor"] = f.prefactor;
-        d["exponent"] = f.exponent;
-        d["prefactor_error"] = f.prefactor_error;
-        d["exponent_error"] = f.exponent_error;
-        d["residual_norm"] = f.residual_norm;
-        d["dof"] = f.dof;
-        return d;
+        return power_dict(analysis::fit_power_law(profile_of(h, value, error)));
       },
-      py::arg("h"), py::arg("value"), py::arg("error") = py::none(), "value = A h^p by least squares in logarithms");
+      py::arg("h"), py::arg("value"), py::arg("error") = py::none(),
+      "value = A h^p by least squares in logarithms, with the significance of p against 1 and 1/2\n"
+      "(t distribution, the fit's degrees of freedom): against_1, against_half");
   m.def(
       "fit_line",
       [](const py::handle& h, const py::handle& value, const py::handle& error) {
-        const analysis::LineFit f = analysis::fit_line(profile_of(h, value, error));
-        py::dict d;
-        d["intercept"] = f.intercept;
-        d["slope"] = f.slope;
-        d["intercept_error"] = f.intercept_error;
-        d["slope_error"] = f.slope_error;
-        d["residual_norm"] = f.residual_norm;
-        d["dof"] = f.dof;
-        return d;
+        return line_dict(analysis::fit_line(profile_of(h, value, error)));
       },
       py::arg("h"), py::arg("value"), py::arg("error") = py::none(), "value = a + b h by least squares");
+  m.def(
+      "fit_convection_wave",
+      [](const py::handle& x, const py::handle& value, double h, double force, const py::handle& error,
+         const std::string& amplitude, const std::string& weighting, double kernel_width) {
+        return cw_dict(analysis::fit_convection_wave(profile_of(x, value, error), h, force,
+                                                     cw_options(amplitude, weighting, kernel_width)));
+      },
+      py::arg("x"), py::arg("value"), py::arg("h"), py::arg("F"), py::kw_only(), py::arg("error") = py::none(),
+      py::arg("amplitude") = "fixed", py::arg("weighting") = "uniform", py::arg("kernel_width") = 0.0,
+      "Convection-wave fit of one profile sigma(x) (k/d, not rescaled) at depth h with source force F:\n"
+      "c', omega (and A with amplitude='free'), their errors, converged, well_determined, status.\n"
+      "kernel_width: the Gaussian width the profile was coarse-grained with, d.");
   m.def("boussinesq_stress", py::vectorize(&analysis::boussinesq_stress), py::arg("r"), py::arg("h"), py::arg("F"),
         "Boussinesq normal stress 3 F h^3 / (2 pi (h^2 + r^2)^(5/2)) of an isotropic half space, k/d");
   m.def("convection_wave_stress", py::vectorize(&analysis::convection_wave_stress), py::arg("r"), py::arg("h"),
-        py::arg("amplitude"), py::arg("c_prime"), py::arg("omega"),
-        "The 3D convection-wave profile (PROTOCOL.md 'Profiles and fits') with free amplitude");
+        py::arg("amplitude"), py::arg("c_prime"), py::arg("omega"), py::arg("kernel_width") = 0.0,
+        "The 3D convection-wave profile (docs/analysis.md) with amplitude A, smoothed by a Gaussian of\n"
+        "width kernel_width (d; 0: the form itself), k/d");
 }
 
 }  // namespace gp::python

@@ -2,9 +2,7 @@
 // positions, and NumPy views of positions (N x 3) and diameters (N) on the C++ arrays.
 #include "bindings.hpp"
 #include "cli/packing_command.hpp"
-#include "io/import_extxyz.hpp"
-#include "io/import_lammps_data.hpp"
-#include "io/packing_file.hpp"
+#include "io/import_packing.hpp"
 
 namespace gp::python {
 namespace {
@@ -46,9 +44,7 @@ PackingPtr relax_any(Packing p, std::optional<int> threads, const py::kwargs& kw
       throw std::invalid_argument(std::string(function) + ": '" + key + "' belongs to make_packing");
   const CommandFlags flags(packing_command, kwargs, function);
   PackingSpec spec = cli::packing_spec(flags.flags());
-  // Not a lattice: one cell of 4 sites, all "removed" (slab_for's rule then gives 1 d).
-  spec.cells = 1;
-  spec.remove = spec.sites();
+  io::mark_imported(spec, p);
   const ThreadCap cap(threads);
   py::gil_scoped_release unlocked;
   return std::make_shared<RelaxedPacking>(relax_packing(std::move(p), spec, function));
@@ -61,15 +57,6 @@ PackingPtr relax(const py::handle& positions, const py::handle& diameters, doubl
   p.positions = as_vector(positions, 3, "positions");
   p.diameters = as_vector(diameters, 0, "diameters");
   return relax_any(std::move(p), threads, kwargs, "relax");
-}
-
-// A foreign packing file, by its extension: LAMMPS data (.data, .lmp) or extended XYZ (.xyz,
-// .extxyz).
-Packing read_foreign(const std::filesystem::path& path) {
-  const std::string ext = path.extension().string();
-  if (ext == ".data" || ext == ".lmp") return io::read_lammps_data(path);
-  if (ext == ".xyz" || ext == ".extxyz") return io::read_extxyz(path);
-  throw std::invalid_argument(path.string() + ": import reads LAMMPS data (.data, .lmp) or extended XYZ (.xyz, .extxyz)");
 }
 
 }  // namespace
@@ -108,12 +95,19 @@ void bind_packing(py::module_& m) {
         "Generate, defect and relax one packing: the keywords are the flags of `greenpack packing`\n"
         "(cells=16, phi=0.742, k=1, remove=0, seed=1, f_tol=1e-13, ...), same defaults, checks and bits.");
   m.def(
-      "load_packing", [](const std::string& path) { return std::make_shared<RelaxedPacking>(io::read_packing_file(path)); },
-      py::arg("path"), "Reads a packing file (greenpack-packing/1)");
+      "load_packing",
+      [](const std::string& path, bool check) {
+        return std::make_shared<RelaxedPacking>(io::read_any_packing(path, {.require_equilibrium = check}));
+      },
+      py::arg("path"), py::kw_only(), py::arg("require_equilibrium") = true,
+      "Reads a packing as `greenpack respond` does: a packing file (greenpack-packing/1), a minimal\n"
+      "HDF5 file (/positions, /diameters, attribute L), LAMMPS data (.data, .lmp) or extended XYZ\n"
+      "(.xyz, .extxyz). Its forces are recomputed; one out of equilibrium at its f_tol (1e-13 for an\n"
+      "imported file) raises FileError unless require_equilibrium=False (then respond(relax=True)).");
   m.def(
       "read_particles",
       [](const std::string& path) {
-        const Packing p = read_foreign(path);
+        const Packing p = io::read_foreign_particles(path);
         py::dict d;
         py::array_t<double> pos({p.size(), std::size_t{3}});
         std::copy(p.positions.begin(), p.positions.end(), pos.mutable_data());
@@ -123,12 +117,13 @@ void bind_packing(py::module_& m) {
         return d;
       },
       py::arg("path"),
-      "The particles of a LAMMPS data (.data, .lmp) or extended XYZ (.xyz, .extxyz) file, checked:\n"
+      "The particles of a minimal HDF5, LAMMPS data (.data, .lmp) or extended XYZ (.xyz, .extxyz) file,\n"
+      "checked: "
       "{'positions': (N, 3) wrapped into [0, L), 'diameters': (N,), 'L'} (docs/FORMAT.md, 'Imports')");
   m.def(
       "import_packing",
       [](const std::string& path, std::optional<int> threads, const py::kwargs& kwargs) {
-        return relax_any(read_foreign(path), threads, kwargs, "import_packing");
+        return relax_any(io::read_foreign_particles(path), threads, kwargs, "import_packing");
       },
       py::arg("path"), py::kw_only(), py::arg("threads") = py::none(),
       "read_particles, then relax (keywords as relax): a foreign packing ready for respond");

@@ -8,6 +8,7 @@
 #include "io/export_xdmf.hpp"
 #include "io/particle_export.hpp"
 #include "io/response_file.hpp"
+#include "run/ensemble.hpp"
 
 namespace gp::python {
 namespace {
@@ -16,6 +17,7 @@ struct Response {
   std::shared_ptr<RelaxedPacking> packing;
   std::string packing_path;  // where it was read from, for the file's provenance and messages
   ResponseSpec spec;
+  Baseline baseline = Baseline::global;  // of the features in `depths` (stress.baseline)
   ResponseResult result;
 };
 
@@ -42,12 +44,26 @@ py::dict profile_dict(const Profile1D& p) {
   return d;
 }
 
+py::dict features_dict(const CutFeatures& f) {
+  py::dict d;
+  d["shape"] = f.shape;
+  d["peak_x"] = copy_of(f.peak_x);
+  d["peak_height"] = copy_of(f.peak_height);
+  d["peak_fwhm"] = copy_of(f.peak_fwhm);
+  d["W"] = f.width;
+  d["delta_r_peak"] = f.delta_r_peak;
+  d["baseline"] = f.baseline;
+  d["note"] = f.note;
+  return d;
+}
+
 py::list depths_list(const ResponseRun& run) {
   static const char* face_names[6] = {"px", "mx", "py", "my", "pz", "mz"};
   py::list out;
   for (const DepthMaps& dm : run.depths) {
     py::dict d, faces;
     d["depth"] = dm.depth;
+    d["background"] = dm.background;  // k/d
     d["mean"] = map_dict(dm.mean);
     for (std::size_t f = 0; f < 6; ++f) faces[face_names[f]] = map_dict(dm.faces[f]);
     d["faces"] = faces;
@@ -58,15 +74,23 @@ py::list depths_list(const ResponseRun& run) {
   return out;
 }
 
-std::shared_ptr<Response> respond(std::shared_ptr<RelaxedPacking> packing, const std::string& packing_path,
+// As `greenpack respond`; relax=True is --relax (a relaxed copy, the given packing stays as it is).
+std::shared_ptr<Response> respond(std::shared_ptr<RelaxedPacking> packing, const std::string& packing_path, bool relax,
                                   std::optional<int> threads, const py::kwargs& kwargs) {
   const CommandFlags flags(respond_command, kwargs, "respond");
   auto r = std::make_shared<Response>();
-  r->packing = std::move(packing);
+  const Workflow w = cli::respond_workflow(flags.flags(), *packing, packing_path, relax);
   r->packing_path = packing_path;
-  r->spec = cli::response_spec(flags.flags(), *r->packing, packing_path);
+  r->spec = w.response;
+  r->baseline = w.analysis.baseline;
   const ThreadCap cap(threads);
   py::gil_scoped_release unlocked;
+  if (relax) {
+    RelaxedPacking copy = *packing;
+    cli::relax_first(copy, w.packing, packing_path);
+    packing = std::make_shared<RelaxedPacking>(std::move(copy));
+  }
+  r->packing = std::move(packing);
   r->result = compute_response(*r->packing, r->spec, packing_path);
   return r;
 }
@@ -116,8 +140,10 @@ void bind_response(py::module_& m) {
       .def_readonly("contacts_broken", &ResponseRun::contacts_broken)
       .def_readonly("contacts_made", &ResponseRun::contacts_made)
       .def_readonly("max_displacement", &ResponseRun::max_displacement)
-      .def_property_readonly("depths", &depths_list,
-                             "per depth: depth, mean map, faces (px ... mz), cut and radial profiles (sigma h^2 / F)")
+      .def_property_readonly(
+          "depths", &depths_list,
+          "per depth: depth, background (k/d), mean map, faces (px ... mz), cut and radial profiles\n"
+          "(sigma h^2 / F)")
       .def_property_readonly("side", [](const ResponseRun& r) { return map_dict(r.side); }, "side view, k/d");
 
   py::class_<Response, std::shared_ptr<Response>>(m, "Response", "The stress response of one packing")
@@ -135,6 +161,20 @@ void bind_response(py::module_& m) {
             return out;
           },
           "ResponseRun per (method, delta_d), methods outer")
+      .def_property_readonly(
+          "features",
+          [](const Response& r) {
+            py::list runs;
+            for (const ResponseRun& run : r.result.runs) {
+              py::list depths;
+              for (const DepthMaps& dm : run.depths)
+                depths.append(features_dict(cut_features(dm, dm.cut, run.force, r.baseline)));
+              runs.append(depths);
+            }
+            return runs;
+          },
+          "per run, per depth: the central cut's features above the baseline (stress.baseline), as\n"
+          "`respond` reports them: shape, peak_x, peak_height, peak_fwhm, W, delta_r_peak, note")
       .def(
           "save",
           [](const Response& r, const std::string& path) {
@@ -150,10 +190,11 @@ void bind_response(py::module_& m) {
           "Writes run `run` for a visualiser: format extxyz, xdmf or lammps-dump (as `greenpack export`)");
 
   m.def("respond", &respond, py::arg("packing"), py::kw_only(), py::arg("packing_path") = "packing",
-        py::arg("threads") = py::none(),
+        py::arg("relax") = false, py::arg("threads") = py::none(),
         "The stress response of a packing: the keywords are the flags of `greenpack respond`\n"
         "(method='linear'|'nonlinear'|'both', delta_d=[1e-4], radius=0, depths=[...], accuracy=...),\n"
-        "same defaults, checks and bits. packing_path names the packing in messages and files.");
+        "same defaults, checks and bits. packing_path names the packing in messages and files;\n"
+        "relax=True relaxes (a copy of) the packing to its f_tol, or a tighter f_tol, first (--relax).");
   m.def(
       "export",
       [](const std::string& file, const std::string& path, const std::string& format, std::size_t run,

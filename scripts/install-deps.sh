@@ -6,11 +6,13 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libtbb-dev libeigen3-dev libhdf5-dev
-  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  libosmesa6-dev libegl-dev libegl-mesa0 libpng-dev libcairo2-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libplplot-dev plplot-driver-cairo
   python3-dev pybind11-dev python3-numpy python3-h5py python3-pytest
+  libopenmpi-dev openmpi-bin
+  jq hdf5-tools  # the MPI cases compare one-process and multi-rank outputs with jq and h5dump
 )
 # The peer used by the benchmarks, and by the export test that reads a LAMMPS dump back in
 # LAMMPS itself (skipped where lmp is not installed).

@@ -3,12 +3,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include "cli/common_options.hpp"
 #include "io/export_extxyz.hpp"
 #include "io/export_lammps_dump.hpp"
 #include "io/export_xdmf.hpp"
-#include "io/hdf5_file.hpp"
+#include "io/output_path.hpp"
 
 namespace gp::cli {
 namespace {
@@ -27,23 +28,19 @@ std::filesystem::path default_out(const std::string& file, const std::string& fo
   return p.replace_extension(format == "extxyz" ? ".xyz" : format == "xdmf" ? ".xdmf" : ".dump");
 }
 
-// Refuses an output that would replace the file being exported.
-void check_not_input(const std::filesystem::path& out, const std::string& file) {
-  std::error_code ec;
-  if (out == file || std::filesystem::equivalent(out, file, ec))
-    throw std::invalid_argument("--out " + out.string() + ": would overwrite the input file " + file);
-}
-
 void run(const ExportOptions& o) {
   const std::filesystem::path out = o.out.empty() ? default_out(o.file, o.format) : std::filesystem::path(o.out);
-  check_not_input(out, o.file);
+  // Never over an input (the file, or the packing of a response file) nor a non-regular file.
+  std::vector<std::filesystem::path> inputs{o.file};
+  if (!o.packing.empty()) inputs.emplace_back(o.packing);
+  io::check_output_path(out, inputs);
+  if (o.format == "xdmf") io::check_output_path(io::xdmf_data_path(out), inputs);
   const io::ParticleTable table = io::particle_table_of_file(o.file, o.run, o.packing);
   if (o.format == "extxyz") {
     io::write_extxyz(out, table);
   } else if (o.format == "lammps-dump") {
     io::write_lammps_dump(out, table);
   } else {
-    check_not_input(io::xdmf_data_path(out), o.file);
     io::write_xdmf(out, table);
     std::cout << io::xdmf_data_path(out).string() << '\n';
   }

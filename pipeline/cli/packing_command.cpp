@@ -7,7 +7,9 @@
 #include "cli/common_options.hpp"
 #include "cli/parameter_flags.hpp"
 #include "cli/report.hpp"
+#include "io/output_path.hpp"
 #include "io/packing_file.hpp"
+#include "run/interrupt.hpp"
 
 namespace gp::cli {
 namespace {
@@ -46,7 +48,9 @@ nlohmann::json packing_json(const RelaxedPacking& rp, const std::string& out) {
 }
 
 void run(const PackingOptions& o) {
-  const PackingSpec spec = packing_spec(*o.flags);
+  if (!o.out.empty()) io::check_output_path(o.out, {});
+  PackingSpec spec = packing_spec(*o.flags);
+  spec.fire.cancel = &interrupt_flag();
   const RelaxedPacking rp = make_relaxed_packing(spec, packing_context(spec));
   if (!o.out.empty()) io::write_packing_file(o.out, rp);
   const nlohmann::json j = packing_json(rp, o.out);

@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "kernels/core/format.hpp"
-#include "run/run_outputs.hpp"
+#include "io/atomic_file.hpp"
 
 namespace gp::io {
 
@@ -22,7 +22,7 @@ void write_lammps_dump(const std::filesystem::path& path, const ParticleTable& t
       for (std::size_t c = 0; c < f.width(); ++c) s << ' ' << f.text(i, c);
     s << '\n';
   }
-  write_text_atomically(path, s.str());
+  write_file_atomically(path, s.str());
 }
 
 }  // namespace gp::io

@@ -4,7 +4,7 @@
 
 #include "io/hdf5_file.hpp"
 #include "kernels/core/format.hpp"
-#include "run/run_outputs.hpp"
+#include "io/atomic_file.hpp"
 
 namespace gp::io {
 namespace {
@@ -90,7 +90,7 @@ void write_xdmf(const std::filesystem::path& xdmf, const ParticleTable& t) {
     }
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  write_text_atomically(xdmf, x.str());
+  write_file_atomically(xdmf, x.str());
 }
 
 }  // namespace gp::io

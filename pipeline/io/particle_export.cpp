@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "io/hdf5_file.hpp"
-#include "io/packing_file.hpp"
+#include "io/import_packing.hpp"
 #include "kernels/interaction/contacts.hpp"
 #include "kernels/core/format.hpp"
 #include "kernels/stress/stress.hpp"
@@ -90,18 +90,16 @@ ParticleTable particle_table(const RelaxedPacking& rp, const ResponseRun* run,
 
 ParticleTable particle_table_of_file(const std::filesystem::path& file, std::size_t run,
                                      const std::filesystem::path& packing) {
-  H5::H5File f = open_for_reading(file);
-  if (f.nameExists("packing") && !f.nameExists("response")) {
+  if (!is_greenpack_file(file, "response")) {  // a packing, greenpack's or from elsewhere (import_packing.hpp)
     if (run != 0) throw FileError(file.string() + ": a packing file has no response run " + std::to_string(run));
-    return particle_table(read_packing_file(file), nullptr, {}, file.string());
+    return particle_table(read_any_packing(file), nullptr, {}, file.string());
   }
-  if (!f.nameExists("response"))
-    throw FileError(file.string() + ": neither a packing file (/packing) nor a response file (/response)");
+  H5::H5File f = open_for_reading(file);
   const H5::Group g = f.openGroup("response");
   const std::size_t runs = static_cast<std::size_t>(get_int(g, "runs"));
   if (run >= runs)
     throw FileError(where(g) + ": run " + std::to_string(run) + " asked for, the file has " + std::to_string(runs));
-  const RelaxedPacking rp = read_packing_file(packing_of(file, get_string(g, "packing_file"), packing));
+  const RelaxedPacking rp = read_any_packing(packing_of(file, get_string(g, "packing_file"), packing));
   const std::size_t n = rp.packing.size();
   if (static_cast<std::size_t>(get_int(g, "N")) != n)
     throw FileError(where(g) + ": N = " + std::to_string(get_int(g, "N")) + " but its packing has " +

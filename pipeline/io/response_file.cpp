@@ -1,5 +1,7 @@
 #include "io/response_file.hpp"
 
+#include <cmath>
+
 #include "greenpack/version.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/parameter_record.hpp"
@@ -39,6 +41,27 @@ Profile1D read_profile(const H5::Group& g) {
 
 const char* face_names[6] = {"px", "mx", "py", "my", "pz", "mz"};
 
+void write_sum_rule(H5::Group& parent, const PlaneSumRule& s) {
+  H5::Group g = parent.createGroup("sum_rule");
+  write_matrix(g, "delta_T", std::vector<double>(s.delta_T.begin(), s.delta_T.end()), 3, 1);
+  write_matrix(g, "delta_W_over_L", std::vector<double>(s.delta_W_over_L.begin(), s.delta_W_over_L.end()), 3, 1);
+  set_attr(g, "max_relative_residual", s.max_relative_residual);
+}
+
+std::array<double, 3> read_triple(const H5::Group& g, const std::string& name) {
+  const std::vector<double> v = read_matrix(g, name, 1, nullptr);
+  if (v.size() != 3) throw FileError(where(g) + ": '" + name + "' does not hold 3 values");
+  return {v[0], v[1], v[2]};
+}
+
+PlaneSumRule read_sum_rule(const H5::Group& g) {
+  PlaneSumRule s;
+  s.delta_T = read_triple(g, "delta_T");
+  s.delta_W_over_L = read_triple(g, "delta_W_over_L");
+  s.max_relative_residual = get_double(g, "max_relative_residual");
+  return s;
+}
+
 }  // namespace
 
 void write_response_file(const std::filesystem::path& path, const ResponseResult& result,
@@ -57,6 +80,9 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
     parameters.response = spec;
     write_parameter_record(g, Stage::response, parameters);
     set_attr(g, "runs", static_cast<i64>(result.runs.size()));
+    parameters.packing = rp.spec;
+    H5::Group packing = g.createGroup("packing");
+    write_parameter_record(packing, Stage::packing, parameters);
     std::vector<double> sources(result.sources.begin(), result.sources.end());
     write_matrix(g, "sources", sources, sources.size(), 1);
     for (std::size_t r = 0; r < result.runs.size(); ++r) {
@@ -71,6 +97,8 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
       set_attr(rg, "contacts_broken", static_cast<i64>(run.contacts_broken));
       set_attr(rg, "contacts_made", static_cast<i64>(run.contacts_made));
       set_attr(rg, "max_displacement", run.max_displacement);
+      set_attr(rg, "linear_difference", run.linear_difference);
+      write_sum_rule(rg, run.sum_rule);
       const std::size_t n = run.stress.size();
       write_matrix(rg, "displacement", run.displacement, n, 3);
       std::vector<double> stress;
@@ -84,8 +112,16 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
         set_attr(dg, "depth", d.depth);
         write_map(dg, "mean", d.mean);
         for (std::size_t f = 0; f < 6; ++f) write_map(dg, std::string("face_") + face_names[f], d.faces[f]);
+        set_attr(dg, "background", d.background);
         write_profile(dg, "cut", d.cut);
         write_profile(dg, "radial", d.radial);
+        set_attr(dg, "widths", static_cast<i64>(d.widths.size()));
+        for (std::size_t w = 0; w < d.widths.size(); ++w) {
+          H5::Group wg = dg.createGroup("width_" + std::to_string(w));
+          set_attr(wg, "width", d.widths[w].width);
+          write_profile(wg, "cut", d.widths[w].cut);
+          write_profile(wg, "radial", d.widths[w].radial);
+        }
       }
     }
     // The first run is the file's headline result.
@@ -118,15 +154,29 @@ H5::Group open_child(const H5::Group& g, const std::string& name) {
   return g.openGroup(name);
 }
 
+// The /response group of a response file, its format checked.
+H5::Group response_group(const H5::H5File& file) {
+  const H5::Group g = file.openGroup("response");
+  if (get_string(g, "format") != response_format)
+    throw FileError(where(g) + ": format is not " + std::string(response_format));
+  return g;
+}
+
 }  // namespace
 
-ResponseResult read_response_summary(const std::filesystem::path& path) {
+ResponseResult read_response_summary(const std::filesystem::path& path, Workflow* parameters) {
   H5::H5File file = open_for_reading(path);
-  if (!file.nameExists("response")) throw FileError(path.string() + ": no /response group (not a response file)");
+  if (!has_group(file, "response")) throw FileError(path.string() + ": no /response group (not a response file)");
   try {
-    const H5::Group g = file.openGroup("response");
-    if (get_string(g, "format") != response_format)
-      throw FileError(where(g) + ": format is not " + std::string(response_format));
+    const H5::Group g = response_group(file);
+    if (parameters) {
+      read_parameter_record(g, Stage::response, *parameters, {});
+      // Without its packing's record a file cannot be matched to a key: it was written before
+      // response files carried one, and is recomputed rather than compared on defaults.
+      if (!has_group(g, "packing"))
+        throw CacheMismatch(path.string() + ": has no record of its packing's parameters (an older response file)");
+      read_parameter_record(g.openGroup("packing"), Stage::packing, *parameters, {});
+    }
     ResponseResult result;
     for (double s : read_matrix(g, "sources", 1, nullptr)) result.sources.push_back(static_cast<std::size_t>(s));
     result.centre = static_cast<std::size_t>(get_int(g, "source"));
@@ -144,6 +194,8 @@ ResponseResult read_response_summary(const std::filesystem::path& path) {
       run.contacts_broken = static_cast<std::size_t>(get_int(rg, "contacts_broken"));
       run.contacts_made = static_cast<std::size_t>(get_int(rg, "contacts_made"));
       run.max_displacement = get_double(rg, "max_displacement");
+      run.linear_difference = get_double(rg, "linear_difference");
+      run.sum_rule = read_sum_rule(open_child(rg, "sum_rule"));
       run.side = read_map(open_child(rg, "side_view"));
       for (std::size_t k = 0;; ++k) {
         const std::string dn = "depth_" + std::to_string(k);
@@ -154,11 +206,48 @@ ResponseResult read_response_summary(const std::filesystem::path& path) {
         d.mean = read_map(open_child(dg, "mean"));
         d.cut = read_profile(open_child(dg, "cut"));
         d.radial = read_profile(open_child(dg, "radial"));
+        d.background = get_double(dg, "background");
+        const std::size_t widths = static_cast<std::size_t>(get_int(dg, "widths"));
+        for (std::size_t w = 0; w < widths; ++w) {
+          const H5::Group wg = open_child(dg, "width_" + std::to_string(w));
+          d.widths.push_back({get_double(wg, "width"), read_profile(open_child(wg, "cut")),
+                              read_profile(open_child(wg, "radial"))});
+        }
         run.depths.push_back(std::move(d));
       }
       result.runs.push_back(std::move(run));
     }
     return result;
+  } catch (const H5::Exception& e) {
+    throw FileError(path.string() + ": malformed response file: " + hdf5_error_text(e));
+  }
+}
+
+ResponseParticles read_response_particles(const std::filesystem::path& path, const std::string& method,
+                                          double delta_d) {
+  H5::H5File file = open_for_reading(path);
+  if (!file.nameExists("response")) throw FileError(path.string() + ": no /response group (not a response file)");
+  try {
+    const H5::Group g = response_group(file);
+    ResponseParticles out;
+    out.source = static_cast<std::size_t>(get_int(g, "source"));
+    out.slab = get_double(g, "slab");
+    const std::size_t n = static_cast<std::size_t>(get_int(g, "N"));
+    const std::size_t runs = static_cast<std::size_t>(get_int(g, "runs"));
+    for (std::size_t r = 0; r < runs; ++r) {
+      const H5::Group rg = open_child(g, "run_" + std::to_string(r));
+      const double dd = get_double(rg, "delta_d");
+      if (get_string(rg, "method") != method || std::abs(dd - delta_d) > 1e-12 * std::abs(delta_d)) continue;
+      out.force = get_double(rg, "F");
+      std::size_t rows = 0;
+      const std::vector<double> flat = read_matrix(rg, "stress", 6, &rows);
+      if (rows != n) throw FileError(where(rg) + ": stress has " + std::to_string(rows) + " rows, N = " + std::to_string(n));
+      out.stress.resize(n);
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t c = 0; c < 6; ++c) out.stress[i][c] = flat[6 * i + c];
+      return out;
+    }
+    throw FileError(path.string() + ": no " + method + " run with delta_d = " + std::to_string(delta_d));
   } catch (const H5::Exception& e) {
     throw FileError(path.string() + ": malformed response file: " + e.getDetailMsg());
   }

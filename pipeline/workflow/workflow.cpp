@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <fstream>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "io/bounded_read.hpp"
 #include "kernels/core/format.hpp"
 #include "kernels/generation/lattice.hpp"
 #include "workflow/derived_sizes.hpp"
@@ -182,6 +183,25 @@ bool in_scope(const ParameterSpec& p, bool respond) {
   return respond || (p.section() != "perturb" && p.section() != "stress");
 }
 
+// The coarse-grained profiles need, pooled over the six faces, at least
+// min_strip_particles_per_width particles in the strip per width (the stress stage counts the
+// actual ones): estimated here for the smallest box from the number density 6 phi / pi.
+void check_strip_particles(const Workflow& w, const ConfigSpec& smallest, double L, const Origin& strip) {
+  const ResponseSpec& rs = w.response;
+  PackingSpec packing = w.packing;
+  packing.remove = smallest.removed;
+  const double density = 6 * w.packing.phi / std::numbers::pi;
+  const double per_unit_width = 6 * density * slab_for(rs, packing, L) * rs.strip;
+  std::vector<double> widths = rs.coarse_graining;
+  widths.push_back(rs.profile_width);
+  const double narrowest = *std::min_element(widths.begin(), widths.end());
+  if (per_unit_width * narrowest < min_strip_particles_per_width)
+    strip.fail("= " + format_number(rs.strip) + " holds about " + format_number(per_unit_width * narrowest) +
+               " particles per coarse-graining width " + format_number(narrowest) + " in configuration " +
+               smallest.name + " (six faces), fewer than " + format_number(min_strip_particles_per_width) +
+               "; widen stress.strip or the coarse-graining widths");
+}
+
 Workflow read(const toml::table& root, const std::string& source, const std::string& text,
               std::map<std::string, std::string> overridden) {
   const Reader r(root, source, std::move(overridden));
@@ -218,6 +238,7 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   }
   std::stable_sort(w.configs.begin(), w.configs.end(),
                    [](const ConfigSpec& a, const ConfigSpec& b) { return a.removed < b.removed; });
+  w.analysis.seed = w.seed;  // the bootstrap's stream follows the workflow seed
 
   // Then every value in scope, once more with the bounds relative to the smallest box (most
   // sites removed); the fixed bounds first, so that cells, phi and the configurations are sane
@@ -262,6 +283,7 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   for (const ConfigSpec& c : w.configs)
     box_sides.insert(box_sides.end(), w.realisations, box_side_for(w.packing.sites() - c.removed, w.packing.phi));
   check_response_sizes(w.response, box_sides, [&](std::string_view key) { return r.origin_of(*find_parameter(key)); });
+  check_strip_particles(w, smallest, *box.L, r.origin_of(*find_parameter("stress.strip")));
   return w;
 }
 
@@ -311,11 +333,13 @@ Workflow parse_workflow_text(const std::string& text, const std::string& source,
 }
 
 Workflow parse_workflow_file(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw WorkflowError(path.string() + ": cannot read the workflow file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_workflow_text(text.str(), path.string(), overrides);
+  std::string text;
+  try {
+    text = io::read_bounded_file(path, io::max_workflow_bytes);
+  } catch (const io::FileError& e) {
+    throw WorkflowError(std::string(e.what()) + " (the workflow file)");
+  }
+  return parse_workflow_text(text, path.string(), overrides);
 }
 
 std::uint64_t realisation_seed(std::uint64_t seed, std::size_t removed, std::size_t realisation) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "results/analysis_settings.hpp"
 #include "stages/response_stage.hpp"
 
 namespace gp {
@@ -37,12 +38,14 @@ struct Workflow {
   std::uint64_t seed = 1;
   bool respond = true;           // false when [perturb] is absent: packings only
   ResponseSpec response;         // delta_d, methods, radius, depths, grid, solver settings
+  AnalysisSettings analysis;     // baseline, linear-regime exclusion, bootstrap
   std::vector<std::string> figures;
 };
 
 // Throws WorkflowError (file:line:column: key: problem) for malformed TOML, unknown keys,
 // wrong types, unsafe names, out-of-range values, tolerances not far below the source force
-// and maps beyond the size limits (workflow/derived_sizes.hpp).
+// and maps beyond the size limits (workflow/derived_sizes.hpp), and (naming the file) for a
+// file that is not a regular file or is larger than 1 MiB (io/bounded_read.hpp).
 //
 // `overrides` are "section.key=value" strings (value in TOML syntax, e.g.
 // "packing.cells=6", "ensemble.realisations=1", "stress.depths=[2.0, 3.0]") applied on top of

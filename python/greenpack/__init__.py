@@ -11,13 +11,13 @@ import os
 
 from ._greenpack import (ComputationError, FileError, InputError, Packing, Response, ResponseRun,
                          boussinesq_stress, convection_wave_stress, cut_features, export, export_packing,
-                         fit_line, fit_power_law, import_packing, load_packing, make_packing,
+                         fit_convection_wave, fit_line, fit_power_law, import_packing, load_packing, make_packing,
                          read_particles, read_results, relax, respond)
 from . import _greenpack
 
 __all__ = ["ComputationError", "FileError", "InputError", "Packing", "Response", "ResponseRun",
            "boussinesq_stress", "convection_wave_stress", "cut_features", "export", "export_packing",
-           "fit_line", "fit_power_law", "import_packing", "load_packing", "make_packing",
+           "fit_convection_wave", "fit_line", "fit_power_law", "import_packing", "load_packing", "make_packing",
            "read_particles", "read_results", "relax", "respond", "run"]
 
 

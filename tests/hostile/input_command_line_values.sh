@@ -1,6 +1,6 @@
 # Command-line values are checked like workflow keys: --seed -1 became 2^64 - 1, --f-tol -1
 # or nan were ignored, --out '' wrote nothing and exited 0. Exit 2 naming the flag.
-source "$(dirname "$0")/lib/expect.sh" "$@"
+source "$(dirname "$0")/lib/hostile.sh" "$@"
 expect 2 "$G" packing --cells 3 --seed -1
 says '--seed: = -1 must be >= 0'
 expect 0 "$G" packing --cells 3 --remove 1 --out p.h5

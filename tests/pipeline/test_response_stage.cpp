@@ -1,9 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <numbers>
 
+#include "io/file_errors.hpp"
+#include "io/hdf5_file.hpp"
 #include "io/response_file.hpp"
+#include "run/stage_cache.hpp"
 #include "kernels/response/linear_response.hpp"
+#include "run/ensemble.hpp"
 #include "stages/response_stage.hpp"
 
 namespace gp {
@@ -107,7 +112,15 @@ TEST(ResponseFile, StoresRunsAndReadsTheSummaryBack) {
   const ResponseResult r = compute_response(small_c(), spec, "test");
   const auto path = std::filesystem::temp_directory_path() / ("greenpack-resp-" + std::to_string(::getpid()) + ".h5");
   io::write_response_file(path, r, spec, small_c(), "packing.h5");
-  const ResponseResult back = io::read_response_summary(path);
+  Workflow stored;
+  const ResponseResult back = io::read_response_summary(path, &stored);
+  // The two parameter records give back the stage key of what was computed (the stage cache's
+  // integrity check), and a response of another packing has another key.
+  const StageKey key = response_key(packing_key(small_c().spec), spec);
+  EXPECT_NO_THROW(require_same_key(path, response_key(packing_key(stored.packing), stored.response), key));
+  PackingSpec other = small_c().spec;
+  other.seed += 1;
+  EXPECT_THROW(require_same_key(path, response_key(packing_key(other), stored.response), key), io::CacheMismatch);
   ASSERT_EQ(back.runs.size(), 1u);
   EXPECT_EQ(back.sources, r.sources);
   EXPECT_EQ(back.centre, r.centre);
@@ -125,6 +138,60 @@ TEST(ResponseFile, StoresRunsAndReadsTheSummaryBack) {
     if (!std::isnan(b[i])) {
       EXPECT_EQ(a[i], b[i]);
     }
+  }
+  std::filesystem::remove(path);
+}
+
+// Perfect FCC (cells 8, depth along a cube axis): the six faces' pooled true-position cut is
+// double in the paper's sense at h = 2 sqrt2 and 3 sqrt2, with x_- = -x_+ (the crystal's mirror
+// symmetry, to the CG tolerance), maxima at |x| ~ 0.7-0.9 h (PROTOCOL), heights above the
+// background, and the sum rule's 2 sqrt2 F / n through every plane.
+TEST(ResponseStage, PerfectCrystalCutsAreDoubleAndSymmetric) {
+  PackingSpec packing;
+  packing.cells = 8;
+  packing.remove = 0;
+  const RelaxedPacking rp = make_relaxed_packing(packing, "fcc");
+  ResponseSpec spec;
+  spec.depths = {2 * std::numbers::sqrt2, 3 * std::numbers::sqrt2};
+  spec.delta_d = {1e-4};
+  spec.methods = {ResponseMethod::linear};
+  spec.cg.rel_tol = 1e-12;
+  const ResponseResult r = compute_response(rp, spec, "fcc");
+  const ResponseRun& run = r.runs.front();
+  for (std::size_t e = 0; e < 3; ++e)
+    EXPECT_NEAR(run.sum_rule.delta_T[e], 2 * std::numbers::sqrt2 * run.force / 8, 1e-9 * run.force);
+  for (const DepthMaps& d : run.depths) {
+    SCOPED_TRACE("h = " + std::to_string(d.depth));
+    const CutFeatures f = cut_features(d, d.cut, run.force, Baseline::global);
+    ASSERT_EQ(f.shape, "double") << f.note;
+    ASSERT_EQ(f.peak_x.size(), 2u);
+    EXPECT_NEAR(f.peak_x[0], -f.peak_x[1], 1e-6);
+    EXPECT_NEAR(f.peak_height[0], f.peak_height[1], 1e-6 * f.peak_height[1]);
+    EXPECT_GT(f.peak_x[1], 0.65 * d.depth);
+    EXPECT_LT(f.peak_x[1], 0.95 * d.depth);
+    EXPECT_GT(f.baseline, 0);
+  }
+}
+
+TEST(ResponseFile, ReadsTheParticlesOfOneRun) {
+  ResponseSpec spec = small_spec();
+  spec.methods = {ResponseMethod::linear};
+  spec.delta_d = {1e-4, 1e-3};
+  const ResponseResult r = compute_response(small_c(), spec, "test");
+  const auto path = std::filesystem::temp_directory_path() / ("greenpack-resp-p-" + std::to_string(::getpid()) + ".h5");
+  io::write_response_file(path, r, spec, small_c(), "packing.h5");
+  const io::ResponseParticles p = io::read_response_particles(path, "linear", 1e-3);
+  EXPECT_EQ(p.source, r.centre);
+  EXPECT_EQ(p.slab, r.slab);
+  EXPECT_EQ(p.force, r.runs[1].force);
+  ASSERT_EQ(p.stress.size(), r.runs[1].stress.size());
+  EXPECT_EQ(p.stress, r.runs[1].stress);  // the second run's, not the first's
+  EXPECT_NE(p.stress, r.runs[0].stress);
+  try {
+    io::read_response_particles(path, "nonlinear", 1e-3);
+    ADD_FAILURE() << "no error";
+  } catch (const io::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("no nonlinear run"), std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
 }

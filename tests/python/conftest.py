@@ -5,6 +5,23 @@ import subprocess
 
 import pytest
 
+# A workflow of one 3-cell configuration, two realisations, both methods, two depths: seconds.
+TINY_WORKFLOW = """name = "tiny"
+[packing]
+cells = 3
+configs = { A = 10 }
+[ensemble]
+realisations = 2
+seed = 4
+[perturb]
+delta_d = [1e-3]
+method = "both"
+[stress]
+depths = [1.2, 1.7]
+[output]
+figures = []
+"""
+
 
 def greenpack_binary():
     path = os.environ.get("GREENPACK_BINARY")

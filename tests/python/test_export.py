@@ -191,7 +191,7 @@ def test_export_refuses_to_overwrite_its_input(response_files, tmp_path):
     shutil.copy(response_files[1], copy)
     before = copy.read_bytes()
     proc = run_cli("export", copy, "--format", "extxyz", "--out", copy, check=False)
-    assert proc.returncode == 2 and "would overwrite the input file" in proc.stderr
+    assert proc.returncode == 2 and "greenpack never writes over its input" in proc.stderr
     assert copy.read_bytes() == before
 
 

@@ -8,25 +8,8 @@ import numpy as np
 import pytest
 
 import greenpack
-from conftest import run_cli
+from conftest import TINY_WORKFLOW as WORKFLOW, run_cli
 from test_export import parse_extxyz
-
-WORKFLOW = """name = "tiny"
-[packing]
-cells = 3
-configs = { A = 10 }
-[ensemble]
-realisations = 2
-seed = 4
-[perturb]
-delta_d = [1e-3]
-method = "both"
-[stress]
-depths = [1.2, 1.7]
-[output]
-figures = []
-"""
-
 
 def test_make_packing_has_the_cli_bits_for_any_thread_count(response_files):
     with h5py.File(response_files[0], "r") as f:
@@ -129,25 +112,44 @@ def test_response_exports_as_the_cli_does(response_files, tmp_path):
     np.testing.assert_array_equal(np.array(props["stress"]).T, r.runs[1].stress)
 
 
-def test_cut_features_of_two_gaussians():
+def test_cut_features_of_two_gaussians_above_a_baseline():
     x = np.arange(-8, 8.01, 0.25)
     sigma = 0.8
-    value = np.exp(-(x - 2) ** 2 / (2 * sigma ** 2)) + np.exp(-(x + 2) ** 2 / (2 * sigma ** 2))
-    f = greenpack.cut_features(x, value)
+    value = 0.3 + np.exp(-(x - 2) ** 2 / (2 * sigma ** 2)) + np.exp(-(x + 2) ** 2 / (2 * sigma ** 2))
+    f = greenpack.cut_features(x, value, 4.0, baseline=0.3)
     assert f["shape"] == "double"
     assert f["delta_r_peak"] == pytest.approx(4.0, abs=0.01)
     assert f["W"] == pytest.approx(2 * np.sqrt(2 * np.log(2)) * sigma, rel=0.03)
+    assert [p["x"] for p in f["maxima"]] == pytest.approx([-2.0, 2.0], abs=0.01)
+    # Without the baseline the half heights sit lower: wider peaks, so the baseline is used.
+    assert greenpack.cut_features(x, value, 4.0)["W"] > f["W"] * 1.1
+    single = greenpack.cut_features(x, np.exp(-x ** 2 / 2), 4.0)
+    assert single["shape"] == "single" and np.isnan(single["delta_r_peak"])
+    with pytest.raises(greenpack.ComputationError):
+        greenpack.cut_features(x[:3], value[:3], 4.0)  # too few samples: a flagged result, not a number
 
 
 def test_fits_and_laws_against_closed_forms():
     h = np.array([2.0, 3.0, 4.0, 5.0, 7.0])
     fit = greenpack.fit_power_law(h, 0.3 * h ** 0.5)
     assert fit["exponent"] == pytest.approx(0.5, abs=1e-12) and fit["prefactor"] == pytest.approx(0.3, rel=1e-12)
+    assert fit["against_half"]["verdict"] == "consistent with"
+    assert fit["against_1"]["verdict"] == "excluded (p < 0.05)" and fit["against_1"]["dof"] == 3
     line = greenpack.fit_line(h, 1.5 + 0.25 * h)
     assert line["slope"] == pytest.approx(0.25, abs=1e-12) and line["dof"] == 3
     r = np.linspace(0, 5, 11)
     np.testing.assert_allclose(greenpack.boussinesq_stress(r, 3.0, 2.0),
                                3 * 2.0 / (2 * np.pi) * 27 / (9 + r ** 2) ** 2.5, rtol=1e-14)
+    # The convection-wave form, written out here, and its fit recovering c', omega from it.
+    h0, F, c, w = 3.0, 0.5, 0.7, 0.25
+    x = np.linspace(-6, 6, 121)
+    form = F / (2 * (2 * np.pi) ** 1.5 * w ** 2 * h0 ** 2) * (
+        np.exp(-(x - c * h0) ** 2 / (2 * w ** 2 * h0 ** 2)) + np.exp(-(x + c * h0) ** 2 / (2 * w ** 2 * h0 ** 2)))
+    np.testing.assert_allclose(greenpack.convection_wave_stress(x, h0, F, c, w), form, rtol=1e-13)
+    cw = greenpack.fit_convection_wave(x, form, h0, F)
+    assert cw["converged"] and cw["c_prime"] == pytest.approx(c, rel=1e-8) and cw["omega"] == pytest.approx(w, rel=1e-8)
+    with pytest.raises(greenpack.InputError, match="weighting"):
+        greenpack.fit_convection_wave(x, form, h0, F, weighting="heavy")
 
 
 def test_run_has_the_cli_results(tmp_path):
