@@ -17,7 +17,17 @@
 namespace gp::io {
 namespace {
 
+// Missing, a directory, a FIFO (whose reading would block) or a device: refused before reading.
+void require_regular_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(st)) throw FileError(path.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(st)) throw FileError(path.string() + ": not a regular file");
+}
+
 bool is_hdf5(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
   silence_hdf5_on_this_thread();
   try {
     return H5::H5File::isHdf5(path.string());
@@ -78,8 +88,10 @@ bool is_greenpack_file(const std::filesystem::path& path, const char* group) {
 bool is_imported(const PackingSpec& spec) { return spec.cells == 1 && spec.remove == spec.sites(); }
 
 Packing read_foreign_particles(const std::filesystem::path& path) {
+  require_regular_file(path);
   if (is_hdf5(path)) {
-    if (is_greenpack_file(path, "packing") || is_greenpack_file(path, "response"))
+    const H5::H5File file = open_for_reading(path);
+    if (file.nameExists("packing") || file.nameExists("response"))
       throw FileError(path.string() + ": a greenpack file, not a packing from elsewhere");
     return read_minimal_hdf5(path);
   }
@@ -93,7 +105,10 @@ Packing read_foreign_particles(const std::filesystem::path& path) {
 }
 
 RelaxedPacking read_any_packing(const std::filesystem::path& path, const PackingReadOptions& options) {
-  if (is_greenpack_file(path, "packing")) return read_packing_file(path, options);
+  require_regular_file(path);
+  // Anything named /packing, even a dataset or a dangling link, is read (and refused) as a
+  // packing file, which says what is wrong with it.
+  if (is_hdf5(path) && open_for_reading(path).nameExists("packing")) return read_packing_file(path, options);
   RelaxedPacking rp;
   rp.packing = read_foreign_particles(path);
   rp.spec = imported_spec(rp.packing);
