@@ -6,12 +6,20 @@ add_library(greenpack_pipeline STATIC
   stages/response_stage.cpp
   io/atomic_file.cpp
   io/bounded_read.cpp
+  io/export_extxyz.cpp
+  io/export_lammps_dump.cpp
+  io/export_xdmf.cpp
   io/file_lock.cpp
   io/hdf5_file.cpp
+  io/import_extxyz.cpp
+  io/import_lammps_data.cpp
+  io/import_packing.cpp
   io/output_path.cpp
   io/packing_checks.cpp
   io/packing_file.cpp
   io/parameter_record.cpp
+  io/particle_export.cpp
+  io/particle_import.cpp
   io/response_file.cpp
   io/results_file.cpp
   io/stale_temporaries.cpp
@@ -34,6 +42,7 @@ add_library(greenpack_pipeline STATIC
   cli/respond_command.cpp
   cli/run_command.cpp
   cli/inspect_command.cpp
+  cli/export_command.cpp
   workflow/accuracy.cpp
   workflow/derived_sizes.cpp
   workflow/names.cpp
@@ -49,6 +58,7 @@ add_library(greenpack_pipeline STATIC
   run/run_workflow.cpp
   run/run_outputs.cpp
   results/analysis_settings.cpp
+  results/profiles_csv.cpp
   results/results_json.cpp
   run/rank_records.cpp
 )

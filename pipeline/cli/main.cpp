@@ -9,6 +9,7 @@
 
 #include "cli/common_options.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/export_command.hpp"
 #include "cli/inspect_command.hpp"
 #include "cli/packing_command.hpp"
 #include "cli/render_command.hpp"
@@ -51,6 +52,7 @@ static int run_cli(int argc, char** argv) {
   gp::cli::add_run_command(app);
   gp::cli::add_inspect_command(app);
   gp::cli::add_render_command(app);
+  gp::cli::add_export_command(app);
   gp::cli::add_global_options(app, threads);
 
   using namespace gp::cli;

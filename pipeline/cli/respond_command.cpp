@@ -10,7 +10,7 @@
 #include "cli/parameter_flags.hpp"
 #include "cli/report.hpp"
 #include "io/output_path.hpp"
-#include "io/packing_file.hpp"
+#include "io/import_packing.hpp"
 #include "io/response_file.hpp"
 #include "results/results_json.hpp"
 #include "run/ensemble.hpp"
@@ -68,43 +68,11 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& out, Bas
   return {{"source", r.centre}, {"sources", r.sources.size()}, {"slab", r.slab}, {"runs", runs}, {"out", out}};
 }
 
-// --relax: the packing is relaxed with FIRE to `target`'s f_tol unless it meets it already.
-void relax_first(RelaxedPacking& rp, const PackingSpec& target, const std::string& path) {
-  const double before = rp.relax.final.max_force;
-  if (before < target.fire.f_tol) return;
-  PackingSpec spec = target;
-  spec.fire.cancel = &interrupt_flag();
-  rp = relax_packing(std::move(rp.packing), spec, path + ", --relax");
-  std::cerr << "greenpack: relaxed " << path << " first (--relax): max|F| " << before << " -> "
-            << rp.relax.final.max_force << " in " << rp.relax.iterations << " FIRE steps\n";
-}
-
 void run(RespondOptions& o) {
   if (!o.out.empty()) io::check_output_path(o.out, {o.packing});
   // Without --relax, a packing out of equilibrium at its own f_tol is refused (FileError, exit 2).
-  RelaxedPacking rp = io::read_packing_file(o.packing, {.require_equilibrium = !o.relax});
-  // The response parameters by the rules of a workflow's (workflows/README.md): flags as given,
-  // the others from the preset (--accuracy, default "default") or their defaults, ranges
-  // relative to this packing's box, the re-relaxation tolerance by the one rule of `run`.
-  Workflow w;
-  w.packing = rp.spec;
-  if (const auto a = o.flags->value("accuracy")) w.accuracy = std::get<std::string>(*a);
-  const ParameterSpec& accuracy = *find_parameter("accuracy");
-  check_range(accuracy, w.accuracy, {}, o.flags->origin("accuracy"));
-  const AccuracyPreset preset = *accuracy_preset(w.accuracy);
-  BoxContext box;
-  box.L = rp.packing.box.L;
-  box.L_of = "the packing's box";
-  box.sites = rp.spec.sites();
-  o.flags->apply(w, preset, box);
-  ToleranceInputs tolerances{std::nullopt, o.flags->origin("perturb.f_tol"), {o.packing, "f_tol"}, "the packing's f_tol"};
-  if (const auto f = o.flags->value("perturb.f_tol")) tolerances.rerelax = std::get<double>(*f);
-  // --relax relaxes the packing to a tighter --f-tol too, which then is the packing's f_tol.
-  if (o.relax && tolerances.rerelax) w.packing.fire.f_tol = std::min(w.packing.fire.f_tol, *tolerances.rerelax);
-  w.response.fire = w.packing.fire;
-  w.response.fire.skin = std::get<double>(default_value(*find_parameter("relax.skin"), preset));
-  resolve_response_tolerances(w, preset, tolerances);
-  check_response_sizes(w.response, {rp.packing.box.L}, [&](std::string_view key) { return o.flags->origin(key); });
+  RelaxedPacking rp = io::read_any_packing(o.packing, {.require_equilibrium = !o.relax});
+  Workflow w = respond_workflow(*o.flags, rp, o.packing, o.relax);
   if (o.relax) relax_first(rp, w.packing, o.packing);
   ResponseSpec& spec = w.response;
   spec.fire.cancel = &interrupt_flag();
@@ -127,10 +95,48 @@ void run(RespondOptions& o) {
 
 }  // namespace
 
+Workflow respond_workflow(const ParameterFlags& flags, const RelaxedPacking& rp, const std::string& packing_path,
+                          bool relax) {
+  // The response parameters by the rules of a workflow's (workflows/README.md): flags as given,
+  // the others from the preset (--accuracy, default "default") or their defaults, ranges
+  // relative to this packing's box, the re-relaxation tolerance by the one rule of `run`.
+  Workflow w;
+  w.packing = rp.spec;
+  if (const auto a = flags.value("accuracy")) w.accuracy = std::get<std::string>(*a);
+  const ParameterSpec& accuracy = *find_parameter("accuracy");
+  check_range(accuracy, w.accuracy, {}, flags.origin("accuracy"));
+  const AccuracyPreset preset = *accuracy_preset(w.accuracy);
+  BoxContext box;
+  box.L = rp.packing.box.L;
+  box.L_of = "the packing's box";
+  box.sites = rp.spec.sites();
+  flags.apply(w, preset, box);
+  ToleranceInputs tolerances{std::nullopt, flags.origin("perturb.f_tol"), {packing_path, "f_tol"}, "the packing's f_tol"};
+  if (const auto f = flags.value("perturb.f_tol")) tolerances.rerelax = std::get<double>(*f);
+  // relax relaxes the packing to a tighter --f-tol too, which then is the packing's f_tol.
+  if (relax && tolerances.rerelax) w.packing.fire.f_tol = std::min(w.packing.fire.f_tol, *tolerances.rerelax);
+  w.response.fire = w.packing.fire;
+  w.response.fire.skin = std::get<double>(default_value(*find_parameter("relax.skin"), preset));
+  resolve_response_tolerances(w, preset, tolerances);
+  check_response_sizes(w.response, {rp.packing.box.L}, [&](std::string_view key) { return flags.origin(key); });
+  return w;
+}
+
+// relax: the packing is relaxed with FIRE to `target`'s f_tol unless it meets it already.
+void relax_first(RelaxedPacking& rp, const PackingSpec& target, const std::string& path) {
+  const double before = rp.relax.final.max_force;
+  if (before < target.fire.f_tol) return;
+  PackingSpec spec = target;
+  spec.fire.cancel = &interrupt_flag();
+  rp = relax_packing(std::move(rp.packing), spec, path + ", --relax");
+  std::cerr << "greenpack: relaxed " << path << " first (--relax): max|F| " << before << " -> "
+            << rp.relax.final.max_force << " in " << rp.relax.iterations << " FIRE steps\n";
+}
+
 void add_respond_command(CLI::App& app) {
   auto o = std::make_shared<RespondOptions>();
   CLI::App* cmd = app.add_subcommand("respond", "Stress response of a relaxed packing file");
-  cmd->add_option("packing", o->packing, "Packing file (from `greenpack packing --out`)")->required();
+  cmd->add_option("packing", o->packing, "Packing file: from `greenpack packing --out`, or HDF5 with /positions, /diameters and L, LAMMPS data, extended XYZ")->required();
   o->flags = std::make_unique<ParameterFlags>(*cmd, respond_command);
   cmd->add_option("--out", o->out, "Response file to write (HDF5; default: none)")->check(non_empty_path());
   cmd->add_flag("--relax", o->relax,

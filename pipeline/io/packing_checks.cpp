@@ -32,14 +32,14 @@ double measure_residual(const RelaxedPacking& rp, const std::string& where) {
   }
 }
 
-void require_equilibrium(const RelaxedPacking& rp, double recorded_residual, const std::string& where) {
+void require_equilibrium(const RelaxedPacking& rp, std::optional<double> recorded_residual, const std::string& where) {
   const double measured = rp.relax.final.max_force;
   if (measured < rp.spec.fire.f_tol) return;
   std::ostringstream s;
   s.precision(3);
-  s << where << ": the packing is not in equilibrium: max|F| = " << measured
-    << " measured from its positions (the file records " << recorded_residual << ") is not below its f_tol = "
-    << rp.spec.fire.f_tol;
+  s << where << ": the packing is not in equilibrium: max|F| = " << measured << " measured from its positions";
+  if (recorded_residual) s << " (the file records " << *recorded_residual << ")";
+  s << " is not below its f_tol = " << rp.spec.fire.f_tol;
   if (!std::isfinite(measured)) s << " (non-finite forces)";
   throw FileError(s.str());
 }

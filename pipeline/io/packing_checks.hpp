@@ -1,6 +1,7 @@
 #pragma once
 // What a packing file claims, checked against its contents: the stored `residual` attribute is
 // never trusted, the forces are recomputed from the stored positions, diameters and box.
+#include <optional>
 #include <string>
 
 #include "stages/packing_stages.hpp"
@@ -19,7 +20,7 @@ double measure_residual(const RelaxedPacking& rp, const std::string& where);
 
 // Throws FileError unless rp.relax.final.max_force (the measured one) is below the packing's
 // own f_tol: "not in equilibrium: max|F| = X measured (the file records Y) is not below its
-// f_tol = Z".
-void require_equilibrium(const RelaxedPacking& rp, double recorded_residual, const std::string& where);
+// f_tol = Z". A file that records no residual (an imported packing) passes std::nullopt.
+void require_equilibrium(const RelaxedPacking& rp, std::optional<double> recorded_residual, const std::string& where);
 
 }  // namespace gp::io

@@ -1,11 +1,10 @@
 #include "run/run_outputs.hpp"
 
-#include <cmath>
-#include <sstream>
 
 #include "io/atomic_file.hpp"
 #include "io/results_file.hpp"
 
+#include "results/profiles_csv.hpp"
 #include "results/results_json.hpp"
 
 namespace gp {
@@ -44,23 +43,6 @@ nlohmann::json summary_json(const RunReport& report) {
           {"failures", r.failures},
           {"interrupted", report.interrupted},
           {"ranks", report.ranks}};
-}
-
-std::string profiles_csv(const EnsembleResults& results) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "config,method,delta_d,profile,depth,x,value,error\n";
-  for (const ConfigSummary& c : results.configs)
-    for (const ResponseSummary& r : c.responses)
-      for (const DepthSummary& d : r.depths)
-        for (const auto& [kind, p] : {std::pair{"cut", &d.cut}, std::pair{"radial", &d.radial}})
-          for (std::size_t i = 0; i < p->x.size(); ++i) {
-            s << c.name << ',' << r.method << ',' << r.delta_d << ',' << kind << ',' << d.depth << ',' << p->x[i]
-              << ',' << p->value[i] << ',';
-            if (i < p->error.size()) s << p->error[i];
-            s << '\n';
-          }
-  return s.str();
 }
 
 void write_run_outputs(const std::filesystem::path& dir, const RunReport& report) {

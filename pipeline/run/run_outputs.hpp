@@ -1,6 +1,6 @@
 #pragma once
 // The outputs of a run in its folder: summary.json (the numbers a reader wants first),
-// profiles.csv (every ensemble-mean profile, one row per point) and results.h5 (everything,
+// profiles.csv (every ensemble-mean profile, one row per point, results/profiles_csv.hpp) and results.h5 (everything,
 // io/results_file.hpp).
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -11,7 +11,6 @@
 namespace gp {
 
 nlohmann::json summary_json(const RunReport& report);
-std::string profiles_csv(const EnsembleResults& results);
 
 // Writes summary.json, profiles.csv and results.h5 into `dir` as one change: all three go to
 // temporaries that are written and synced first, and are renamed over the old files only once
