@@ -3,11 +3,13 @@
 
 Usage:
   scripts/claims-table.py PAPER_DIR [--linear-regime DIR] [--phi PHI=DIR ...] [--size N=DIR ...]
+  scripts/claims-table.py --fcc RESULTS_DIR
 
 PAPER_DIR is the output of `greenpack run workflows/paper.toml`, --linear-regime that of
 workflows/linear-regime.toml, --phi the outputs of workflows/robustness-phi.toml at other
 packing fractions, --size those of workflows/finite-size-n*.toml (N: cells a side); several
-directories may carry the same PHI or N (one per configuration). Prints Markdown: Table 1, the
+directories may carry the same PHI or N (one per configuration). --fcc prints only the FCC
+table, for any run whose first response of FCC is linear at delta_d = 1e-4. Prints Markdown: Table 1, the
 linear-regime table, the FCC mechanism, the claims table, and the phi and finite-size tables
 when their runs are given. Every interval is the run's 95 % bootstrap interval over realisations
 unless a row says otherwise; t tests use the Student t distribution with the stated degrees of
@@ -129,7 +131,7 @@ def linear_regime(lr):
 
 
 def fcc_mechanism(paper_dir):
-    print("### FCC: where the response concentrates (map maxima, linear, delta_d = 1e-4)\n")
+    print("### FCC: where the response concentrates (six-face mean map, linear, delta_d = 1e-4)\n")
     print("| h | map maximum (x, y) | r / h | azimuth (deg) | radial-mean maximum r / h | at r = 0.71 h: diagonals / axes | axis value |")
     print("|---|---|---|---|---|---|---|")
     with h5py.File(os.path.join(paper_dir, "results.h5"), "r") as fh:
@@ -318,8 +320,9 @@ def claims(paper, lr, phis, sizes):
         p = t_two_sided(t, dof)
         num = ", ".join(f"{n} {v:.2f}" for n, v in zip(names, vs))
         ok = (b > 0) if par == "c_prime" else (b < 0)
+        need = realisations_to_decide(20, t_quantile(0.975, dof) * se, abs(b))
         verdict = ("confirmed" if ok and p < 0.05 else "contradicted" if (not ok and p < 0.05) else
-                   "unresolved: no significant trend")
+                   "unresolved: no significant trend" + (f"; ~{need} realisations per configuration would resolve a slope this size" if need else ""))
         rows.append((f"Fig. 5b: {label} {want} with disorder (C2..C8, global fit)", num,
                      f"weighted slope against z {b:.3g} +- {se:.2g}, t = {t:.2f}, p = {p:.2g} (t, dof {dof})", verdict, cmd))
 
@@ -335,11 +338,12 @@ def claims(paper, lr, phis, sizes):
         k = cnt.get("single", 0)
         lo, hi = wilson(k, n)
         parts.append(f"{name} (z {c['z']['mean']:.2f}): mean cut {d['shape']}, single in {k}/{n} [{lo:.2f}, {hi:.2f}]")
-        verdicts.append((name, lo > 0.5, hi < 0.5))
+        verdicts.append((name, lo > 0.5, hi < 0.5, k / n))
     v12 = [v for v in verdicts if v[0] == "C12"]
     rows.append(("Fig. 6: a single peak emerges for C11 and C12 (h = 3 sqrt2, delta_d = 1e-3)", "; ".join(parts),
                  "per-realisation shapes, Wilson 95 % interval of the single fraction against 1/2",
-                 ("C12 confirmed" if v12 and v12[0][1] else "C12 contradicted" if v12 and v12[0][2] else "C12 unresolved") +
+                 ("C12 confirmed" if v12 and v12[0][1] else "C12 contradicted" if v12 and v12[0][2] else
+                  "C12 unresolved" + (f" (~{realisations_to_decide(1, 1.96 * math.sqrt(v12[0][3] * (1 - v12[0][3])), abs(v12[0][3] - 0.5))} realisations would decide it)" if v12 and v12[0][3] not in (0.5,) else "")) +
                  "; C11 has no configuration (C9, z 10.47, stands nearest on the crystalline branch)", cmd))
 
     # Fig. 7 Boussinesq
@@ -448,6 +452,9 @@ def phi_table(paper, phis):
 
 def main(argv):
     global paper_dir_global
+    if len(argv) == 2 and argv[0] == "--fcc":
+        fcc_mechanism(argv[1])
+        return
     if not argv or argv[0].startswith("-"):
         sys.exit(__doc__)
     paper_dir_global = argv[0]

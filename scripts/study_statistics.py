@@ -1,10 +1,8 @@
 """Statistics of the study scripts (claims-table.py, source-study.py): the Student t
 distribution (two-sided p-values and quantiles, from the regularised incomplete beta function),
 the Wilson interval of a binomial fraction, a weighted line fit, and the realisations an
-interval needs to exclude a value. Pure Python with numpy."""
+interval needs to exclude a value. Standard library only."""
 import math
-
-import numpy as np
 
 
 def _betacf(a, b, x):
@@ -72,17 +70,20 @@ def wilson(k, n, z=1.959964):
 
 
 def weighted_slope(x, y, err):
-    """Weighted least-squares line y = a + b x: slope, its standard error, dof."""
-    x, y, w = np.asarray(x, float), np.asarray(y, float), 1.0 / np.asarray(err, float) ** 2
-    sw, sx, sy = w.sum(), (w * x).sum(), (w * y).sum()
-    sxx, sxy = (w * x * x).sum(), (w * x * y).sum()
+    """Weighted least-squares line y = a + b x: the slope b, its standard error (scaled up by
+    sqrt(chi^2 / dof) when the scatter exceeds the errors) and the degrees of freedom."""
+    w = [1.0 / e ** 2 for e in err]
+    sw = sum(w)
+    sx = sum(wi * xi for wi, xi in zip(w, x))
+    sy = sum(wi * yi for wi, yi in zip(w, y))
+    sxx = sum(wi * xi * xi for wi, xi in zip(w, x))
+    sxy = sum(wi * xi * yi for wi, xi, yi in zip(w, x, y))
     det = sw * sxx - sx * sx
     b = (sw * sxy - sx * sy) / det
     a = (sy - b * sx) / sw
     dof = len(x) - 2
-    chi2 = (w * (y - a - b * x) ** 2).sum()
-    se = math.sqrt(sw / det * max(1.0, chi2 / dof))  # errors scaled up when the scatter exceeds them
-    return b, se, dof
+    chi2 = sum(wi * (yi - a - b * xi) ** 2 for wi, xi, yi in zip(w, x, y))
+    return b, math.sqrt(sw / det * max(1.0, chi2 / dof)), dof
 
 
 def realisations_to_decide(n, half_width, distance):

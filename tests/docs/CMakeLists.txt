@@ -12,3 +12,11 @@ add_test(NAME docs.quick_commands
                  $<TARGET_FILE:greenpack> ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set_tests_properties(docs.links docs.present PROPERTIES LABELS docs TIMEOUT 60)
 set_tests_properties(docs.quick_commands PROPERTIES LABELS docs TIMEOUT 900)
+# - docs.study_statistics: the statistics of the study scripts (scripts/study_statistics.py:
+#   t distribution, Wilson interval, weighted line) against tabulated and closed-form values.
+find_program(GREENPACK_PYTHON3 python3)
+if(GREENPACK_PYTHON3)
+  add_test(NAME docs.study_statistics
+           COMMAND ${GREENPACK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_study_statistics.py ${PROJECT_SOURCE_DIR}/scripts)
+  set_tests_properties(docs.study_statistics PROPERTIES LABELS docs TIMEOUT 60)
+endif()
