@@ -130,11 +130,38 @@ def linear_regime(lr):
     print()
 
 
+def nonlinear_beside_linear(paper, lr):
+    """Figs. 5 and 6 at the paper's delta_d by both methods: the nonlinear protocol (first five
+    realisations) beside the exact linear response (all realisations)."""
+    print("### The paper's delta_d by both methods (h = 3 sqrt2)\n")
+    print("| config | delta_d | method | realisations | broken / made | shape (realisations) | peaks x | mean peak height | W | linear-nonlinear difference |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for names, dd in ((WEAK, 1e-2), (["C8", "C9", "C12"], 1e-3)):
+        for name in names:
+            for s, method in ((paper, "linear"), (lr, "linear"), (lr, "nonlinear")):
+                c = config(s, name)
+                r = response(c, method, dd) if c else None
+                d = depth(r, 3 * SQRT2) if r else None
+                if not d:
+                    continue
+                cnt, n = shape_counts(d)
+                heights = [p["height"] for p in d["peaks"]]
+                xs = ", ".join(f"{p['x']:.2f}" for p in d["peaks"])
+                diff = r.get("linear_difference") if method == "nonlinear" else None
+                print(f"| {name} | {dd:g} | {method} | {r['realisations']} | {r['contacts_broken']} / {r['contacts_made']} | "
+                      f"{d['shape']} ({', '.join(f'{k} {v}' for k, v in cnt.most_common())}) | {xs} | "
+                      f"{f(float(np.mean(heights)), 4) if heights else '-'} | {f(d['W'])} | {f(diff, 4) if diff is not None else '-'} |")
+    print()
+
+
 def fcc_mechanism(paper_dir):
     print("### FCC: where the response concentrates (six-face mean map, linear, delta_d = 1e-4)\n")
     print("| h | map maximum (x, y) | r / h | azimuth (deg) | radial-mean maximum r / h | at r = 0.71 h: diagonals / axes | axis value |")
     print("|---|---|---|---|---|---|---|")
     with h5py.File(os.path.join(paper_dir, "results.h5"), "r") as fh:
+        if "results/configs/FCC/response_0" not in fh:
+            print("(no FCC in this run)\n")
+            return
         g = fh["results/configs/FCC/response_0"]
         j = 0
         while f"depth_{j}" in g:
@@ -238,6 +265,11 @@ def claims(paper, lr, phis, sizes):
         v1, vh = pl["against_1"], pl["against_half"]
         lo, hi = interval.get("low"), interval.get("high")
         num = f"p = {p:.2f} +- {se:.2f}" + (f", bootstrap [{lo:.2f}, {hi:.2f}]" if lo is not None else "")
+        feature = "W" if label == "W" else "delta_r_peak"
+        pts = [(d["depth"], d[feature], iv(d, feature)) for d in r["depths"] if d["shape"] == "double" and d[feature] is not None and iv(d, feature)]
+        if len(pts) >= 3:
+            slope, slope_se, _ = weighted_slope([q[0] for q in pts], [q[1] for q in pts], [max((q[2][1] - q[2][0]) / 3.92, 1e-3) for q in pts])
+            num += f"; {label} = " + ", ".join(f"{q[1]:.2f}" for q in pts) + f" d at h = " + ", ".join(h_label(q[0]) for q in pts) + f" (line slope {slope:.2f} +- {slope_se:.2f})"
         test = f"t against 1: t = {v1['t']:.2f}, p = {v1['p_value']:.2g}; against 1/2: t = {vh['t']:.2f}, p = {vh['p_value']:.2g} (t, dof {dof})"
         if v1["verdict"].startswith("consistent") and vh["verdict"].startswith("excluded"):
             verdict = "confirmed"
@@ -433,8 +465,8 @@ def size_table(paper, sizes):
 
 def phi_table(paper, phis):
     print("### Robustness over phi (linear, delta_d = 1e-4)\n")
-    print("| config | phi | phi - phi_fcc | realisations | z | shapes at h = 2, 3, 4, 5, 6 sqrt2 | W at 3 sqrt2 [95 %] | Delta r at 5 sqrt2 [95 %] |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| config | phi | phi - phi_fcc | phi N / N' - phi_fcc | realisations | z | f_av | shapes at h = 2, 3, 4, 5, 6 sqrt2 | W at 3 sqrt2 [95 %] | Delta r at 5 sqrt2 [95 %] |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     phi_fcc = math.sqrt(2) * math.pi / 6
     runs = [(0.742, paper)] + [(float(p), load(d)) for p, ds in sorted(phis.items()) for d in ds]
     for name in ("C2", "C12"):
@@ -445,7 +477,8 @@ def phi_table(paper, phis):
             r = response(c, "linear", 1e-4)
             d3, d5 = depth(r, 3 * SQRT2), depth(r, 5 * SQRT2)
             shapes = ", ".join(f"{d['shape']} ({Counter(d['realisation_shapes']).most_common(1)[0][1]}/{len(d['realisation_shapes'])})" for d in r["depths"])
-            print(f"| {name} | {phi:g} | {phi - phi_fcc:.1e} | {r['realisations']} | {c['z']['mean']:.3f} | {shapes} | "
+            lattice = phi * 16384 / (16384 - c["removed"]) - phi_fcc  # n = 16: the crystal's own compression
+            print(f"| {name} | {phi:g} | {phi - phi_fcc:.1e} | {lattice:.1e} | {r['realisations']} | {c['z']['mean']:.3f} | {c['f_av']['mean']:.2g} | {shapes} | "
                   f"{fi(d3['W'], iv(d3, 'W')) if d3 else '-'} | {fi(d5['delta_r_peak'], iv(d5, 'delta_r_peak')) if d5 else '-'} |")
     print()
 
@@ -475,6 +508,7 @@ def main(argv):
     table1(paper)
     if lr:
         linear_regime(lr)
+        nonlinear_beside_linear(paper, lr)
     fcc_mechanism(argv[0])
     claims(paper, lr, phis, sizes)
     if phis:
