@@ -126,7 +126,7 @@ def linear_regime(lr):
             diff = nl.get("linear_difference")
             print(f"| {c['name']} | {dd:g} | {nl['F'] / fav:.2g} | {nl['contacts_broken']} / {nl['contacts_made']} | "
                   f"{li['contacts_broken']} / {li['contacts_made']} | {f(diff, 5) if diff is not None else '-'} | {20 * dd:g} | "
-                  f"{nl['realisations_nonlinear']}/{nl['realisations']} |")
+                  f"{nl['realisations_nonlinear']}/{c['realisations_ok']} |")
     print()
 
 
@@ -236,7 +236,7 @@ def claims(paper, lr, phis, sizes):
         if d["depth"] <= 5 * SQRT2 + 1e-3:
             decided = decided and lo > 0.5
     rows.append(("Fig. 2, 3: C2 single-peaked near the source (2 sqrt2), double-peaked (a ring) further out",
-                 "; ".join(parts), "per-realisation shapes, 95 % Wilson interval of the fraction (binomial, n = 20) against 1/2",
+                 "; ".join(parts), "per-realisation shapes, 95 % Wilson interval of the fraction (binomial) against 1/2",
                  ("confirmed" if decided else "unresolved") + " for the 2.5 d source (docs/source-study.md); contradicted for one inflated particle (a ring at every depth)", cmd))
 
     # Fig. 3 linearity
@@ -432,6 +432,8 @@ def cut_error_at(paper_dir, name, r, d):
         for line in fh:
             cfg, method, dd, profile, h, x, _, err = line.rstrip("\n").split(",")
             if cfg != name or method != r["method"] or profile != "cut":
+                continue
+            if not (dd and h and x and err):  # a point with no particle within reach is empty
                 continue
             if abs(float(dd) - r["delta_d"]) > 1e-12 or abs(float(h) - d["depth"]) > 1e-4:
                 continue
