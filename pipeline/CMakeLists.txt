@@ -4,6 +4,8 @@ add_subdirectory(analysis)
 add_library(greenpack_pipeline STATIC
   stages/packing_stages.cpp
   stages/response_stage.cpp
+  stages/fit_stage.cpp
+  stages/ensemble_stage.cpp
   io/atomic_file.cpp
   io/bounded_read.cpp
   io/file_lock.cpp
@@ -45,7 +47,8 @@ add_library(greenpack_pipeline STATIC
   run/stage_cache.cpp
   run/interrupt.cpp
   run/progress.cpp
-  run/ensemble.cpp
+  run/outcome.cpp
+  run/realisation_stages.cpp
   run/run_workflow.cpp
   run/run_outputs.cpp
   results/analysis_settings.cpp

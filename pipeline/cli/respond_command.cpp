@@ -13,7 +13,7 @@
 #include "io/packing_file.hpp"
 #include "io/response_file.hpp"
 #include "results/results_json.hpp"
-#include "run/ensemble.hpp"
+#include "stages/ensemble_stage.hpp"
 #include "run/interrupt.hpp"
 #include "workflow/derived_sizes.hpp"
 #include "workflow/tolerances.hpp"

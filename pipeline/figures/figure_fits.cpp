@@ -9,7 +9,7 @@
 #include "analysis/ensemble.hpp"
 #include "figures/figure_common.hpp"
 #include "io/response_file.hpp"
-#include "run/ensemble.hpp"
+#include "stages/ensemble_stage.hpp"
 
 namespace gp::figures::detail {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "run/ensemble.hpp"
+#include "stages/ensemble_stage.hpp"
 
 namespace gp {
 namespace {

@@ -1,6 +1,8 @@
 #include "run/rank_records.hpp"
 
 #include <nlohmann/json.hpp>
+#include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace gp {
@@ -10,9 +12,11 @@ std::string rank_records(const std::vector<RealisationPtr>& planned, const std::
   nlohmann::json records = nlohmann::json::array();
   for (std::size_t i : mine) {
     const Realisation& u = *planned.at(i);
+    std::map<std::string, std::string> outcome;
+    for (const auto& [stage, how] : u.outcome) outcome[stage] = std::string(to_string(how));
     records.push_back({{"position", i},
                        {"label", u.label},
-                       {"outcome", u.outcome},
+                       {"outcome", outcome},
                        {"seconds", u.seconds},
                        {"failure", u.failure}});
   }
@@ -32,7 +36,12 @@ bool apply_rank_records(const std::string& text, int from, const std::vector<Rea
       throw bad("name a realisation this rank did not plan");
     Realisation& u = *planned[i];
     u.rank = from;
-    u.outcome = r.at("outcome").get<std::map<std::string, std::string>>();
+    u.outcome.clear();
+    for (const auto& [stage, name] : r.at("outcome").get<std::map<std::string, std::string>>()) {
+      const std::optional<Outcome> how = parse_outcome(name);
+      if (!how || *how == Outcome::deferred) throw bad("give stage " + stage + " the unknown outcome '" + name + "'");
+      u.outcome[stage] = *how;
+    }
     u.seconds = r.at("seconds").get<std::map<std::string, double>>();
     u.failure = r.at("failure").get<std::string>();
   }

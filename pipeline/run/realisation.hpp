@@ -12,6 +12,7 @@
 
 #include "io/file_lock.hpp"
 #include "results/ensemble_results.hpp"
+#include "run/outcome.hpp"
 #include "run/stage_keys.hpp"
 
 namespace gp {
@@ -31,7 +32,7 @@ struct Realisation {
   std::vector<std::vector<CutFeatures>> features;  // fit: per run, per depth
 
   std::map<std::string, double> seconds;        // per stage
-  std::map<std::string, std::string> outcome;   // per stage: computed | cached | failed | skipped
+  std::map<std::string, Outcome> outcome;       // per stage (never deferred)
   std::string failure;                          // empty unless a stage failed
 
   // The earlier realisation with the same parameters (another configuration with the same M):
@@ -41,8 +42,8 @@ struct Realisation {
   // Cache entries this realisation is computing (run/stage_cache.hpp), held from the stage that
   // computes an entry to the one that stores it.
   std::optional<io::FileLock> packing_lock, response_lock;
-  // Non-empty: the stage at which it stopped because another process holds its entry's lock;
-  // it is resumed there once the lock is free.
+  // Non-empty: the stage (run/stage.hpp) at which it stopped because another process holds
+  // its entry's lock; it is resumed there once the lock is free.
   std::string deferred;
 };
 

@@ -4,24 +4,22 @@
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
 #include <map>
 #include <utility>
 
-#include "io/packing_file.hpp"
-#include "io/response_file.hpp"
+#include <memory>
+
 #include "io/stale_temporaries.hpp"
-#include "run/ensemble.hpp"
 #include "run/interrupt.hpp"
 #include "run/progress.hpp"
 #include "run/rank_records.hpp"
 #include "run/ranks.hpp"
+#include "run/realisation_stages.hpp"
 #include "run/stage_cache.hpp"
+#include "stages/ensemble_stage.hpp"
 
 namespace gp {
 namespace {
-
-const std::vector<std::string> stage_names = {"generate", "defect", "relax", "perturb", "stress", "fit"};
 
 // Every realisation in (config, index) order. Two configurations with the same M give their
 // realisations the same seeds, so the same packings and responses: each later one is marked
@@ -60,75 +58,55 @@ void take_results(Realisation& u) {
   u.features = first.features;
   u.seconds = first.seconds;
   u.rank = first.rank;
-  for (const auto& [stage, how] : first.outcome) u.outcome[stage] = how == "computed" ? "cached" : how;
+  for (const auto& [stage, how] : first.outcome) u.outcome[stage] = how == Outcome::computed ? Outcome::cached : how;
   if (!first.failure.empty()) u.failure = "as " + first.label + " (the same parameters): " + first.failure;
-}
-
-// Before a stage computes a cache entry: holds the entry's lock (taking it, unless a deferred
-// realisation comes back holding it), then looks for the file once more, since another process
-// may have stored it meanwhile. "deferred" if another process holds the lock, "cached" if the
-// entry can be read now, empty if it is to be computed.
-std::string claim_entry(StageCache& cache, Realisation& u, const std::string& stage, const std::filesystem::path& file,
-                        std::optional<io::FileLock>& lock,
-                        const std::function<void(const std::filesystem::path&)>& read) {
-  if (!lock) {
-    StageCache::Claim claim = cache.claim(file);
-    if (claim.busy) {
-      u.deferred = stage;
-      return "deferred";
-    }
-    lock = std::move(claim.lock);
-  }
-  if (!cache.load(file, read)) return {};
-  lock.reset();
-  return "cached";
 }
 
 class StageRunner {
  public:
-  StageRunner(Progress& progress) : progress_(&progress) {}
+  StageRunner(StageCache& cache, Progress& progress) : cache_(&cache), progress_(&progress) {}
   void report_to(Progress& progress) { progress_ = &progress; }
 
-  // Runs body (returning "computed", "cached", "skipped" or "deferred") unless the realisation
-  // already failed, was deferred, or the run was interrupted; records time and outcome (not for
-  // "deferred": the stage runs again later); turns an exception into a failure and an
-  // interruption into "skipped", releasing the realisation's cache locks.
-  template <class Body>
-  void operator()(const std::string& stage, Realisation& u, Body&& body) {
+  // Runs the stage unless the realisation already failed, was deferred, or the run was
+  // interrupted; records time and outcome (not `deferred`: the stage runs again later); turns
+  // an exception into a failure and an interruption into `skipped`, releasing the
+  // realisation's cache locks.
+  void operator()(const Stage& stage, Realisation& u) {
     if (!u.deferred.empty()) return;
-    std::string how;
+    Outcome how = Outcome::skipped;
     const auto t0 = std::chrono::steady_clock::now();
+    const std::string interrupted = stage.name + " (" + u.label + "): interrupted";
     if (!u.failure.empty()) {
-      how = "skipped";
+      how = Outcome::skipped;
     } else if (interrupt_requested()) {
-      how = "skipped";
-      u.failure = stage + " (" + u.label + "): interrupted";
+      u.failure = interrupted;
     } else {
       try {
-        how = body();
+        how = stage.run(u, *cache_);
       } catch (const Cancelled&) {
-        how = "skipped";
-        u.failure = stage + " (" + u.label + "): interrupted";
+        how = Outcome::skipped;
+        u.failure = interrupted;
       } catch (const std::exception& e) {
-        how = "failed";
+        how = Outcome::failed;
         u.failure = std::string(e.what()).find(u.label) != std::string::npos
-                        ? stage + ": " + e.what()
-                        : stage + " (" + u.label + "): " + e.what();
+                        ? stage.name + ": " + e.what()
+                        : stage.name + " (" + u.label + "): " + e.what();
         progress_->message("greenpack: failed: " + u.failure);
       }
     }
-    if (how == "deferred") return;
+    if (how == Outcome::deferred) return;
     if (!u.failure.empty()) {  // nothing of it will be stored
       u.packing_lock.reset();
       u.response_lock.reset();
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    u.seconds[stage] += s;
-    u.outcome[stage] = how;
-    progress_->done(stage, u.label, how, s);
+    u.seconds[stage.name] += s;
+    u.outcome[stage.name] = how;
+    progress_->done(stage.name, u.label, std::string(to_string(how)), s);
   }
 
  private:
+  StageCache* cache_;
   Progress* progress_;
 };
 
@@ -150,6 +128,13 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
     firsts[i]->rank = static_cast<int>(i % static_cast<std::size_t>(job.size));
     if (firsts[i]->rank == job.rank) mine.push_back(i);
   }
+  // The solvers of every stage stop within an iteration of an interrupt (run/interrupt.hpp).
+  ResponseSpec response = w.response;
+  response.fire.cancel = &interrupt_flag();
+  response.cg.cancel = &interrupt_flag();
+  const std::vector<Stage> stages = realisation_stages(w, response);
+  std::vector<std::string> stage_names;
+  for (const Stage& s : stages) stage_names.push_back(s.name);
   Progress progress(stage_names, mine.size(), o.quiet);
   StageCache cache(o.cache_dir, [&](const std::string& line) { progress.message(line); });
   // A temporary's pid names a process on the writer's node only: with ranks on other nodes
@@ -158,141 +143,54 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
   if (stale && !o.quiet)
     progress.message("greenpack: removed " + std::to_string(stale) + " temporary files of ended runs from " +
                      o.cache_dir.string());
-  // The solvers of every stage stop within an iteration of an interrupt (run/interrupt.hpp).
-  ResponseSpec response = w.response;
-  response.fire.cancel = &interrupt_flag();
-  response.cg.cancel = &interrupt_flag();
-  StageRunner stage(progress);
-  auto read_packing = [](Realisation& u) {
-    return [&u](const std::filesystem::path& f) {
-      RelaxedPacking rp = io::read_packing_file(f);
-      require_same_key(f, packing_key(rp.spec), u.packing_key);
-      u.relaxed = std::move(rp);
-    };
-  };
-  auto read_response = [](Realisation& u) {
-    return [&u](const std::filesystem::path& f) {
-      Workflow stored;
-      ResponseResult r = io::read_response_summary(f, &stored);
-      require_same_key(f, response_key(packing_key(stored.packing), stored.response), u.response_key);
-      u.response = std::move(r);
-    };
-  };
+  StageRunner runner(cache, progress);
 
+  // One node per stage, each feeding the next, in the list's order; then the join.
   using Node = tbb::flow::function_node<RealisationPtr, RealisationPtr>;
   tbb::flow::graph g;
-  Node generate(g, tbb::flow::unlimited, [&](RealisationPtr u) {
-    stage("generate", *u, [&]() -> std::string {
-      if (cache.load(u->packing_path, read_packing(*u))) {
-        u->packing_loaded = true;
-        return "cached";
-      }
-      u->lattice = generate_lattice(u->spec);
-      return "computed";
-    });
-    return u;
-  });
-  Node defect(g, tbb::flow::unlimited, [&](RealisationPtr u) {
-    stage("defect", *u, [&]() -> std::string {
-      if (u->packing_loaded) return "cached";
-      u->defected = add_defects(u->lattice, u->spec);
-      u->lattice = Packing{};
-      return "computed";
-    });
-    return u;
-  });
-  Node relax(g, tbb::flow::unlimited, [&](RealisationPtr u) {
-    stage("relax", *u, [&]() -> std::string {
-      if (u->packing_loaded) return "cached";
-      const std::string claimed = claim_entry(cache, *u, "relax", u->packing_path, u->packing_lock, read_packing(*u));
-      if (claimed == "cached") u->defected = Packing{};
-      if (!claimed.empty()) return claimed;
-      u->relaxed = relax_packing(std::move(u->defected), u->spec, u->label);
-      cache.store([&] { io::write_packing_file(u->packing_path, u->relaxed); });
-      u->packing_lock.reset();
-      return "computed";
-    });
-    return u;
-  });
-  Node perturb(g, tbb::flow::unlimited, [&](RealisationPtr u) {
-    stage("perturb", *u, [&]() -> std::string {
-      if (!w.respond) return "skipped";
-      if (cache.load(u->response_path, read_response(*u))) {
-        u->response_lock.reset();
-        return "cached";
-      }
-      const std::string claimed =
-          claim_entry(cache, *u, "perturb", u->response_path, u->response_lock, read_response(*u));
-      if (!claimed.empty()) return claimed;
-      u->response = perturb_packing(u->relaxed, response, u->label);
-      return "computed";
-    });
-    return u;
-  });
-  Node stress(g, tbb::flow::unlimited, [&](RealisationPtr u) {
-    stage("stress", *u, [&]() -> std::string {
-      if (!w.respond) return "skipped";
-      if (u->outcome["perturb"] == "cached") return "cached";
-      map_response(u->response, u->relaxed, response);
-      cache.store([&] {
-        io::write_response_file(u->response_path, u->response, response, u->relaxed, u->packing_path.string());
-      });
-      u->response_lock.reset();
-      for (ResponseRun& run : u->response.runs) {  // the ensemble needs the maps only
-        run.displacement = {};
-        run.stress = {};
-      }
-      return "computed";
-    });
-    return u;
-  });
-  Node fit(g, tbb::flow::unlimited, [&](RealisationPtr u) {
-    stage("fit", *u, [&]() -> std::string {
-      if (!w.respond) return "skipped";
-      for (const ResponseRun& run : u->response.runs) {
-        std::vector<CutFeatures> per_depth;
-        for (const DepthMaps& d : run.depths) per_depth.push_back(cut_features(d, d.cut, run.force, w.analysis.baseline));
-        u->features.push_back(std::move(per_depth));
-      }
-      return "computed";
-    });
-    return u;
-  });
-  // The join: realisations arrive in any order; they are kept in their planned order.
+  std::vector<std::unique_ptr<Node>> nodes;
+  for (const Stage& stage : stages) {
+    nodes.push_back(std::make_unique<Node>(g, tbb::flow::unlimited, [&runner, &stage](RealisationPtr u) {
+      runner(stage, *u);
+      return u;
+    }));
+    if (nodes.size() > 1) tbb::flow::make_edge(*nodes[nodes.size() - 2], *nodes.back());
+  }
+  // The join: realisations arrive in any order; the ensemble stage puts them in planned order.
   std::size_t arrived = 0;
-  tbb::flow::function_node<RealisationPtr> ensemble(g, tbb::flow::serial, [&](RealisationPtr u) {
+  tbb::flow::function_node<RealisationPtr> join(g, tbb::flow::serial, [&](RealisationPtr u) {
     if (u->deferred.empty()) ++arrived;
   });
-  tbb::flow::make_edge(generate, defect);
-  tbb::flow::make_edge(defect, relax);
-  tbb::flow::make_edge(relax, perturb);
-  tbb::flow::make_edge(perturb, stress);
-  tbb::flow::make_edge(stress, fit);
-  tbb::flow::make_edge(fit, ensemble);
+  tbb::flow::make_edge(*nodes.back(), join);
+  auto stage_index = [&](const std::string& name) {
+    for (std::size_t i = 0; i < stages.size(); ++i)
+      if (stages[i].name == name) return i;
+    throw std::logic_error("run graph: no stage '" + name + "'");  // an invariant
+  };
   // Runs `batch` through the graph. Then realisations whose entry another process was
   // computing, one at a time, each resumed once it holds the entry's lock. This waits with no
   // lock held (every other realisation has finished), so two runs can never wait for each other.
   std::size_t sent = 0;
   auto run_batch = [&](const std::vector<RealisationPtr>& batch) {
     sent += batch.size();
-    for (const RealisationPtr& u : batch) generate.try_put(u);
+    for (const RealisationPtr& u : batch) nodes.front()->try_put(u);
     g.wait_for_all();
     while (true) {
       const auto next =
           std::find_if(batch.begin(), batch.end(), [](const RealisationPtr& u) { return !u->deferred.empty(); });
       if (next == batch.end()) break;
       const RealisationPtr u = *next;
-      const std::string at = std::exchange(u->deferred, {});
-      const bool packing = at == "relax";
-      const std::filesystem::path& file = packing ? u->packing_path : u->response_path;
+      const std::size_t at = stage_index(std::exchange(u->deferred, {}));
+      const Entry entry = stages[at].claims;
+      const std::filesystem::path& file = entry_path(*u, entry);
       try {
-        (packing ? u->packing_lock : u->response_lock) = cache.wait_for(file, &interrupt_flag(), [&] {
+        entry_lock(*u, entry) = cache.wait_for(file, &interrupt_flag(), [&] {
           progress.message("greenpack: waiting for another greenpack run that is computing " + file.string());
         });
       } catch (const Cancelled&) {
         // the stage sees the interrupt and records it
       }
-      (packing ? relax : perturb).try_put(u);
+      nodes[at]->try_put(u);
       g.wait_for_all();
     }
   };
@@ -329,7 +227,7 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
                        (job.size == 2 ? std::string("rank 1") : "ranks 1-" + std::to_string(job.size - 1)) +
                        " from " + o.cache_dir.string());
     Progress reading(stage_names, theirs.size(), true);
-    stage.report_to(reading);
+    runner.report_to(reading);
     run_batch(theirs);
     reading.finish();
     for (const RealisationPtr& u : theirs) {
@@ -343,13 +241,13 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
     if (u->same_as) take_results(*u);
 
   const auto t0 = std::chrono::steady_clock::now();
-  report.results = summarise(w, units, o.out_dir);
+  report.results = summarise(w, units, o.out_dir);  // the ensemble stage
   report.results.stage_seconds["ensemble"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.realisation_ranks.resize(w.configs.size());
   for (const RealisationPtr& u : units) {
     report.realisation_ranks[u->config].push_back(u->rank);
     report.failed += !u->failure.empty();
-    for (const auto& [s, how] : u->outcome) ++report.outcomes[s][how];
+    for (const auto& [s, how] : u->outcome) ++report.outcomes[s][std::string(to_string(how))];
   }
   report.interrupted = interrupt_requested();
   report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,5 +1,6 @@
 #pragma once
-// `greenpack run`: the TBB flow graph over realisations,
+// `greenpack run`: the TBB flow graph over realisations, one node per stage of the list in
+// run/realisation_stages.hpp, each feeding the next, then the ensemble stage's join:
 //
 //   generate -> defect -> relax -> perturb -> stress -> fit -> ensemble (join)
 //

@@ -83,7 +83,7 @@ struct ResponseRun {
   PlaneSumRule sum_rule;                 // Delta T through planes against Delta W / L
   // Relative L2 difference of the nonlinear and linear central cuts at this delta_d (worst
   // depth, profile_width); NaN unless both methods ran. With the contact changes it decides
-  // the linear regime (run/ensemble.hpp).
+  // the linear regime (stages/ensemble_stage.hpp).
   double linear_difference = NAN;
 };
 

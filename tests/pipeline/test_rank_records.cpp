@@ -23,9 +23,9 @@ std::vector<RealisationPtr> plan_of(std::size_t n) {
 
 TEST(RankRecords, RankZeroGetsWhatTheComputingRankHad) {
   std::vector<RealisationPtr> theirs = plan_of(4), ours = plan_of(4);
-  theirs[1]->outcome = {{"relax", "computed"}, {"stress", "cached"}};
+  theirs[1]->outcome = {{"relax", Outcome::computed}, {"stress", Outcome::cached}};
   theirs[1]->seconds = {{"relax", 0.1 + 0.2}, {"stress", 1e-300}};  // doubles that must survive exactly
-  theirs[3]->outcome = {{"relax", "failed"}};
+  theirs[3]->outcome = {{"relax", Outcome::failed}};
   theirs[3]->failure = "relax (C2, realisation 3): FIRE did not converge";
   EXPECT_TRUE(apply_rank_records(rank_records(theirs, {1, 3}, true), 1, ours));
   for (std::size_t i : {1u, 3u}) {
@@ -47,6 +47,16 @@ TEST(RankRecords, RecordsThatDoNotFitThePlanAreRefused) {
   ours[0]->label = "C6, realisation 0";
   EXPECT_THROW(apply_rank_records(rank_records(theirs, {0}, false), 1, ours), std::runtime_error);  // another one
   EXPECT_THROW(apply_rank_records("not json", 1, ours), std::runtime_error);
+  ours[0]->label = theirs[0]->label;
+  const std::string unknown = R"({"interrupted": false, "realisations": [{"position": 0, "label": ")" +
+                              theirs[0]->label + R"(", "outcome": {"relax": "maybe"}, "seconds": {}, "failure": ""}]})";
+  EXPECT_THROW(apply_rank_records(unknown, 1, ours), std::runtime_error);  // not an outcome
+}
+
+TEST(RankRecords, EveryOutcomeNameReadsBack) {
+  for (Outcome o : {Outcome::computed, Outcome::cached, Outcome::skipped, Outcome::failed, Outcome::deferred})
+    EXPECT_EQ(parse_outcome(to_string(o)), o);
+  EXPECT_EQ(parse_outcome("Cached"), std::nullopt);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include "io/response_file.hpp"
 #include "run/stage_cache.hpp"
 #include "kernels/response/linear_response.hpp"
-#include "run/ensemble.hpp"
+#include "stages/ensemble_stage.hpp"
 #include "stages/response_stage.hpp"
 
 namespace gp {

@@ -11,7 +11,7 @@
 
 #include "analysis/convection_wave.hpp"
 #include "kernels/core/random.hpp"
-#include "run/ensemble.hpp"
+#include "stages/ensemble_stage.hpp"
 
 namespace gp {
 namespace {

@@ -10,14 +10,10 @@
 #include <vector>
 
 #include "run/realisation.hpp"
+#include "stages/fit_stage.hpp"
 #include "workflow/workflow.hpp"
 
 namespace gp {
-
-// Peak features of one realisation's central cut at `depth` (its headline cut, or one of its
-// coarse-graining widths; analysis/peaks.hpp), above the depth's background when the baseline
-// is global.
-CutFeatures cut_features(const DepthMaps& depth, const Profile1D& cut, double force, Baseline baseline);
 
 // The linear-regime gate (docs/analysis.md, "Linear regime"): a response is outside the linear
 // regime when a contact breaks or forms (re-relaxation, or the linear solution's own

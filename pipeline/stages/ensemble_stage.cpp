@@ -1,4 +1,4 @@
-#include "run/ensemble.hpp"
+#include "stages/ensemble_stage.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,6 +6,7 @@
 
 #include "analysis/boussinesq.hpp"
 #include "analysis/dilatation_centre.hpp"
+#include "stages/fit_stage.hpp"
 
 namespace gp {
 namespace {
@@ -70,46 +71,10 @@ analysis::Profile mean_profile(const std::vector<const Profile1D*>& profiles) {
   return out;
 }
 
-analysis::Profile to_analysis(const Profile1D& p) {
-  analysis::Profile out;
-  for (std::size_t i = 0; i < p.x.size(); ++i)
-    if (std::isfinite(p.value[i])) {
-      out.x.push_back(p.x[i]);
-      out.value.push_back(p.value[i]);
-    }
-  return out;
-}
-
 double mean_of(const std::vector<double>& v) {
   double sum = 0;
   for (double x : v) sum += x;
   return sum / static_cast<double>(v.size());
-}
-
-// Peak features of a rescaled cut at depth h, heights above `baseline` (rescaled units).
-CutFeatures features_of(const analysis::Profile& cut, double h, double baseline) {
-  CutFeatures f;
-  f.baseline = baseline;
-  try {
-    const analysis::PeakAnalysis pa = analysis::analyse_peaks(cut, h, baseline);
-    f.shape = std::string(analysis::to_string(pa.shape));
-    f.axis_distance = pa.axis_distance;
-    for (const auto& pk : pa.maxima) {
-      f.peak_x.push_back(pk.x);
-      f.peak_height.push_back(pk.height);
-      f.peak_fwhm.push_back(pk.fwhm);
-    }
-    f.width = pa.width;
-    if (pa.dip) {
-      f.dip_x = pa.dip->x;
-      f.dip_height = pa.dip->height;
-      f.delta_r_peak = pa.separation();
-    }
-    f.note = pa.note;
-  } catch (const analysis::AnalysisError& e) {
-    f.note = e.what();
-  }
-  return f;
 }
 
 template <class F>
@@ -190,7 +155,7 @@ FeatureSet analyse(const std::vector<DepthData>& depths, double width, Baseline 
   const bool subtract = baseline == Baseline::global;
   analysis::Profile widths, separations;
   for (const DepthData& d : depths) {
-    CutFeatures f = features_of(d.cut, d.h, subtract ? d.background : 0.0);
+    CutFeatures f = profile_features(d.cut, d.h, subtract ? d.background : 0.0);
     if (f.shape == "double" && std::isfinite(f.width)) {
       widths.x.push_back(d.h);
       widths.value.push_back(f.width);
@@ -433,11 +398,6 @@ const std::vector<ShapeVariant>& shape_threshold_variants() {
 
 bool outside_linear_regime(const ResponseRun& run) {
   return run.contacts_broken + run.contacts_made > 0 || run.linear_difference > linear_regime_multiple * run.delta_d;
-}
-
-CutFeatures cut_features(const DepthMaps& d, const Profile1D& cut, double force, Baseline baseline) {
-  const double b = baseline == Baseline::global ? d.background * d.depth * d.depth / force : 0.0;
-  return features_of(to_analysis(cut), d.depth, b);
 }
 
 EnsembleResults summarise(const Workflow& w, std::vector<RealisationPtr> all,
