@@ -16,6 +16,7 @@ add_library(greenpack_pipeline STATIC
   io/parameter_record.cpp
   io/response_file.cpp
   io/results_file.cpp
+  io/serialisers.cpp
   io/stale_temporaries.cpp
   figures/figures.cpp
   figures/figure_common.cpp

@@ -5,39 +5,12 @@
 #include "greenpack/version.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/parameter_record.hpp"
+#include "io/serialisers.hpp"
 
 namespace gp::io {
 namespace {
 
 using i64 = std::int64_t;
-
-void write_map(H5::Group& parent, const std::string& name, const StressMap& m) {
-  H5::Group g = parent.createGroup(name);
-  write_matrix(g, "value", m.value, m.nv, m.nu);
-  write_matrix(g, "weight", m.weight, m.nv, m.nu);
-  set_attr(g, "pixel", m.pixel);
-  set_attr(g, "first_u", static_cast<i64>(m.first_u));
-  set_attr(g, "first_v", static_cast<i64>(m.first_v));
-  set_attr(g, "u_min", m.u_min());
-  set_attr(g, "v_min", m.v_min());
-}
-
-void write_profile(H5::Group& parent, const std::string& name, const Profile1D& p) {
-  H5::Group g = parent.createGroup(name);
-  write_matrix(g, "x", p.x, p.x.size(), 1);
-  write_matrix(g, "value", p.value, p.value.size(), 1);
-  write_matrix(g, "weight", p.weight, p.weight.size(), 1);
-}
-
-Profile1D read_profile(const H5::Group& g) {
-  Profile1D p;
-  p.x = read_matrix(g, "x", 1, nullptr);
-  p.value = read_matrix(g, "value", 1, nullptr);
-  p.weight = read_matrix(g, "weight", 1, nullptr);
-  if (p.value.size() != p.x.size() || p.weight.size() != p.x.size())
-    throw FileError(where(g) + ": x, value and weight differ in length");
-  return p;
-}
 
 const char* face_names[6] = {"px", "mx", "py", "my", "pz", "mz"};
 
@@ -132,33 +105,13 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
 
 namespace {
 
-StressMap read_map(const H5::Group& g) {
-  StressMap m;
-  std::size_t rows = 0;
-  const H5::DataSet probe = g.openDataSet("value");
-  hsize_t dims[2] = {0, 0};
-  if (probe.getSpace().getSimpleExtentNdims() != 2) throw FileError(where(g) + ": map 'value' is not 2-D");
-  probe.getSpace().getSimpleExtentDims(dims);
-  m.nu = dims[1];
-  m.value = read_matrix(g, "value", m.nu, &rows);
-  m.nv = rows;
-  m.weight = read_matrix(g, "weight", m.nu, &rows);
-  m.pixel = get_double(g, "pixel");
-  m.first_u = static_cast<std::ptrdiff_t>(get_int(g, "first_u"));
-  m.first_v = static_cast<std::ptrdiff_t>(get_int(g, "first_v"));
-  return m;
-}
-
-H5::Group open_child(const H5::Group& g, const std::string& name) {
-  if (!g.nameExists(name)) throw FileError(where(g) + ": missing group '" + name + "'");
-  return g.openGroup(name);
-}
-
 // The /response group of a response file, its format checked.
 H5::Group response_group(const H5::H5File& file) {
   const H5::Group g = file.openGroup("response");
-  if (get_string(g, "format") != response_format)
-    throw FileError(where(g) + ": format is not " + std::string(response_format));
+  const std::string format = get_string(g, "format");
+  if (format != response_format)  // the stage cache computes such a file again
+    throw FileError(where(g) + ": format is '" + format + "' (another greenpack version), this one reads '" +
+                    std::string(response_format) + "'");
   return g;
 }
 
@@ -183,7 +136,7 @@ ResponseResult read_response_summary(const std::filesystem::path& path, Workflow
     result.slab = get_double(g, "slab");
     const std::size_t runs = static_cast<std::size_t>(get_int(g, "runs"));
     for (std::size_t r = 0; r < runs; ++r) {
-      const H5::Group rg = open_child(g, "run_" + std::to_string(r));
+      const H5::Group rg = child(g, "run_" + std::to_string(r));
       ResponseRun run;
       run.method = get_string(rg, "method") == "linear" ? ResponseMethod::linear : ResponseMethod::nonlinear;
       run.delta_d = get_double(rg, "delta_d");
@@ -195,23 +148,23 @@ ResponseResult read_response_summary(const std::filesystem::path& path, Workflow
       run.contacts_made = static_cast<std::size_t>(get_int(rg, "contacts_made"));
       run.max_displacement = get_double(rg, "max_displacement");
       run.linear_difference = get_double(rg, "linear_difference");
-      run.sum_rule = read_sum_rule(open_child(rg, "sum_rule"));
-      run.side = read_map(open_child(rg, "side_view"));
+      run.sum_rule = read_sum_rule(child(rg, "sum_rule"));
+      run.side = read_map(rg, "side_view");
       for (std::size_t k = 0;; ++k) {
         const std::string dn = "depth_" + std::to_string(k);
         if (!rg.nameExists(dn)) break;
         const H5::Group dg = rg.openGroup(dn);
         DepthMaps d;
         d.depth = get_double(dg, "depth");
-        d.mean = read_map(open_child(dg, "mean"));
-        d.cut = read_profile(open_child(dg, "cut"));
-        d.radial = read_profile(open_child(dg, "radial"));
+        d.mean = read_map(dg, "mean");
+        d.cut = read_realisation_profile(dg, "cut");
+        d.radial = read_realisation_profile(dg, "radial");
         d.background = get_double(dg, "background");
         const std::size_t widths = static_cast<std::size_t>(get_int(dg, "widths"));
         for (std::size_t w = 0; w < widths; ++w) {
-          const H5::Group wg = open_child(dg, "width_" + std::to_string(w));
-          d.widths.push_back({get_double(wg, "width"), read_profile(open_child(wg, "cut")),
-                              read_profile(open_child(wg, "radial"))});
+          const H5::Group wg = child(dg, "width_" + std::to_string(w));
+          d.widths.push_back({get_double(wg, "width"), read_realisation_profile(wg, "cut"),
+                              read_realisation_profile(wg, "radial")});
         }
         run.depths.push_back(std::move(d));
       }
@@ -235,7 +188,7 @@ ResponseParticles read_response_particles(const std::filesystem::path& path, con
     const std::size_t n = static_cast<std::size_t>(get_int(g, "N"));
     const std::size_t runs = static_cast<std::size_t>(get_int(g, "runs"));
     for (std::size_t r = 0; r < runs; ++r) {
-      const H5::Group rg = open_child(g, "run_" + std::to_string(r));
+      const H5::Group rg = child(g, "run_" + std::to_string(r));
       const double dd = get_double(rg, "delta_d");
       if (get_string(rg, "method") != method || std::abs(dd - delta_d) > 1e-12 * std::abs(delta_d)) continue;
       out.force = get_double(rg, "F");

@@ -7,7 +7,7 @@
 
 namespace gp::io {
 
-inline constexpr const char* response_format = "greenpack-response/2";
+inline constexpr const char* response_format = "greenpack-response/3";
 
 // Atomic write. `packing_path` is recorded for provenance; the parameter records of the
 // response stage (in /response) and of the packing it responds to (in /response/packing) let

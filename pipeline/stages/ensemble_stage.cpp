@@ -19,24 +19,21 @@ struct PointwiseMean {
 
 PointwiseMean pointwise_mean(const std::vector<const std::vector<double>*>& samples) {
   PointwiseMean out;
-  const std::size_t n = samples.size(), size = samples.front()->size();
+  const std::size_t size = samples.front()->size();
   out.mean.assign(size, NAN);
   out.error.assign(size, NAN);
+  std::vector<double> column(samples.size());
   for (std::size_t i = 0; i < size; ++i) {
-    double sum = 0;
     bool all = true;
-    for (const auto* s : samples) {
-      if (s->size() != size) throw std::logic_error("ensemble: realisations have different grids");
-      all = all && std::isfinite((*s)[i]);
-      sum += (*s)[i];
+    for (std::size_t r = 0; r < samples.size(); ++r) {
+      if (samples[r]->size() != size) throw std::logic_error("ensemble: realisations have different grids");
+      column[r] = (*samples[r])[i];
+      all = all && std::isfinite(column[r]);
     }
     if (!all) continue;
-    const double mean = sum / static_cast<double>(n);
-    out.mean[i] = mean;
-    if (n < 2) continue;
-    double ss = 0;
-    for (const auto* s : samples) ss += ((*s)[i] - mean) * ((*s)[i] - mean);
-    out.error[i] = std::sqrt(ss / static_cast<double>(n - 1) / static_cast<double>(n));
+    const analysis::Estimate e = analysis::ensemble_mean(column);  // error NaN for one realisation
+    out.mean[i] = e.mean;
+    out.error[i] = e.error;
   }
   return out;
 }
@@ -69,12 +66,6 @@ analysis::Profile mean_profile(const std::vector<const Profile1D*>& profiles) {
     if (profiles.size() > 1) out.error.push_back(m.error[i]);
   }
   return out;
-}
-
-double mean_of(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x;
-  return sum / static_cast<double>(v.size());
 }
 
 template <class F>
@@ -187,7 +178,7 @@ std::vector<DepthData> depth_data(const RunInputs& in, const std::vector<std::si
       backgrounds.push_back(dm.background);
     }
     const double h = first.depths[k].depth;
-    out.push_back({h, mean_profile(cuts), mean_of(backgrounds) * h * h / first.force});
+    out.push_back({h, mean_profile(cuts), analysis::ensemble_mean(backgrounds).mean * h * h / first.force});
   }
   return out;
 }

@@ -12,6 +12,7 @@ greenpack_add_test(test_pipeline
   test_file_lock.cpp
   test_synthetic_fields.cpp
   test_rank_records.cpp
+  test_serialisers.cpp
   LIBS greenpack_pipeline)
 target_compile_definitions(test_pipeline PRIVATE GREENPACK_BINARY="$<TARGET_FILE:greenpack>"
                                                  GREENPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
