@@ -12,6 +12,7 @@ packages=(
   libplplot-dev plplot-driver-cairo
   libopenmpi-dev openmpi-bin
   jq hdf5-tools  # the MPI cases compare one-process and multi-rank outputs with jq and h5dump
+  python3-h5py  # tests/schema reads the outputs with h5py, a reader that shares no code with greenpack's
 )
 # The peer used by the benchmarks only; tests never need it.
 if [[ "${GREENPACK_WITH_LAMMPS:-0}" == 1 ]]; then packages+=(lammps); fi

@@ -155,15 +155,35 @@ bool has_group(const H5::Group& g, const std::string& name) {
   }
 }
 
-void set_attr(H5::Group& g, const std::string& name, double value) {
-  g.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace()).write(H5::PredType::NATIVE_DOUBLE, &value);
+H5::StrType utf8_string_type() {
+  H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  type.setCset(H5T_CSET_UTF8);
+  return type;
 }
-void set_attr(H5::Group& g, const std::string& name, std::int64_t value) {
+
+namespace {
+void write_string_attr(H5::H5Object& o, const std::string& name, const std::string& value) {
+  const H5::StrType type = utf8_string_type();
+  o.createAttribute(name, type, H5::DataSpace()).write(type, value);
+}
+}  // namespace
+
+void set_unit(H5::H5Object& dataset, const std::string& unit) { write_string_attr(dataset, "unit", unit); }
+void set_attr_unit(H5::Group& g, const std::string& name, const std::string& unit) {
+  write_string_attr(g, name + "_unit", unit);
+}
+
+void set_attr(H5::Group& g, const std::string& name, double value, const std::string& unit) {
+  g.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace()).write(H5::PredType::NATIVE_DOUBLE, &value);
+  set_attr_unit(g, name, unit);
+}
+void set_attr(H5::Group& g, const std::string& name, std::int64_t value, const std::string& unit) {
   g.createAttribute(name, H5::PredType::NATIVE_INT64, H5::DataSpace()).write(H5::PredType::NATIVE_INT64, &value);
+  set_attr_unit(g, name, unit);
 }
 void set_attr(H5::Group& g, const std::string& name, const std::string& value) {
-  const H5::StrType type(H5::PredType::C_S1, value.empty() ? 1 : value.size());
-  g.createAttribute(name, type, H5::DataSpace()).write(type, value);
+  write_string_attr(g, name, value);
+  set_attr_unit(g, name, dimensionless);
 }
 
 namespace {
@@ -221,13 +241,14 @@ H5::DSetCreatPropList checked_layout(int rank, const hsize_t* dims, std::size_t 
 }
 
 void write_matrix(H5::Group& g, const std::string& name, const std::vector<double>& data,
-                  std::size_t rows, std::size_t cols) {
+                  std::size_t rows, std::size_t cols, const std::string& unit) {
   if (data.size() != rows * cols) throw std::logic_error("write_matrix: size mismatch for " + name);
   const hsize_t dims[2] = {rows, cols};
   const int rank = cols == 1 ? 1 : 2;
   const H5::DataSpace space(rank, dims);
-  g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space, checked_layout(rank, dims, sizeof(double)))
-      .write(data.data(), H5::PredType::NATIVE_DOUBLE);
+  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space, checked_layout(rank, dims, sizeof(double)));
+  ds.write(data.data(), H5::PredType::NATIVE_DOUBLE);
+  set_unit(ds, unit);
 }
 
 std::vector<double> read_matrix(const H5::Group& g, const std::string& name, std::size_t expected_cols,

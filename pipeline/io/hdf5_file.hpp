@@ -45,10 +45,22 @@ void silence_hdf5_on_this_thread();
 // by Fletcher32 checksum"), else the exception's own. Call it before any other HDF5 call.
 std::string hdf5_error_text(const H5::Exception& e);
 
-// Attributes on a group. Readers throw FileError naming file, group and attribute.
-void set_attr(H5::Group& g, const std::string& name, double value);
-void set_attr(H5::Group& g, const std::string& name, std::int64_t value);
+// Units (docs/FORMAT.md, "Units and strings"): every number carries its unit, in the project's
+// units ("d", "k/d", "k d", "s", ...; "1" for a dimensionless number, a count or a flag).
+// A dataset has a string attribute `unit`; an attribute NAME of a group has a sibling string
+// attribute `NAME_unit`. Text (string attributes and datasets) has unit "1". Every string is
+// variable-length UTF-8, so h5py returns str.
+inline constexpr const char* dimensionless = "1";
+
+// Attributes on a group, with their units. Readers throw FileError naming file, group and attribute.
+void set_attr(H5::Group& g, const std::string& name, double value, const std::string& unit);
+void set_attr(H5::Group& g, const std::string& name, std::int64_t value, const std::string& unit);
 void set_attr(H5::Group& g, const std::string& name, const std::string& value);
+// The `unit` attribute of a dataset or the NAME_unit attribute of an attribute NAME of g.
+void set_unit(H5::H5Object& dataset, const std::string& unit);
+void set_attr_unit(H5::Group& g, const std::string& name, const std::string& unit);
+// The variable-length UTF-8 string type every greenpack string is written with.
+H5::StrType utf8_string_type();
 double get_double(const H5::Group& g, const std::string& name);
 std::int64_t get_int(const H5::Group& g, const std::string& name);
 std::string get_string(const H5::Group& g, const std::string& name);
@@ -61,9 +73,9 @@ bool has_group(const H5::Group& g, const std::string& name);
 // defaults for an empty dataset (HDF5 cannot chunk it, and it holds nothing to check).
 H5::DSetCreatPropList checked_layout(int rank, const hsize_t* dims, std::size_t element_bytes);
 
-// Row-major float64 datasets of shape rows x cols (cols = 1 writes a 1-D dataset).
+// Row-major float64 datasets of shape rows x cols (cols = 1 writes a 1-D dataset), with their unit.
 void write_matrix(H5::Group& g, const std::string& name, const std::vector<double>& data,
-                  std::size_t rows, std::size_t cols);
+                  std::size_t rows, std::size_t cols, const std::string& unit);
 // Reads a float64 dataset and checks its shape; expected_cols = 1 accepts 1-D. FileError on a
 // mismatch, on another type (float32 included: it would not round-trip) and on a failed checksum.
 std::vector<double> read_matrix(const H5::Group& g, const std::string& name, std::size_t expected_cols,

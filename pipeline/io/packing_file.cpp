@@ -31,27 +31,27 @@ void write_packing_file(const std::filesystem::path& path, const RelaxedPacking&
   write_atomically(path, [&](H5::H5File& file) {
     H5::Group g = file.createGroup("/packing");
     const std::size_t n = rp.packing.size();
-    write_matrix(g, "positions", rp.packing.positions, n, 3);
-    write_matrix(g, "diameters", rp.packing.diameters, n, 1);
+    write_matrix(g, "positions", rp.packing.positions, n, 3, "d");
+    write_matrix(g, "diameters", rp.packing.diameters, n, 1, "d");
     set_attr(g, "format", std::string(packing_format));
     set_attr(g, "version", std::string(version_string));
-    set_attr(g, "L", rp.packing.box.L);
-    set_attr(g, "N", static_cast<i64>(n));
+    set_attr(g, "L", rp.packing.box.L, "d");
+    set_attr(g, "N", static_cast<i64>(n), "1");
     write_spec(g, rp.spec);
-    set_attr(g, "residual", rp.relax.final.max_force);
-    set_attr(g, "energy", rp.relax.final.energy);
-    set_attr(g, "iterations", static_cast<i64>(rp.relax.iterations));
-    set_attr(g, "force_evals", static_cast<i64>(rp.relax.force_evals));
-    set_attr(g, "newton_steps", static_cast<i64>(rp.relax.newton.steps));
-    set_attr(g, "cg_iterations", static_cast<i64>(rp.relax.newton.cg_iterations));
-    set_attr(g, "relax_seconds", rp.relax.seconds);
-    set_attr(g, "contacts", static_cast<i64>(rp.stats.contacts));
-    set_attr(g, "z", rp.stats.z);
-    set_attr(g, "z_nr", rp.stats.z_nr);
-    set_attr(g, "rattlers", static_cast<i64>(rp.stats.rattlers));
-    set_attr(g, "f_av", rp.stats.f_av);
-    set_attr(g, "mean_overlap", rp.stats.mean_overlap);
-    set_attr(g, "max_overlap", rp.stats.max_overlap);
+    set_attr(g, "residual", rp.relax.final.max_force, "k d");
+    set_attr(g, "energy", rp.relax.final.energy, "k d^2");
+    set_attr(g, "iterations", static_cast<i64>(rp.relax.iterations), "1");
+    set_attr(g, "force_evals", static_cast<i64>(rp.relax.force_evals), "1");
+    set_attr(g, "newton_steps", static_cast<i64>(rp.relax.newton.steps), "1");
+    set_attr(g, "cg_iterations", static_cast<i64>(rp.relax.newton.cg_iterations), "1");
+    set_attr(g, "relax_seconds", rp.relax.seconds, "s");
+    set_attr(g, "contacts", static_cast<i64>(rp.stats.contacts), "1");
+    set_attr(g, "z", rp.stats.z, "1");
+    set_attr(g, "z_nr", rp.stats.z_nr, "1");
+    set_attr(g, "rattlers", static_cast<i64>(rp.stats.rattlers), "1");
+    set_attr(g, "f_av", rp.stats.f_av, "k d");
+    set_attr(g, "mean_overlap", rp.stats.mean_overlap, "d");
+    set_attr(g, "max_overlap", rp.stats.max_overlap, "d");
   });
 }
 

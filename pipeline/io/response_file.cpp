@@ -16,9 +16,9 @@ const char* face_names[6] = {"px", "mx", "py", "my", "pz", "mz"};
 
 void write_sum_rule(H5::Group& parent, const PlaneSumRule& s) {
   H5::Group g = parent.createGroup("sum_rule");
-  write_matrix(g, "delta_T", std::vector<double>(s.delta_T.begin(), s.delta_T.end()), 3, 1);
-  write_matrix(g, "delta_W_over_L", std::vector<double>(s.delta_W_over_L.begin(), s.delta_W_over_L.end()), 3, 1);
-  set_attr(g, "max_relative_residual", s.max_relative_residual);
+  write_matrix(g, "delta_T", std::vector<double>(s.delta_T.begin(), s.delta_T.end()), 3, 1, "k d");
+  write_matrix(g, "delta_W_over_L", std::vector<double>(s.delta_W_over_L.begin(), s.delta_W_over_L.end()), 3, 1, "k d");
+  set_attr(g, "max_relative_residual", s.max_relative_residual, "1");
 }
 
 std::array<double, 3> read_triple(const H5::Group& g, const std::string& name) {
@@ -45,53 +45,53 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
     set_attr(g, "format", std::string(response_format));
     set_attr(g, "version", std::string(version_string));
     set_attr(g, "packing_file", packing_path);
-    set_attr(g, "N", static_cast<i64>(rp.packing.size()));
-    set_attr(g, "L", rp.packing.box.L);
-    set_attr(g, "source", static_cast<i64>(result.centre));
-    set_attr(g, "slab", result.slab);
+    set_attr(g, "N", static_cast<i64>(rp.packing.size()), "1");
+    set_attr(g, "L", rp.packing.box.L, "d");
+    set_attr(g, "source", static_cast<i64>(result.centre), "1");
+    set_attr(g, "slab", result.slab, "d");
     Workflow parameters;
     parameters.response = spec;
     write_parameter_record(g, Stage::response, parameters);
-    set_attr(g, "runs", static_cast<i64>(result.runs.size()));
+    set_attr(g, "runs", static_cast<i64>(result.runs.size()), "1");
     parameters.packing = rp.spec;
     H5::Group packing = g.createGroup("packing");
     write_parameter_record(packing, Stage::packing, parameters);
     std::vector<double> sources(result.sources.begin(), result.sources.end());
-    write_matrix(g, "sources", sources, sources.size(), 1);
+    write_matrix(g, "sources", sources, sources.size(), 1, "1");
     for (std::size_t r = 0; r < result.runs.size(); ++r) {
       const ResponseRun& run = result.runs[r];
       H5::Group rg = g.createGroup("run_" + std::to_string(r));
       set_attr(rg, "method", to_string(run.method));
-      set_attr(rg, "delta_d", run.delta_d);
-      set_attr(rg, "F", run.force);
-      set_attr(rg, "iterations", static_cast<i64>(run.iterations));
-      set_attr(rg, "residual", run.residual);
-      set_attr(rg, "seconds", run.seconds);
-      set_attr(rg, "contacts_broken", static_cast<i64>(run.contacts_broken));
-      set_attr(rg, "contacts_made", static_cast<i64>(run.contacts_made));
-      set_attr(rg, "max_displacement", run.max_displacement);
-      set_attr(rg, "linear_difference", run.linear_difference);
+      set_attr(rg, "delta_d", run.delta_d, "d");
+      set_attr(rg, "F", run.force, "k d");
+      set_attr(rg, "iterations", static_cast<i64>(run.iterations), "1");
+      set_attr(rg, "residual", run.residual, run.method == ResponseMethod::linear ? "1" : "k d");  // relative, or max|F|
+      set_attr(rg, "seconds", run.seconds, "s");
+      set_attr(rg, "contacts_broken", static_cast<i64>(run.contacts_broken), "1");
+      set_attr(rg, "contacts_made", static_cast<i64>(run.contacts_made), "1");
+      set_attr(rg, "max_displacement", run.max_displacement, "d");
+      set_attr(rg, "linear_difference", run.linear_difference, "1");
       write_sum_rule(rg, run.sum_rule);
       const std::size_t n = run.stress.size();
-      write_matrix(rg, "displacement", run.displacement, n, 3);
+      write_matrix(rg, "displacement", run.displacement, n, 3, "d");
       std::vector<double> stress;
       stress.reserve(6 * n);
       for (const auto& t : run.stress) stress.insert(stress.end(), t.begin(), t.end());
-      write_matrix(rg, "stress", stress, n, 6);
+      write_matrix(rg, "stress", stress, n, 6, "k/d");
       write_map(rg, "side_view", run.side);
       for (std::size_t k = 0; k < run.depths.size(); ++k) {
         const DepthMaps& d = run.depths[k];
         H5::Group dg = rg.createGroup("depth_" + std::to_string(k));
-        set_attr(dg, "depth", d.depth);
+        set_attr(dg, "depth", d.depth, "d");
         write_map(dg, "mean", d.mean);
         for (std::size_t f = 0; f < 6; ++f) write_map(dg, std::string("face_") + face_names[f], d.faces[f]);
-        set_attr(dg, "background", d.background);
+        set_attr(dg, "background", d.background, "k/d");
         write_profile(dg, "cut", d.cut);
         write_profile(dg, "radial", d.radial);
-        set_attr(dg, "widths", static_cast<i64>(d.widths.size()));
+        set_attr(dg, "widths", static_cast<i64>(d.widths.size()), "1");
         for (std::size_t w = 0; w < d.widths.size(); ++w) {
           H5::Group wg = dg.createGroup("width_" + std::to_string(w));
-          set_attr(wg, "width", d.widths[w].width);
+          set_attr(wg, "width", d.widths[w].width, "d");
           write_profile(wg, "cut", d.widths[w].cut);
           write_profile(wg, "radial", d.widths[w].radial);
         }

@@ -18,9 +18,9 @@ using i64 = std::int64_t;
 
 // ---- structs ---------------------------------------------------------------------------
 
-void write_estimate(H5::Group& g, const std::string& name, const analysis::Estimate& e) {
-  set_attr(g, name, e.mean);
-  set_attr(g, name + "_error", e.error);
+void write_estimate(H5::Group& g, const std::string& name, const analysis::Estimate& e, const std::string& unit) {
+  set_attr(g, name, e.mean, unit);
+  set_attr(g, name + "_error", e.error, unit);
   set_count(g, name + "_n", e.n);
 }
 
@@ -36,15 +36,15 @@ void write_features(H5::Group& parent, const CutFeatures& f, const std::string& 
   H5::Group g = parent.createGroup(name);
   set_attr(g, "shape", f.shape);
   set_attr(g, "note", f.note);
-  set_attr(g, "width", f.width);
-  set_attr(g, "delta_r_peak", f.delta_r_peak);
-  set_attr(g, "dip_x", f.dip_x);
-  set_attr(g, "dip_height", f.dip_height);
-  set_attr(g, "baseline", f.baseline);
-  set_attr(g, "axis_distance", f.axis_distance);
-  write_vector(g, "peak_x", f.peak_x);
-  write_vector(g, "peak_height", f.peak_height);
-  write_vector(g, "peak_fwhm", f.peak_fwhm);
+  set_attr(g, "width", f.width, "d");
+  set_attr(g, "delta_r_peak", f.delta_r_peak, "d");
+  set_attr(g, "dip_x", f.dip_x, "d");
+  set_attr(g, "dip_height", f.dip_height, "1");
+  set_attr(g, "baseline", f.baseline, dimensionless);  // rescaled
+  set_attr(g, "axis_distance", f.axis_distance, "d");
+  write_vector(g, "peak_x", f.peak_x, "d");
+  write_vector(g, "peak_height", f.peak_height, "1");
+  write_vector(g, "peak_fwhm", f.peak_fwhm, "d");
 }
 
 CutFeatures read_features(const H5::Group& parent, const std::string& name = "features") {
@@ -70,20 +70,20 @@ CutFeatures read_features(const H5::Group& parent, const std::string& name = "fe
 void write_cw(H5::Group& parent, const std::string& name, const std::optional<analysis::CwFit>& fit) {
   if (!fit) return;
   H5::Group g = parent.createGroup(name);
-  set_attr(g, "c_prime", fit->c_prime);
-  set_attr(g, "omega", fit->omega);
-  set_attr(g, "amplitude", fit->amplitude);
-  set_attr(g, "c_prime_error", fit->c_prime_error);
-  set_attr(g, "omega_error", fit->omega_error);
-  set_attr(g, "amplitude_error", fit->amplitude_error);
-  set_attr(g, "residual_norm", fit->residual_norm);
+  set_attr(g, "c_prime", fit->c_prime, "1");
+  set_attr(g, "omega", fit->omega, "1");
+  set_attr(g, "amplitude", fit->amplitude, dimensionless);
+  set_attr(g, "c_prime_error", fit->c_prime_error, "1");
+  set_attr(g, "omega_error", fit->omega_error, "1");
+  set_attr(g, "amplitude_error", fit->amplitude_error, dimensionless);
+  set_attr(g, "residual_norm", fit->residual_norm, "1");
   set_count(g, "samples", fit->samples);
   set_count(g, "iterations", fit->iterations);
   set_count(g, "evaluations", fit->evaluations);
-  set_attr(g, "converged", static_cast<i64>(fit->converged ? 1 : 0));
+  set_attr(g, "converged", static_cast<i64>(fit->converged ? 1 : 0), "1");
   set_attr(g, "status", fit->status);
-  write_vector(g, "depth_amplitudes", fit->depth_amplitudes);
-  write_vector(g, "depth_amplitude_errors", fit->depth_amplitude_errors);
+  write_vector(g, "depth_amplitudes", fit->depth_amplitudes, "1");
+  write_vector(g, "depth_amplitude_errors", fit->depth_amplitude_errors, "1");
 }
 
 std::optional<analysis::CwFit> read_cw(const H5::Group& parent, const std::string& name) {
@@ -112,11 +112,11 @@ std::optional<analysis::CwFit> read_cw(const H5::Group& parent, const std::strin
 void write_power(H5::Group& parent, const std::string& name, const std::optional<analysis::PowerLawFit>& fit) {
   if (!fit) return;
   H5::Group g = parent.createGroup(name);
-  set_attr(g, "prefactor", fit->prefactor);
-  set_attr(g, "exponent", fit->exponent);
-  set_attr(g, "prefactor_error", fit->prefactor_error);
-  set_attr(g, "exponent_error", fit->exponent_error);
-  set_attr(g, "residual_norm", fit->residual_norm);
+  set_attr(g, "prefactor", fit->prefactor, "d^(1-p)");
+  set_attr(g, "exponent", fit->exponent, "1");
+  set_attr(g, "prefactor_error", fit->prefactor_error, "d^(1-p)");
+  set_attr(g, "exponent_error", fit->exponent_error, "1");
+  set_attr(g, "residual_norm", fit->residual_norm, "1");
   set_count(g, "dof", fit->dof);
 }
 
@@ -136,11 +136,11 @@ std::optional<analysis::PowerLawFit> read_power(const H5::Group& parent, const s
 void write_line(H5::Group& parent, const std::string& name, const std::optional<analysis::LineFit>& fit) {
   if (!fit) return;
   H5::Group g = parent.createGroup(name);
-  set_attr(g, "intercept", fit->intercept);
-  set_attr(g, "slope", fit->slope);
-  set_attr(g, "intercept_error", fit->intercept_error);
-  set_attr(g, "slope_error", fit->slope_error);
-  set_attr(g, "residual_norm", fit->residual_norm);
+  set_attr(g, "intercept", fit->intercept, "d");
+  set_attr(g, "slope", fit->slope, "1");
+  set_attr(g, "intercept_error", fit->intercept_error, "d");
+  set_attr(g, "slope_error", fit->slope_error, "1");
+  set_attr(g, "residual_norm", fit->residual_norm, "1");
   set_count(g, "dof", fit->dof);
 }
 
@@ -157,14 +157,14 @@ std::optional<analysis::LineFit> read_line(const H5::Group& parent, const std::s
   return f;
 }
 
-void set_flag(H5::Group& g, const std::string& name, bool v) { set_attr(g, name, static_cast<i64>(v ? 1 : 0)); }
-bool get_flag(const H5::Group& g, const std::string& name) { return get_int(g, name) != 0; }
 
-void write_amplitude(H5::Group& parent, const std::string& name, const analysis::AmplitudeFit& f) {
+// `unit`: the amplitude's, "F" (Boussinesq) or "F d" (centre of dilatation).
+void write_amplitude(H5::Group& parent, const std::string& name, const analysis::AmplitudeFit& f,
+                     const std::string& unit) {
   H5::Group g = parent.createGroup(name);
-  set_attr(g, "amplitude", f.amplitude);
-  set_attr(g, "amplitude_error", f.amplitude_error);
-  set_attr(g, "r_squared", f.r_squared);
+  set_attr(g, "amplitude", f.amplitude, unit);
+  set_attr(g, "amplitude_error", f.amplitude_error, unit);
+  set_attr(g, "r_squared", f.r_squared, "1");
 }
 
 analysis::AmplitudeFit read_amplitude(const H5::Group& parent, const std::string& name) {
@@ -172,21 +172,31 @@ analysis::AmplitudeFit read_amplitude(const H5::Group& parent, const std::string
   return {get_double(g, "amplitude"), get_double(g, "amplitude_error"), get_double(g, "r_squared")};
 }
 
-// Bootstrap intervals as a group "intervals" of datasets: names (strings), low, high, defined.
+// The unit of a bootstrap interval by its name (stages/ensemble_stage.cpp: positions and
+// widths in d, the background in k/d, exponents and CW parameters dimensionless).
+std::string interval_unit(const std::string& name) {
+  if (name == "W" || name == "delta_r_peak" || name == "x_minus" || name == "x_plus") return "d";
+  return name == "background" ? "k/d" : dimensionless;
+}
+
+// Bootstrap intervals as a group "intervals" of datasets: names and units (strings), low, high
+// (each in the unit of its entry of units), defined.
 void write_intervals(H5::Group& parent, const Intervals& in) {
   H5::Group g = parent.createGroup("intervals");
-  std::vector<std::string> names;
+  std::vector<std::string> names, units;
   std::vector<double> lo, hi, defined;
   for (const auto& [name, i] : in) {
     names.push_back(name);
+    units.push_back(interval_unit(name));
     lo.push_back(i.lo);
     hi.push_back(i.hi);
     defined.push_back(i.defined);
   }
   write_strings(g, "names", names);
-  write_vector(g, "low", lo);
-  write_vector(g, "high", hi);
-  write_vector(g, "defined", defined);
+  write_strings(g, "units", units);
+  write_vector(g, "low", lo, "see units");
+  write_vector(g, "high", hi, "see units");
+  write_vector(g, "defined", defined, "1");
 }
 
 Intervals read_intervals(const H5::Group& parent) {
@@ -211,9 +221,9 @@ void write_sum_rules(H5::Group& parent, const std::vector<PlaneSumRule>& rules) 
   }
   set_count(g, "realisations", rules.size());
   if (rules.empty()) return;
-  write_matrix(g, "delta_T", t, rules.size(), 3);
-  write_matrix(g, "delta_W_over_L", w, rules.size(), 3);
-  write_vector(g, "max_relative_residual", res);
+  write_matrix(g, "delta_T", t, rules.size(), 3, "k d");
+  write_matrix(g, "delta_W_over_L", w, rules.size(), 3, "k d");
+  write_vector(g, "max_relative_residual", res, "1");
 }
 
 std::vector<PlaneSumRule> read_sum_rules(const H5::Group& parent) {
@@ -240,7 +250,7 @@ std::vector<PlaneSumRule> read_sum_rules(const H5::Group& parent) {
 
 void write_feature_set(H5::Group& parent, const std::string& name, const FeatureSet& fs) {
   H5::Group g = parent.createGroup(name);
-  set_attr(g, "width", fs.width);
+  set_attr(g, "width", fs.width, "d");
   set_attr(g, "baseline", fs.baseline);
   set_count(g, "depths", fs.depths.size());
   for (std::size_t k = 0; k < fs.depths.size(); ++k) write_features(g, fs.depths[k], "depth_" + std::to_string(k));
@@ -267,12 +277,12 @@ void write_analysis_record(H5::Group& parent, const AnalysisRecord& a) {
   set_attr(g, "baseline", to_string(a.settings.baseline));
   set_flag(g, "include_nonlinear", a.settings.include_nonlinear);
   set_count(g, "bootstrap", a.settings.bootstrap);
-  set_attr(g, "seed", static_cast<i64>(a.settings.seed));
-  set_attr(g, "profile_width", a.profile_width);
-  write_vector(g, "coarse_graining", a.coarse_graining);
-  set_attr(g, "axis_fraction", a.peaks.axis_fraction);
-  set_attr(g, "comparable_fraction", a.peaks.comparable_fraction);
-  set_attr(g, "dip_fraction", a.peaks.dip_fraction);
+  set_attr(g, "seed", static_cast<i64>(a.settings.seed), "1");
+  set_attr(g, "profile_width", a.profile_width, "d");
+  write_vector(g, "coarse_graining", a.coarse_graining, "d");
+  set_attr(g, "axis_fraction", a.peaks.axis_fraction, "1");
+  set_attr(g, "comparable_fraction", a.peaks.comparable_fraction, "1");
+  set_attr(g, "dip_fraction", a.peaks.dip_fraction, "1");
 }
 
 AnalysisRecord read_analysis_record(const H5::Group& parent) {
@@ -295,8 +305,8 @@ AnalysisRecord read_analysis_record(const H5::Group& parent) {
 
 void write_depth(H5::Group& parent, const std::string& name, const DepthSummary& d) {
   H5::Group g = parent.createGroup(name);
-  set_attr(g, "depth", d.depth);
-  write_estimate(g, "background", d.background);
+  set_attr(g, "depth", d.depth, "d");
+  write_estimate(g, "background", d.background, "k/d");
   set_count(g, "double_peaked", d.double_peaked);
   write_strings(g, "realisation_shapes", d.realisation_shapes);
   std::vector<std::string> variant_names, variant_shapes;
@@ -307,11 +317,11 @@ void write_depth(H5::Group& parent, const std::string& name, const DepthSummary&
   write_strings(g, "shape_variants", variant_names);
   write_strings(g, "shape_variant_shapes", variant_shapes);
   set_flag(g, "cw_well_determined", d.cw_well_determined);
-  set_attr(g, "cw_peak_x", d.cw_peak_x);
-  set_attr(g, "measured_peak_x", d.measured_peak_x);
+  set_attr(g, "cw_peak_x", d.cw_peak_x, "d");
+  set_attr(g, "measured_peak_x", d.measured_peak_x, "d");
   set_flag(g, "cw_peaks_missed", d.cw_peaks_missed);
-  write_amplitude(g, "boussinesq", d.boussinesq);
-  write_amplitude(g, "dilatation", d.dilatation);
+  write_amplitude(g, "boussinesq", d.boussinesq, "F");
+  write_amplitude(g, "dilatation", d.dilatation, "F d");
   write_intervals(g, d.intervals);
   write_map(g, "map", d.map.mean, &d.map.error);
   write_profile(g, "cut", d.cut);
@@ -349,12 +359,12 @@ DepthSummary read_depth(const H5::Group& parent, const std::string& name) {
 void write_response(H5::Group& parent, const std::string& name, const ResponseSummary& r) {
   H5::Group g = parent.createGroup(name);
   set_attr(g, "method", r.method);
-  set_attr(g, "delta_d", r.delta_d);
-  set_attr(g, "F", r.force);
+  set_attr(g, "delta_d", r.delta_d, "d");
+  set_attr(g, "F", r.force, "k d");
   set_count(g, "realisations", r.realisations);
   set_count(g, "realisations_nonlinear", r.realisations_nonlinear);
   set_flag(g, "nonlinear_regime", r.nonlinear_regime);
-  set_attr(g, "linear_difference", r.linear_difference);
+  set_attr(g, "linear_difference", r.linear_difference, "1");
   write_sum_rules(g, r.sum_rule);
   set_flag(g, "cw_global_well_determined", r.cw_global_well_determined);
   write_cw(g, "cw_global_previous", r.cw_global_previous);
@@ -364,8 +374,8 @@ void write_response(H5::Group& parent, const std::string& name, const ResponseSu
     write_feature_set(g, "sensitivity_" + std::to_string(i), r.sensitivity[i]);
   set_count(g, "contacts_broken", r.contacts_broken);
   set_count(g, "contacts_made", r.contacts_made);
-  set_attr(g, "solver_seconds", r.solver_seconds);
-  set_attr(g, "solver_iterations", r.solver_iterations);
+  set_attr(g, "solver_seconds", r.solver_seconds, "s");
+  set_attr(g, "solver_iterations", r.solver_iterations, "1");
   set_count(g, "depths", r.depths.size());
   for (std::size_t k = 0; k < r.depths.size(); ++k) write_depth(g, "depth_" + std::to_string(k), r.depths[k]);
   write_map(g, "side", r.side.mean, &r.side.error);
@@ -413,11 +423,11 @@ void write_config(H5::Group& parent, std::size_t index, const ConfigSummary& c) 
   set_count(g, "removed", c.removed);
   set_count(g, "realisations_ok", c.realisations_ok);
   set_count(g, "realisations_failed", c.realisations_failed);
-  write_estimate(g, "z", c.z);
-  write_estimate(g, "z_nr", c.z_nr);
-  write_estimate(g, "f_av", c.f_av);
-  write_estimate(g, "rattlers", c.rattlers);
-  write_estimate(g, "relax_seconds", c.relax_seconds);
+  write_estimate(g, "z", c.z, dimensionless);
+  write_estimate(g, "z_nr", c.z_nr, dimensionless);
+  write_estimate(g, "f_av", c.f_av, "k d");
+  write_estimate(g, "rattlers", c.rattlers, dimensionless);
+  write_estimate(g, "relax_seconds", c.relax_seconds, "s");
   write_strings(g, "packing_files", c.packing_files);
   write_strings(g, "response_files", c.response_files);
   set_count(g, "responses", c.responses.size());
@@ -456,7 +466,7 @@ void write_table(H5::Group& parent, const std::vector<analysis::CoordinationRow>
   }
   write_strings(g, "config", config);
   write_ints(g, "n", n);
-  auto column = [&](const std::string& name, auto get) {
+  auto column = [&](const std::string& name, const std::string& unit, auto get) {
     std::vector<double> mean, error;
     std::vector<i64> count;
     for (const auto& r : rows) {
@@ -465,16 +475,16 @@ void write_table(H5::Group& parent, const std::vector<analysis::CoordinationRow>
       error.push_back(e.error);
       count.push_back(static_cast<i64>(e.n));
     }
-    write_vector(g, name, mean);
-    write_vector(g, name + "_error", error);
+    write_vector(g, name, mean, unit);
+    write_vector(g, name + "_error", error, unit);
     write_ints(g, name + "_n", count);
   };
-  column("z", [](const analysis::CoordinationRow& r) -> const analysis::Estimate& { return r.z; });
-  column("z_nr", [](const analysis::CoordinationRow& r) -> const analysis::Estimate& { return r.z_nr; });
-  column("f_av", [](const analysis::CoordinationRow& r) -> const analysis::Estimate& { return r.f_av; });
+  column("z", dimensionless, [](const analysis::CoordinationRow& r) -> const analysis::Estimate& { return r.z; });
+  column("z_nr", dimensionless, [](const analysis::CoordinationRow& r) -> const analysis::Estimate& { return r.z_nr; });
+  column("f_av", "k d", [](const analysis::CoordinationRow& r) -> const analysis::Estimate& { return r.f_av; });
   std::vector<double> paper;
   for (const auto& r : rows) paper.push_back(r.paper_z);
-  write_vector(g, "paper_z", paper);
+  write_vector(g, "paper_z", paper, "1");
 }
 
 std::vector<analysis::CoordinationRow> read_table(const H5::Group& parent) {
@@ -541,16 +551,16 @@ std::string results_file_image(const std::filesystem::path& path, const Ensemble
     set_attr(g, "version", std::string(version_string));
     set_attr(g, "workflow_name", r.workflow_name);
     write_text(g, "workflow_text", r.workflow_text);
-    set_attr(g, "cells", static_cast<i64>(r.cells));
-    set_attr(g, "phi", r.phi);
-    set_attr(g, "k", r.k);
+    set_attr(g, "cells", static_cast<i64>(r.cells), "1");
+    set_attr(g, "phi", r.phi, "1");
+    set_attr(g, "k", r.k, "force / d");
     write_analysis_record(g, r.analysis);
     H5::Group configs = g.createGroup("configs");
     set_count(configs, "count", r.configs.size());
     for (std::size_t i = 0; i < r.configs.size(); ++i) write_config(configs, i, r.configs[i]);
     write_table(g, r.table);
     H5::Group stages = g.createGroup("stage_seconds");
-    for (const auto& [stage, seconds] : r.stage_seconds) set_attr(stages, stage, seconds);
+    for (const auto& [stage, seconds] : r.stage_seconds) set_attr(stages, stage, seconds, "s");
     write_strings(g, "failures", r.failures);
   });
 }
@@ -563,7 +573,7 @@ EnsembleResults read_results_file(const std::filesystem::path& path) {
     const H5::Group g = file.openGroup("results");
     if (!has_attr(g, "format")) fail(g, "missing attribute 'format' (not a greenpack results file)");
     const std::string format = get_string(g, "format");
-    if (format != results_format)
+    if (format != results_format && format != results_format_without_units)
       fail(g, "format is '" + format + "', expected '" + std::string(results_format) + "'");
     EnsembleResults r;
     r.workflow_name = get_string(g, "workflow_name");
@@ -592,6 +602,7 @@ EnsembleResults read_results_file(const std::filesystem::path& path) {
     const H5::Group stages = child(g, "stage_seconds");
     for (int i = 0; i < stages.getNumAttrs(); ++i) {
       const std::string name = stages.openAttribute(static_cast<unsigned>(i)).getName();
+      if (name.ends_with("_unit")) continue;  // a unit, not a stage
       r.stage_seconds[name] = get_double(stages, name);
     }
     r.failures = read_strings(g, "failures");

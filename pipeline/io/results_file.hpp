@@ -7,7 +7,10 @@
 
 namespace gp::io {
 
-inline constexpr const char* results_format = "greenpack-results/2";
+inline constexpr const char* results_format = "greenpack-results/3";
+// The previous format: the same layout without units and with fixed-length ASCII attribute
+// strings; still read.
+inline constexpr const char* results_format_without_units = "greenpack-results/2";
 
 // Atomic write (temporary file, then rename). Throws FileError naming the file, e.g. for a
 // configuration name that cannot be an HDF5 group name (empty, '.', or containing '/'), or

@@ -7,12 +7,6 @@ using i64 = std::int64_t;
 
 [[noreturn]] void fail(const H5::Group& g, const std::string& what) { throw FileError(where(g) + ": " + what); }
 
-H5::StrType vl_string_type() {
-  H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
-  type.setCset(H5T_CSET_UTF8);
-  return type;
-}
-
 std::vector<double> read_map_array(const H5::Group& g, const std::string& name, const StressMap& m, bool optional) {
   if (optional && !g.nameExists(name)) return {};
   std::size_t rows = 0;
@@ -32,10 +26,10 @@ void write_profile_columns(H5::Group& parent, const std::string& name, const std
     fail(g, "profile x, value, weight and error differ in length (" + std::to_string(x.size()) + ", " +
                 std::to_string(value.size()) + ", " + std::to_string(weight.size()) + ", " +
                 std::to_string(error.size()) + ")");
-  write_vector(g, "x", x);
-  write_vector(g, "value", value);
-  if (!weight.empty()) write_vector(g, "weight", weight);
-  if (!error.empty()) write_vector(g, "error", error);
+  write_vector(g, "x", x, "d");
+  write_vector(g, "value", value, dimensionless);
+  if (!weight.empty()) write_vector(g, "weight", weight, "d^2");
+  if (!error.empty()) write_vector(g, "error", error, dimensionless);
 }
 
 struct ProfileColumns {
@@ -57,8 +51,8 @@ ProfileColumns read_profile_columns(const H5::Group& parent, const std::string& 
 
 }  // namespace
 
-void write_vector(H5::Group& g, const std::string& name, const std::vector<double>& v) {
-  write_matrix(g, name, v, v.size(), 1);
+void write_vector(H5::Group& g, const std::string& name, const std::vector<double>& v, const std::string& unit) {
+  write_matrix(g, name, v, v.size(), 1, unit);
 }
 
 std::vector<double> read_vector(const H5::Group& g, const std::string& name) {
@@ -70,6 +64,7 @@ void write_ints(H5::Group& g, const std::string& name, const std::vector<i64>& v
   const H5::DataSpace space(1, dims);
   H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_INT64, space, checked_layout(1, dims, sizeof(i64)));
   if (!v.empty()) ds.write(v.data(), H5::PredType::NATIVE_INT64);
+  set_unit(ds, dimensionless);
 }
 
 std::vector<i64> read_ints(const H5::Group& g, const std::string& name) {
@@ -91,12 +86,13 @@ std::vector<i64> read_ints(const H5::Group& g, const std::string& name) {
 void write_strings(H5::Group& g, const std::string& name, const std::vector<std::string>& v) {
   const hsize_t dims[1] = {v.size()};
   const H5::DataSpace space(1, dims);
-  const H5::StrType type = vl_string_type();
+  const H5::StrType type = utf8_string_type();
   H5::DataSet ds = g.createDataSet(name, type, space);
   std::vector<const char*> ptrs;
   ptrs.reserve(v.size());
   for (const std::string& s : v) ptrs.push_back(s.c_str());
   if (!ptrs.empty()) ds.write(ptrs.data(), type);
+  set_unit(ds, dimensionless);
 }
 
 std::vector<std::string> read_strings(const H5::Group& g, const std::string& name) {
@@ -110,7 +106,7 @@ std::vector<std::string> read_strings(const H5::Group& g, const std::string& nam
     const std::size_t n = static_cast<std::size_t>(space.getSimpleExtentNpoints());
     std::vector<std::string> out;
     if (n == 0) return out;
-    const H5::StrType type = vl_string_type();
+    const H5::StrType type = utf8_string_type();
     std::vector<char*> ptrs(n, nullptr);
     ds.read(ptrs.data(), type);
     out.reserve(n);
@@ -124,8 +120,10 @@ std::vector<std::string> read_strings(const H5::Group& g, const std::string& nam
 
 // A scalar variable-length string dataset, for text that may exceed the 64 KiB attribute limit.
 void write_text(H5::Group& g, const std::string& name, const std::string& text) {
-  const H5::StrType type = vl_string_type();
-  g.createDataSet(name, type, H5::DataSpace()).write(text, type);
+  const H5::StrType type = utf8_string_type();
+  H5::DataSet ds = g.createDataSet(name, type, H5::DataSpace());
+  ds.write(text, type);
+  set_unit(ds, dimensionless);
 }
 
 std::string read_text(const H5::Group& g, const std::string& name) {
@@ -158,7 +156,12 @@ std::size_t get_count(const H5::Group& g, const std::string& name) {
   return static_cast<std::size_t>(v);
 }
 
-void set_count(H5::Group& g, const std::string& name, std::size_t v) { set_attr(g, name, static_cast<i64>(v)); }
+void set_count(H5::Group& g, const std::string& name, std::size_t v) {
+  set_attr(g, name, static_cast<i64>(v), dimensionless);
+}
+
+void set_flag(H5::Group& g, const std::string& name, bool v) { set_attr(g, name, static_cast<i64>(v ? 1 : 0), dimensionless); }
+bool get_flag(const H5::Group& g, const std::string& name) { return get_int(g, name) != 0; }
 
 void write_map(H5::Group& parent, const std::string& name, const StressMap& m, const std::vector<double>* error) {
   H5::Group g = parent.createGroup(name);
@@ -173,15 +176,15 @@ void write_map(H5::Group& parent, const std::string& name, const StressMap& m, c
   if (error) check(*error, "error", true);
   set_count(g, "nu", m.nu);
   set_count(g, "nv", m.nv);
-  set_attr(g, "pixel", m.pixel);
-  set_attr(g, "first_u", static_cast<i64>(m.first_u));
-  set_attr(g, "first_v", static_cast<i64>(m.first_v));
-  set_attr(g, "u_min", m.u_min());
-  set_attr(g, "v_min", m.v_min());
+  set_attr(g, "pixel", m.pixel, "d");
+  set_attr(g, "first_u", static_cast<i64>(m.first_u), dimensionless);
+  set_attr(g, "first_v", static_cast<i64>(m.first_v), dimensionless);
+  set_attr(g, "u_min", m.u_min(), "d");
+  set_attr(g, "v_min", m.v_min(), "d");
   if (n == 0) return;  // an empty map (e.g. not computed): the attributes say so
-  write_matrix(g, "value", m.value, m.nv, m.nu);
-  if (!m.weight.empty()) write_matrix(g, "weight", m.weight, m.nv, m.nu);
-  if (error && !error->empty()) write_matrix(g, "error", *error, m.nv, m.nu);
+  write_matrix(g, "value", m.value, m.nv, m.nu, "k/d");
+  if (!m.weight.empty()) write_matrix(g, "weight", m.weight, m.nv, m.nu, "d^3");
+  if (error && !error->empty()) write_matrix(g, "error", *error, m.nv, m.nu, "k/d");
 }
 
 StressMap read_map(const H5::Group& parent, const std::string& name, std::vector<double>* error) {

@@ -140,7 +140,7 @@ TEST(AtomicFile, AnHdf5FileThatCannotBeWrittenIsACleanErrorNotACrash) {
   expect_failed_write_keeps_the_old_file("a.h5", 4096, [&](const fs::path& p) {
     io::write_atomically(p, [&](H5::H5File& f) {
       H5::Group g = f.createGroup("/g");
-      io::write_matrix(g, "x", data, 1000, 4);
+      io::write_matrix(g, "x", data, 1000, 4, "d");
     });
   });
 }

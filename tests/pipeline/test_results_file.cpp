@@ -308,7 +308,7 @@ TEST(ResultsFile, MissingEmptyForeignAndDamagedFilesGiveClearErrors) {
     H5::Group g = f.createGroup("/results");
     io::set_attr(g, "format", std::string("greenpack-packing/1"));
   });
-  expect_error(foreign, {":/results", "format is 'greenpack-packing/1'", "greenpack-results/2"});
+  expect_error(foreign, {":/results", "format is 'greenpack-packing/1'", io::results_format});
 
   // A results file with one item removed names the group and the item.
   const auto damaged = temp_path("damaged.h5");
@@ -316,13 +316,15 @@ TEST(ResultsFile, MissingEmptyForeignAndDamagedFilesGiveClearErrors) {
   {
     H5::H5File f(damaged.string(), H5F_ACC_RDWR);
     f.openGroup("/results/configs/C6/response_0/depth_1/cut").unlink("value");
-    f.openGroup("/results/configs/C2").removeAttr("removed");
+    H5::Group c2 = f.openGroup("/results/configs/C2");
+    c2.removeAttr("removed");
+    c2.removeAttr("removed_unit");
   }
   expect_error(damaged, {"/results/configs/C2", "'removed'"});
   {
     H5::H5File f(damaged.string(), H5F_ACC_RDWR);
     H5::Group g = f.openGroup("/results/configs/C2");
-    io::set_attr(g, "removed", std::int64_t{1000});
+    io::set_attr(g, "removed", std::int64_t{1000}, io::dimensionless);
   }
   expect_error(damaged, {"/results/configs/C6/response_0/depth_1/cut", "missing dataset 'value'"});
 

@@ -28,12 +28,16 @@ StressMap sample_map() {
   return m;
 }
 
-// The names of the attributes and of the objects (datasets, groups) of group `name` in `file`.
+// The names of the attributes (their units left out) and of the objects (datasets, groups) of
+// group `name` in `file`.
 std::set<std::string> names_in(const std::filesystem::path& file, const std::string& name) {
   H5::H5File f(file.string(), H5F_ACC_RDONLY);
   const H5::Group g = f.openGroup(name);
   std::set<std::string> out;
-  for (int i = 0; i < g.getNumAttrs(); ++i) out.insert("@" + g.openAttribute(static_cast<unsigned>(i)).getName());
+  for (int i = 0; i < g.getNumAttrs(); ++i) {
+    const std::string attribute = g.openAttribute(static_cast<unsigned>(i)).getName();
+    if (!attribute.ends_with("_unit")) out.insert("@" + attribute);
+  }
   for (hsize_t i = 0; i < g.getNumObjs(); ++i) out.insert(g.getObjnameByIdx(i));
   return out;
 }
@@ -113,6 +117,7 @@ TEST(Serialisers, AResponseFileOfThePreviousFormatIsRefusedNamingBoth) {
     H5::H5File f((dir / "response.h5").string(), H5F_ACC_RDWR);
     H5::Group g = f.openGroup("response");
     g.removeAttr("format");
+    g.removeAttr("format_unit");
     io::set_attr(g, "format", std::string("greenpack-response/2"));
   }
   try {
