@@ -9,7 +9,8 @@ namespace gp::io {
 
 inline constexpr const char* response_format = "greenpack-response/3";
 
-// Atomic write. `packing_path` is recorded for provenance; the parameter records of the
+// Atomic write. `packing_path` is recorded for provenance, relative to the response file's
+// folder (the stage cache stores both side by side); the parameter records of the
 // response stage (in /response) and of the packing it responds to (in /response/packing) let
 // the stage cache recompute the file's key (io/parameter_record.hpp).
 void write_response_file(const std::filesystem::path& path, const ResponseResult& result,

@@ -525,6 +525,23 @@ std::vector<analysis::CoordinationRow> read_table(const H5::Group& parent) {
   return out;
 }
 
+// A moved results folder: each realisation file its relative path misses but the cache holds
+// under its name (the cache keys name the files) is given by its path in the cache.
+void relocate_into_cache(const std::filesystem::path& run_dir, EnsembleResults& r) {
+  if (r.cache_dir.empty()) return;
+  const std::filesystem::path cache(r.cache_dir);
+  auto relocate = [&](std::string& file) {
+    std::error_code ec;
+    if (std::filesystem::exists(run_dir / file, ec)) return;
+    const std::filesystem::path in_cache = cache / std::filesystem::path(file).filename();
+    if (std::filesystem::exists(in_cache, ec)) file = in_cache.string();
+  };
+  for (ConfigSummary& c : r.configs) {
+    for (std::string& f : c.packing_files) relocate(f);
+    for (std::string& f : c.response_files) relocate(f);
+  }
+}
+
 void check_config_names(const std::filesystem::path& path, const std::vector<ConfigSummary>& configs) {
   std::set<std::string> seen;
   for (const ConfigSummary& c : configs) {
@@ -562,6 +579,7 @@ std::string results_file_image(const std::filesystem::path& path, const Ensemble
     H5::Group stages = g.createGroup("stage_seconds");
     for (const auto& [stage, seconds] : r.stage_seconds) set_attr(stages, stage, seconds, "s");
     write_strings(g, "failures", r.failures);
+    set_attr(g, "cache_dir", r.cache_dir);
   });
 }
 
@@ -606,6 +624,8 @@ EnsembleResults read_results_file(const std::filesystem::path& path) {
       r.stage_seconds[name] = get_double(stages, name);
     }
     r.failures = read_strings(g, "failures");
+    if (has_attr(g, "cache_dir")) r.cache_dir = get_string(g, "cache_dir");
+    relocate_into_cache(path.parent_path(), r);
     return r;
   } catch (const H5::Exception& e) {
     throw FileError(path.string() + ": cannot read: " + hdf5_error_text(e));

@@ -20,7 +20,10 @@ void write_results_file(const std::filesystem::path& path, const EnsembleResults
 // (run/run_outputs.hpp); `path` names the file in messages.
 std::string results_file_image(const std::filesystem::path& path, const EnsembleResults& results);
 
-// Reads every field back as written (NaN stays NaN, absent optionals stay absent). Throws
+// Reads every field back as written (NaN stays NaN, absent optionals stay absent), except that
+// a packing or response file that is not at its path relative to the file's folder (the
+// results folder was moved, and the cache is elsewhere) but is in the recorded cache_dir under
+// its name is given as that path instead, so a moved folder still renders. Throws
 // FileError naming the file, the group and the missing or malformed item; an empty or foreign
 // HDF5 file is reported as "no /results group (not a greenpack results file)".
 EnsembleResults read_results_file(const std::filesystem::path& path);

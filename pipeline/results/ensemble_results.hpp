@@ -110,7 +110,7 @@ struct ConfigSummary {
   std::size_t removed = 0;           // M
   std::size_t realisations_ok = 0, realisations_failed = 0;
   analysis::Estimate z, z_nr, f_av, rattlers, relax_seconds;
-  std::vector<std::string> packing_files;   // per realisation, relative to the run directory
+  std::vector<std::string> packing_files;   // per realisation, relative to the run directory (io/results_file.hpp)
   std::vector<std::string> response_files;  // likewise (empty when no response was asked)
   std::vector<ResponseSummary> responses;
 };
@@ -137,6 +137,9 @@ struct EnsembleResults {
   std::vector<analysis::CoordinationRow> table;      // Table 1 form
   std::map<std::string, double> stage_seconds;       // wall time summed per stage
   std::vector<std::string> failures;                 // "relax (C2, realisation 3, seed 17): ..."
+  // The stage cache the run used (absolute): where a moved results folder finds the packing and
+  // response files its relative paths no longer reach (io/results_file.hpp). Empty: unknown.
+  std::string cache_dir;
 };
 
 }  // namespace gp

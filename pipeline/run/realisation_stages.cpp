@@ -106,8 +106,9 @@ std::vector<Stage> realisation_stages(const Workflow& w, const ResponseSpec& res
                       if (u.outcome.at("perturb") == Outcome::cached) return Outcome::cached;
                       map_response(u.response, u.relaxed, response);
                       cache.store([&] {
+                        // Beside it in the cache: the name is the path relative to the file's folder.
                         io::write_response_file(u.response_path, u.response, response, u.relaxed,
-                                                u.packing_path.string());
+                                                u.packing_path.filename().string());
                       });
                       u.response_lock.reset();
                       for (ResponseRun& run : u.response.runs) {  // the ensemble needs the maps only

@@ -242,6 +242,7 @@ RunReport run_workflow(const Workflow& w, const RunOptions& o) {
 
   const auto t0 = std::chrono::steady_clock::now();
   report.results = summarise(w, units, o.out_dir);  // the ensemble stage
+  report.results.cache_dir = std::filesystem::absolute(o.cache_dir).lexically_normal().string();
   report.results.stage_seconds["ensemble"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.realisation_ranks.resize(w.configs.size());
   for (const RealisationPtr& u : units) {
