@@ -4,6 +4,8 @@ add_subdirectory(analysis)
 add_library(greenpack_pipeline STATIC
   stages/packing_stages.cpp
   stages/response_stage.cpp
+  stages/fit_stage.cpp
+  stages/ensemble_stage.cpp
   io/atomic_file.cpp
   io/bounded_read.cpp
   io/export_extxyz.cpp
@@ -22,6 +24,7 @@ add_library(greenpack_pipeline STATIC
   io/particle_import.cpp
   io/response_file.cpp
   io/results_file.cpp
+  io/serialisers.cpp
   io/stale_temporaries.cpp
   figures/figures.cpp
   figures/figure_common.cpp
@@ -54,7 +57,8 @@ add_library(greenpack_pipeline STATIC
   run/stage_cache.cpp
   run/interrupt.cpp
   run/progress.cpp
-  run/ensemble.cpp
+  run/outcome.cpp
+  run/realisation_stages.cpp
   run/run_workflow.cpp
   run/run_outputs.cpp
   results/analysis_settings.cpp

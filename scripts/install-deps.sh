@@ -13,6 +13,7 @@ packages=(
   python3-dev pybind11-dev python3-numpy python3-h5py python3-pytest
   libopenmpi-dev openmpi-bin
   jq hdf5-tools  # the MPI cases compare one-process and multi-rank outputs with jq and h5dump
+  python3-h5py  # tests/schema reads the outputs with h5py, a reader that shares no code with greenpack's
 )
 # The peer used by the benchmarks, and by the export test that reads a LAMMPS dump back in
 # LAMMPS itself (skipped where lmp is not installed).

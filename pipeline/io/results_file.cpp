@@ -7,6 +7,7 @@
 #include "greenpack/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/serialisers.hpp"
 
 namespace gp::io {
 namespace {
@@ -15,122 +16,11 @@ using i64 = std::int64_t;
 
 [[noreturn]] void fail(const H5::Group& g, const std::string& what) { throw FileError(where(g) + ": " + what); }
 
-// ---- small dataset helpers -------------------------------------------------------------
-
-H5::StrType vl_string_type() {
-  H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
-  type.setCset(H5T_CSET_UTF8);
-  return type;
-}
-
-void write_vector(H5::Group& g, const std::string& name, const std::vector<double>& v) {
-  write_matrix(g, name, v, v.size(), 1);
-}
-
-std::vector<double> read_vector(const H5::Group& g, const std::string& name) {
-  return read_matrix(g, name, 1, nullptr);
-}
-
-void write_ints(H5::Group& g, const std::string& name, const std::vector<i64>& v) {
-  const hsize_t dims[1] = {v.size()};
-  const H5::DataSpace space(1, dims);
-  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_INT64, space, checked_layout(1, dims, sizeof(i64)));
-  if (!v.empty()) ds.write(v.data(), H5::PredType::NATIVE_INT64);
-}
-
-std::vector<i64> read_ints(const H5::Group& g, const std::string& name) {
-  try {
-    if (!g.nameExists(name)) fail(g, "missing dataset '" + name + "'");
-    const H5::DataSet ds = g.openDataSet(name);
-    if (ds.getTypeClass() != H5T_INTEGER) fail(g, "dataset '" + name + "' is not an integer dataset");
-    const H5::DataSpace space = ds.getSpace();
-    if (space.getSimpleExtentNdims() != 1) fail(g, "dataset '" + name + "' is not one-dimensional");
-    std::vector<i64> v(static_cast<std::size_t>(space.getSimpleExtentNpoints()));
-    if (!v.empty()) ds.read(v.data(), H5::PredType::NATIVE_INT64);
-    return v;
-  } catch (const H5::Exception& e) {
-    fail(g, "cannot read dataset '" + name + "': " + hdf5_error_text(e));
-  }
-}
-
-// A 1-D dataset of variable-length UTF-8 strings (h5py reads it as a list of str).
-void write_strings(H5::Group& g, const std::string& name, const std::vector<std::string>& v) {
-  const hsize_t dims[1] = {v.size()};
-  const H5::DataSpace space(1, dims);
-  const H5::StrType type = vl_string_type();
-  H5::DataSet ds = g.createDataSet(name, type, space);
-  std::vector<const char*> ptrs;
-  ptrs.reserve(v.size());
-  for (const std::string& s : v) ptrs.push_back(s.c_str());
-  if (!ptrs.empty()) ds.write(ptrs.data(), type);
-}
-
-std::vector<std::string> read_strings(const H5::Group& g, const std::string& name) {
-  try {
-    if (!g.nameExists(name)) fail(g, "missing dataset '" + name + "'");
-    const H5::DataSet ds = g.openDataSet(name);
-    if (ds.getTypeClass() != H5T_STRING) fail(g, "dataset '" + name + "' is not a string dataset");
-    if (!ds.getStrType().isVariableStr()) fail(g, "dataset '" + name + "' does not hold variable-length strings");
-    const H5::DataSpace space = ds.getSpace();
-    if (space.getSimpleExtentNdims() != 1) fail(g, "dataset '" + name + "' is not one-dimensional");
-    const std::size_t n = static_cast<std::size_t>(space.getSimpleExtentNpoints());
-    std::vector<std::string> out;
-    if (n == 0) return out;
-    const H5::StrType type = vl_string_type();
-    std::vector<char*> ptrs(n, nullptr);
-    ds.read(ptrs.data(), type);
-    out.reserve(n);
-    for (char* p : ptrs) out.emplace_back(p ? p : "");
-    H5::DataSet::vlenReclaim(ptrs.data(), type, space);
-    return out;
-  } catch (const H5::Exception& e) {
-    fail(g, "cannot read dataset '" + name + "': " + hdf5_error_text(e));
-  }
-}
-
-// A scalar variable-length string dataset, for text that may exceed the 64 KiB attribute limit.
-void write_text(H5::Group& g, const std::string& name, const std::string& text) {
-  const H5::StrType type = vl_string_type();
-  g.createDataSet(name, type, H5::DataSpace()).write(text, type);
-}
-
-std::string read_text(const H5::Group& g, const std::string& name) {
-  try {
-    if (!g.nameExists(name)) fail(g, "missing dataset '" + name + "'");
-    const H5::DataSet ds = g.openDataSet(name);
-    if (ds.getTypeClass() != H5T_STRING) fail(g, "dataset '" + name + "' is not a string");
-    if (ds.getSpace().getSimpleExtentNpoints() != 1) fail(g, "dataset '" + name + "' is not a scalar");
-    std::string text;
-    ds.read(text, ds.getStrType());
-    return text;
-  } catch (const H5::Exception& e) {
-    fail(g, "cannot read dataset '" + name + "': " + hdf5_error_text(e));
-  }
-}
-
-H5::Group child(const H5::Group& g, const std::string& name) {
-  try {
-    if (!g.nameExists(name)) fail(g, "missing group '" + name + "'");
-    if (g.childObjType(name) != H5O_TYPE_GROUP) fail(g, "'" + name + "' is not a group");
-    return g.openGroup(name);
-  } catch (const H5::Exception& e) {
-    fail(g, "cannot open group '" + name + "': " + hdf5_error_text(e));
-  }
-}
-
-std::size_t get_count(const H5::Group& g, const std::string& name) {
-  const i64 v = get_int(g, name);
-  if (v < 0) fail(g, "attribute '" + name + "' = " + std::to_string(v) + " is negative");
-  return static_cast<std::size_t>(v);
-}
-
-void set_count(H5::Group& g, const std::string& name, std::size_t v) { set_attr(g, name, static_cast<i64>(v)); }
-
 // ---- structs ---------------------------------------------------------------------------
 
-void write_estimate(H5::Group& g, const std::string& name, const analysis::Estimate& e) {
-  set_attr(g, name, e.mean);
-  set_attr(g, name + "_error", e.error);
+void write_estimate(H5::Group& g, const std::string& name, const analysis::Estimate& e, const std::string& unit) {
+  set_attr(g, name, e.mean, unit);
+  set_attr(g, name + "_error", e.error, unit);
   set_count(g, name + "_n", e.n);
 }
 
@@ -142,91 +32,19 @@ analysis::Estimate read_estimate(const H5::Group& g, const std::string& name) {
   return e;
 }
 
-// A map group: value, weight, error (nv x nu; weight and error omitted when empty).
-void write_map(H5::Group& parent, const std::string& name, const StressMap& m, const std::vector<double>* error) {
-  H5::Group g = parent.createGroup(name);
-  const std::size_t n = m.nu * m.nv;
-  auto check = [&](const std::vector<double>& v, const char* what, bool may_be_empty) {
-    if (v.size() != n && !(may_be_empty && v.empty()))
-      fail(g, std::string("map ") + what + " has " + std::to_string(v.size()) + " values, expected nu * nv = " +
-                  std::to_string(n));
-  };
-  check(m.value, "value", false);
-  check(m.weight, "weight", true);
-  if (error) check(*error, "error", true);
-  set_count(g, "nu", m.nu);
-  set_count(g, "nv", m.nv);
-  set_attr(g, "pixel", m.pixel);
-  set_attr(g, "first_u", static_cast<i64>(m.first_u));
-  set_attr(g, "first_v", static_cast<i64>(m.first_v));
-  set_attr(g, "u_min", m.u_min());
-  set_attr(g, "v_min", m.v_min());
-  if (n == 0) return;  // an empty map (e.g. not computed): the attributes say so
-  write_matrix(g, "value", m.value, m.nv, m.nu);
-  if (!m.weight.empty()) write_matrix(g, "weight", m.weight, m.nv, m.nu);
-  if (error && !error->empty()) write_matrix(g, "error", *error, m.nv, m.nu);
-}
-
-std::vector<double> read_map_array(const H5::Group& g, const std::string& name, const StressMap& m, bool optional) {
-  if (optional && !g.nameExists(name)) return {};
-  std::size_t rows = 0;
-  std::vector<double> v = read_matrix(g, name, m.nu, &rows);
-  if (rows != m.nv)
-    fail(g, "dataset '" + name + "' has " + std::to_string(rows) + " rows, expected nv = " + std::to_string(m.nv));
-  return v;
-}
-
-StressMap read_map(const H5::Group& parent, const std::string& name, std::vector<double>* error) {
-  const H5::Group g = child(parent, name);
-  StressMap m;
-  m.nu = get_count(g, "nu");
-  m.nv = get_count(g, "nv");
-  m.pixel = get_double(g, "pixel");
-  m.first_u = static_cast<std::ptrdiff_t>(get_int(g, "first_u"));
-  m.first_v = static_cast<std::ptrdiff_t>(get_int(g, "first_v"));
-  if (m.nu * m.nv == 0) return m;  // an empty map stores no datasets
-  m.value = read_map_array(g, "value", m, false);
-  m.weight = read_map_array(g, "weight", m, true);
-  if (error) *error = read_map_array(g, "error", m, true);
-  return m;
-}
-
-
-// A profile group: x, value, and error (omitted when the profile has no error estimate).
-void write_profile(H5::Group& parent, const std::string& name, const analysis::Profile& p) {
-  H5::Group g = parent.createGroup(name);
-  if (p.value.size() != p.x.size() || (!p.error.empty() && p.error.size() != p.x.size()))
-    fail(g, "profile x, value and error differ in length (" + std::to_string(p.x.size()) + ", " +
-                std::to_string(p.value.size()) + ", " + std::to_string(p.error.size()) + ")");
-  write_vector(g, "x", p.x);
-  write_vector(g, "value", p.value);
-  if (!p.error.empty()) write_vector(g, "error", p.error);
-}
-
-analysis::Profile read_profile(const H5::Group& parent, const std::string& name) {
-  const H5::Group g = child(parent, name);
-  analysis::Profile p;
-  p.x = read_vector(g, "x");
-  p.value = read_vector(g, "value");
-  if (g.nameExists("error")) p.error = read_vector(g, "error");
-  if (p.value.size() != p.x.size() || (!p.error.empty() && p.error.size() != p.x.size()))
-    fail(g, "x, value and error differ in length");
-  return p;
-}
-
 void write_features(H5::Group& parent, const CutFeatures& f, const std::string& name = "features") {
   H5::Group g = parent.createGroup(name);
   set_attr(g, "shape", f.shape);
   set_attr(g, "note", f.note);
-  set_attr(g, "width", f.width);
-  set_attr(g, "delta_r_peak", f.delta_r_peak);
-  set_attr(g, "dip_x", f.dip_x);
-  set_attr(g, "dip_height", f.dip_height);
-  set_attr(g, "baseline", f.baseline);
-  set_attr(g, "axis_distance", f.axis_distance);
-  write_vector(g, "peak_x", f.peak_x);
-  write_vector(g, "peak_height", f.peak_height);
-  write_vector(g, "peak_fwhm", f.peak_fwhm);
+  set_attr(g, "width", f.width, "d");
+  set_attr(g, "delta_r_peak", f.delta_r_peak, "d");
+  set_attr(g, "dip_x", f.dip_x, "d");
+  set_attr(g, "dip_height", f.dip_height, "1");
+  set_attr(g, "baseline", f.baseline, dimensionless);  // rescaled
+  set_attr(g, "axis_distance", f.axis_distance, "d");
+  write_vector(g, "peak_x", f.peak_x, "d");
+  write_vector(g, "peak_height", f.peak_height, "1");
+  write_vector(g, "peak_fwhm", f.peak_fwhm, "d");
 }
 
 CutFeatures read_features(const H5::Group& parent, const std::string& name = "features") {
@@ -252,20 +70,20 @@ CutFeatures read_features(const H5::Group& parent, const std::string& name = "fe
 void write_cw(H5::Group& parent, const std::string& name, const std::optional<analysis::CwFit>& fit) {
   if (!fit) return;
   H5::Group g = parent.createGroup(name);
-  set_attr(g, "c_prime", fit->c_prime);
-  set_attr(g, "omega", fit->omega);
-  set_attr(g, "amplitude", fit->amplitude);
-  set_attr(g, "c_prime_error", fit->c_prime_error);
-  set_attr(g, "omega_error", fit->omega_error);
-  set_attr(g, "amplitude_error", fit->amplitude_error);
-  set_attr(g, "residual_norm", fit->residual_norm);
+  set_attr(g, "c_prime", fit->c_prime, "1");
+  set_attr(g, "omega", fit->omega, "1");
+  set_attr(g, "amplitude", fit->amplitude, dimensionless);
+  set_attr(g, "c_prime_error", fit->c_prime_error, "1");
+  set_attr(g, "omega_error", fit->omega_error, "1");
+  set_attr(g, "amplitude_error", fit->amplitude_error, dimensionless);
+  set_attr(g, "residual_norm", fit->residual_norm, "1");
   set_count(g, "samples", fit->samples);
   set_count(g, "iterations", fit->iterations);
   set_count(g, "evaluations", fit->evaluations);
-  set_attr(g, "converged", static_cast<i64>(fit->converged ? 1 : 0));
+  set_attr(g, "converged", static_cast<i64>(fit->converged ? 1 : 0), "1");
   set_attr(g, "status", fit->status);
-  write_vector(g, "depth_amplitudes", fit->depth_amplitudes);
-  write_vector(g, "depth_amplitude_errors", fit->depth_amplitude_errors);
+  write_vector(g, "depth_amplitudes", fit->depth_amplitudes, "1");
+  write_vector(g, "depth_amplitude_errors", fit->depth_amplitude_errors, "1");
 }
 
 std::optional<analysis::CwFit> read_cw(const H5::Group& parent, const std::string& name) {
@@ -294,11 +112,11 @@ std::optional<analysis::CwFit> read_cw(const H5::Group& parent, const std::strin
 void write_power(H5::Group& parent, const std::string& name, const std::optional<analysis::PowerLawFit>& fit) {
   if (!fit) return;
   H5::Group g = parent.createGroup(name);
-  set_attr(g, "prefactor", fit->prefactor);
-  set_attr(g, "exponent", fit->exponent);
-  set_attr(g, "prefactor_error", fit->prefactor_error);
-  set_attr(g, "exponent_error", fit->exponent_error);
-  set_attr(g, "residual_norm", fit->residual_norm);
+  set_attr(g, "prefactor", fit->prefactor, "d^(1-p)");
+  set_attr(g, "exponent", fit->exponent, "1");
+  set_attr(g, "prefactor_error", fit->prefactor_error, "d^(1-p)");
+  set_attr(g, "exponent_error", fit->exponent_error, "1");
+  set_attr(g, "residual_norm", fit->residual_norm, "1");
   set_count(g, "dof", fit->dof);
 }
 
@@ -318,11 +136,11 @@ std::optional<analysis::PowerLawFit> read_power(const H5::Group& parent, const s
 void write_line(H5::Group& parent, const std::string& name, const std::optional<analysis::LineFit>& fit) {
   if (!fit) return;
   H5::Group g = parent.createGroup(name);
-  set_attr(g, "intercept", fit->intercept);
-  set_attr(g, "slope", fit->slope);
-  set_attr(g, "intercept_error", fit->intercept_error);
-  set_attr(g, "slope_error", fit->slope_error);
-  set_attr(g, "residual_norm", fit->residual_norm);
+  set_attr(g, "intercept", fit->intercept, "d");
+  set_attr(g, "slope", fit->slope, "1");
+  set_attr(g, "intercept_error", fit->intercept_error, "d");
+  set_attr(g, "slope_error", fit->slope_error, "1");
+  set_attr(g, "residual_norm", fit->residual_norm, "1");
   set_count(g, "dof", fit->dof);
 }
 
@@ -339,14 +157,14 @@ std::optional<analysis::LineFit> read_line(const H5::Group& parent, const std::s
   return f;
 }
 
-void set_flag(H5::Group& g, const std::string& name, bool v) { set_attr(g, name, static_cast<i64>(v ? 1 : 0)); }
-bool get_flag(const H5::Group& g, const std::string& name) { return get_int(g, name) != 0; }
 
-void write_amplitude(H5::Group& parent, const std::string& name, const analysis::AmplitudeFit& f) {
+// `unit`: the amplitude's, "F" (Boussinesq) or "F d" (centre of dilatation).
+void write_amplitude(H5::Group& parent, const std::string& name, const analysis::AmplitudeFit& f,
+                     const std::string& unit) {
   H5::Group g = parent.createGroup(name);
-  set_attr(g, "amplitude", f.amplitude);
-  set_attr(g, "amplitude_error", f.amplitude_error);
-  set_attr(g, "r_squared", f.r_squared);
+  set_attr(g, "amplitude", f.amplitude, unit);
+  set_attr(g, "amplitude_error", f.amplitude_error, unit);
+  set_attr(g, "r_squared", f.r_squared, "1");
 }
 
 analysis::AmplitudeFit read_amplitude(const H5::Group& parent, const std::string& name) {
@@ -354,21 +172,31 @@ analysis::AmplitudeFit read_amplitude(const H5::Group& parent, const std::string
   return {get_double(g, "amplitude"), get_double(g, "amplitude_error"), get_double(g, "r_squared")};
 }
 
-// Bootstrap intervals as a group "intervals" of datasets: names (strings), low, high, defined.
+// The unit of a bootstrap interval by its name (stages/ensemble_stage.cpp: positions and
+// widths in d, the background in k/d, exponents and CW parameters dimensionless).
+std::string interval_unit(const std::string& name) {
+  if (name == "W" || name == "delta_r_peak" || name == "x_minus" || name == "x_plus") return "d";
+  return name == "background" ? "k/d" : dimensionless;
+}
+
+// Bootstrap intervals as a group "intervals" of datasets: names and units (strings), low, high
+// (each in the unit of its entry of units), defined.
 void write_intervals(H5::Group& parent, const Intervals& in) {
   H5::Group g = parent.createGroup("intervals");
-  std::vector<std::string> names;
+  std::vector<std::string> names, units;
   std::vector<double> lo, hi, defined;
   for (const auto& [name, i] : in) {
     names.push_back(name);
+    units.push_back(interval_unit(name));
     lo.push_back(i.lo);
     hi.push_back(i.hi);
     defined.push_back(i.defined);
   }
   write_strings(g, "names", names);
-  write_vector(g, "low", lo);
-  write_vector(g, "high", hi);
-  write_vector(g, "defined", defined);
+  write_strings(g, "units", units);
+  write_vector(g, "low", lo, "see units");
+  write_vector(g, "high", hi, "see units");
+  write_vector(g, "defined", defined, "1");
 }
 
 Intervals read_intervals(const H5::Group& parent) {
@@ -393,9 +221,9 @@ void write_sum_rules(H5::Group& parent, const std::vector<PlaneSumRule>& rules) 
   }
   set_count(g, "realisations", rules.size());
   if (rules.empty()) return;
-  write_matrix(g, "delta_T", t, rules.size(), 3);
-  write_matrix(g, "delta_W_over_L", w, rules.size(), 3);
-  write_vector(g, "max_relative_residual", res);
+  write_matrix(g, "delta_T", t, rules.size(), 3, "k d");
+  write_matrix(g, "delta_W_over_L", w, rules.size(), 3, "k d");
+  write_vector(g, "max_relative_residual", res, "1");
 }
 
 std::vector<PlaneSumRule> read_sum_rules(const H5::Group& parent) {
@@ -422,7 +250,7 @@ std::vector<PlaneSumRule> read_sum_rules(const H5::Group& parent) {
 
 void write_feature_set(H5::Group& parent, const std::string& name, const FeatureSet& fs) {
   H5::Group g = parent.createGroup(name);
-  set_attr(g, "width", fs.width);
+  set_attr(g, "width", fs.width, "d");
   set_attr(g, "baseline", fs.baseline);
   set_count(g, "depths", fs.depths.size());
   for (std::size_t k = 0; k < fs.depths.size(); ++k) write_features(g, fs.depths[k], "depth_" + std::to_string(k));
@@ -449,12 +277,12 @@ void write_analysis_record(H5::Group& parent, const AnalysisRecord& a) {
   set_attr(g, "baseline", to_string(a.settings.baseline));
   set_flag(g, "include_nonlinear", a.settings.include_nonlinear);
   set_count(g, "bootstrap", a.settings.bootstrap);
-  set_attr(g, "seed", static_cast<i64>(a.settings.seed));
-  set_attr(g, "profile_width", a.profile_width);
-  write_vector(g, "coarse_graining", a.coarse_graining);
-  set_attr(g, "axis_fraction", a.peaks.axis_fraction);
-  set_attr(g, "comparable_fraction", a.peaks.comparable_fraction);
-  set_attr(g, "dip_fraction", a.peaks.dip_fraction);
+  set_attr(g, "seed", static_cast<i64>(a.settings.seed), "1");
+  set_attr(g, "profile_width", a.profile_width, "d");
+  write_vector(g, "coarse_graining", a.coarse_graining, "d");
+  set_attr(g, "axis_fraction", a.peaks.axis_fraction, "1");
+  set_attr(g, "comparable_fraction", a.peaks.comparable_fraction, "1");
+  set_attr(g, "dip_fraction", a.peaks.dip_fraction, "1");
 }
 
 AnalysisRecord read_analysis_record(const H5::Group& parent) {
@@ -477,8 +305,8 @@ AnalysisRecord read_analysis_record(const H5::Group& parent) {
 
 void write_depth(H5::Group& parent, const std::string& name, const DepthSummary& d) {
   H5::Group g = parent.createGroup(name);
-  set_attr(g, "depth", d.depth);
-  write_estimate(g, "background", d.background);
+  set_attr(g, "depth", d.depth, "d");
+  write_estimate(g, "background", d.background, "k/d");
   set_count(g, "double_peaked", d.double_peaked);
   write_strings(g, "realisation_shapes", d.realisation_shapes);
   std::vector<std::string> variant_names, variant_shapes;
@@ -489,11 +317,11 @@ void write_depth(H5::Group& parent, const std::string& name, const DepthSummary&
   write_strings(g, "shape_variants", variant_names);
   write_strings(g, "shape_variant_shapes", variant_shapes);
   set_flag(g, "cw_well_determined", d.cw_well_determined);
-  set_attr(g, "cw_peak_x", d.cw_peak_x);
-  set_attr(g, "measured_peak_x", d.measured_peak_x);
+  set_attr(g, "cw_peak_x", d.cw_peak_x, "d");
+  set_attr(g, "measured_peak_x", d.measured_peak_x, "d");
   set_flag(g, "cw_peaks_missed", d.cw_peaks_missed);
-  write_amplitude(g, "boussinesq", d.boussinesq);
-  write_amplitude(g, "dilatation", d.dilatation);
+  write_amplitude(g, "boussinesq", d.boussinesq, "F");
+  write_amplitude(g, "dilatation", d.dilatation, "F d");
   write_intervals(g, d.intervals);
   write_map(g, "map", d.map.mean, &d.map.error);
   write_profile(g, "cut", d.cut);
@@ -521,8 +349,8 @@ DepthSummary read_depth(const H5::Group& parent, const std::string& name) {
   d.dilatation = read_amplitude(g, "dilatation");
   d.intervals = read_intervals(g);
   d.map.mean = read_map(g, "map", &d.map.error);
-  d.cut = read_profile(g, "cut");
-  d.radial = read_profile(g, "radial");
+  d.cut = read_mean_profile(g, "cut");
+  d.radial = read_mean_profile(g, "radial");
   d.features = read_features(g);
   d.cw = read_cw(g, "cw");
   return d;
@@ -531,12 +359,12 @@ DepthSummary read_depth(const H5::Group& parent, const std::string& name) {
 void write_response(H5::Group& parent, const std::string& name, const ResponseSummary& r) {
   H5::Group g = parent.createGroup(name);
   set_attr(g, "method", r.method);
-  set_attr(g, "delta_d", r.delta_d);
-  set_attr(g, "F", r.force);
+  set_attr(g, "delta_d", r.delta_d, "d");
+  set_attr(g, "F", r.force, "k d");
   set_count(g, "realisations", r.realisations);
   set_count(g, "realisations_nonlinear", r.realisations_nonlinear);
   set_flag(g, "nonlinear_regime", r.nonlinear_regime);
-  set_attr(g, "linear_difference", r.linear_difference);
+  set_attr(g, "linear_difference", r.linear_difference, "1");
   write_sum_rules(g, r.sum_rule);
   set_flag(g, "cw_global_well_determined", r.cw_global_well_determined);
   write_cw(g, "cw_global_previous", r.cw_global_previous);
@@ -546,8 +374,8 @@ void write_response(H5::Group& parent, const std::string& name, const ResponseSu
     write_feature_set(g, "sensitivity_" + std::to_string(i), r.sensitivity[i]);
   set_count(g, "contacts_broken", r.contacts_broken);
   set_count(g, "contacts_made", r.contacts_made);
-  set_attr(g, "solver_seconds", r.solver_seconds);
-  set_attr(g, "solver_iterations", r.solver_iterations);
+  set_attr(g, "solver_seconds", r.solver_seconds, "s");
+  set_attr(g, "solver_iterations", r.solver_iterations, "1");
   set_count(g, "depths", r.depths.size());
   for (std::size_t k = 0; k < r.depths.size(); ++k) write_depth(g, "depth_" + std::to_string(k), r.depths[k]);
   write_map(g, "side", r.side.mean, &r.side.error);
@@ -595,11 +423,11 @@ void write_config(H5::Group& parent, std::size_t index, const ConfigSummary& c) 
   set_count(g, "removed", c.removed);
   set_count(g, "realisations_ok", c.realisations_ok);
   set_count(g, "realisations_failed", c.realisations_failed);
-  write_estimate(g, "z", c.z);
-  write_estimate(g, "z_nr", c.z_nr);
-  write_estimate(g, "f_av", c.f_av);
-  write_estimate(g, "rattlers", c.rattlers);
-  write_estimate(g, "relax_seconds", c.relax_seconds);
+  write_estimate(g, "z", c.z, dimensionless);
+  write_estimate(g, "z_nr", c.z_nr, dimensionless);
+  write_estimate(g, "f_av", c.f_av, "k d");
+  write_estimate(g, "rattlers", c.rattlers, dimensionless);
+  write_estimate(g, "relax_seconds", c.relax_seconds, "s");
   write_strings(g, "packing_files", c.packing_files);
   write_strings(g, "response_files", c.response_files);
   set_count(g, "responses", c.responses.size());
@@ -638,7 +466,7 @@ void write_table(H5::Group& parent, const std::vector<analysis::CoordinationRow>
   }
   write_strings(g, "config", config);
   write_ints(g, "n", n);
-  auto column = [&](const std::string& name, auto get) {
+  auto column = [&](const std::string& name, const std::string& unit, auto get) {
     std::vector<double> mean, error;
     std::vector<i64> count;
     for (const auto& r : rows) {
@@ -647,16 +475,16 @@ void write_table(H5::Group& parent, const std::vector<analysis::CoordinationRow>
       error.push_back(e.error);
       count.push_back(static_cast<i64>(e.n));
     }
-    write_vector(g, name, mean);
-    write_vector(g, name + "_error", error);
+    write_vector(g, name, mean, unit);
+    write_vector(g, name + "_error", error, unit);
     write_ints(g, name + "_n", count);
   };
-  column("z", [](const analysis::CoordinationRow& r) -> const analysis::Estimate& { return r.z; });
-  column("z_nr", [](const analysis::CoordinationRow& r) -> const analysis::Estimate& { return r.z_nr; });
-  column("f_av", [](const analysis::CoordinationRow& r) -> const analysis::Estimate& { return r.f_av; });
+  column("z", dimensionless, [](const analysis::CoordinationRow& r) -> const analysis::Estimate& { return r.z; });
+  column("z_nr", dimensionless, [](const analysis::CoordinationRow& r) -> const analysis::Estimate& { return r.z_nr; });
+  column("f_av", "k d", [](const analysis::CoordinationRow& r) -> const analysis::Estimate& { return r.f_av; });
   std::vector<double> paper;
   for (const auto& r : rows) paper.push_back(r.paper_z);
-  write_vector(g, "paper_z", paper);
+  write_vector(g, "paper_z", paper, "1");
 }
 
 std::vector<analysis::CoordinationRow> read_table(const H5::Group& parent) {
@@ -697,6 +525,23 @@ std::vector<analysis::CoordinationRow> read_table(const H5::Group& parent) {
   return out;
 }
 
+// A moved results folder: each realisation file its relative path misses but the cache holds
+// under its name (the cache keys name the files) is given by its path in the cache.
+void relocate_into_cache(const std::filesystem::path& run_dir, EnsembleResults& r) {
+  if (r.cache_dir.empty()) return;
+  const std::filesystem::path cache(r.cache_dir);
+  auto relocate = [&](std::string& file) {
+    std::error_code ec;
+    if (std::filesystem::exists(run_dir / file, ec)) return;
+    const std::filesystem::path in_cache = cache / std::filesystem::path(file).filename();
+    if (std::filesystem::exists(in_cache, ec)) file = in_cache.string();
+  };
+  for (ConfigSummary& c : r.configs) {
+    for (std::string& f : c.packing_files) relocate(f);
+    for (std::string& f : c.response_files) relocate(f);
+  }
+}
+
 void check_config_names(const std::filesystem::path& path, const std::vector<ConfigSummary>& configs) {
   std::set<std::string> seen;
   for (const ConfigSummary& c : configs) {
@@ -723,17 +568,18 @@ std::string results_file_image(const std::filesystem::path& path, const Ensemble
     set_attr(g, "version", std::string(version_string));
     set_attr(g, "workflow_name", r.workflow_name);
     write_text(g, "workflow_text", r.workflow_text);
-    set_attr(g, "cells", static_cast<i64>(r.cells));
-    set_attr(g, "phi", r.phi);
-    set_attr(g, "k", r.k);
+    set_attr(g, "cells", static_cast<i64>(r.cells), "1");
+    set_attr(g, "phi", r.phi, "1");
+    set_attr(g, "k", r.k, "force / d");
     write_analysis_record(g, r.analysis);
     H5::Group configs = g.createGroup("configs");
     set_count(configs, "count", r.configs.size());
     for (std::size_t i = 0; i < r.configs.size(); ++i) write_config(configs, i, r.configs[i]);
     write_table(g, r.table);
     H5::Group stages = g.createGroup("stage_seconds");
-    for (const auto& [stage, seconds] : r.stage_seconds) set_attr(stages, stage, seconds);
+    for (const auto& [stage, seconds] : r.stage_seconds) set_attr(stages, stage, seconds, "s");
     write_strings(g, "failures", r.failures);
+    set_attr(g, "cache_dir", r.cache_dir);
   });
 }
 
@@ -745,7 +591,7 @@ EnsembleResults read_results_file(const std::filesystem::path& path) {
     const H5::Group g = file.openGroup("results");
     if (!has_attr(g, "format")) fail(g, "missing attribute 'format' (not a greenpack results file)");
     const std::string format = get_string(g, "format");
-    if (format != results_format)
+    if (format != results_format && format != results_format_without_units)
       fail(g, "format is '" + format + "', expected '" + std::string(results_format) + "'");
     EnsembleResults r;
     r.workflow_name = get_string(g, "workflow_name");
@@ -774,9 +620,12 @@ EnsembleResults read_results_file(const std::filesystem::path& path) {
     const H5::Group stages = child(g, "stage_seconds");
     for (int i = 0; i < stages.getNumAttrs(); ++i) {
       const std::string name = stages.openAttribute(static_cast<unsigned>(i)).getName();
+      if (name.ends_with("_unit")) continue;  // a unit, not a stage
       r.stage_seconds[name] = get_double(stages, name);
     }
     r.failures = read_strings(g, "failures");
+    if (has_attr(g, "cache_dir")) r.cache_dir = get_string(g, "cache_dir");
+    relocate_into_cache(path.parent_path(), r);
     return r;
   } catch (const H5::Exception& e) {
     throw FileError(path.string() + ": cannot read: " + hdf5_error_text(e));

@@ -7,7 +7,10 @@
 
 namespace gp::io {
 
-inline constexpr const char* results_format = "greenpack-results/2";
+inline constexpr const char* results_format = "greenpack-results/3";
+// The previous format: the same layout without units and with fixed-length ASCII attribute
+// strings; still read.
+inline constexpr const char* results_format_without_units = "greenpack-results/2";
 
 // Atomic write (temporary file, then rename). Throws FileError naming the file, e.g. for a
 // configuration name that cannot be an HDF5 group name (empty, '.', or containing '/'), or
@@ -17,7 +20,10 @@ void write_results_file(const std::filesystem::path& path, const EnsembleResults
 // (run/run_outputs.hpp); `path` names the file in messages.
 std::string results_file_image(const std::filesystem::path& path, const EnsembleResults& results);
 
-// Reads every field back as written (NaN stays NaN, absent optionals stay absent). Throws
+// Reads every field back as written (NaN stays NaN, absent optionals stay absent), except that
+// a packing or response file that is not at its path relative to the file's folder (the
+// results folder was moved, and the cache is elsewhere) but is in the recorded cache_dir under
+// its name is given as that path instead, so a moved folder still renders. Throws
 // FileError naming the file, the group and the missing or malformed item; an empty or foreign
 // HDF5 file is reported as "no /results group (not a greenpack results file)".
 EnsembleResults read_results_file(const std::filesystem::path& path);

@@ -1,4 +1,4 @@
-#include "run/ensemble.hpp"
+#include "stages/ensemble_stage.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,6 +6,7 @@
 
 #include "analysis/boussinesq.hpp"
 #include "analysis/dilatation_centre.hpp"
+#include "stages/fit_stage.hpp"
 
 namespace gp {
 namespace {
@@ -18,24 +19,21 @@ struct PointwiseMean {
 
 PointwiseMean pointwise_mean(const std::vector<const std::vector<double>*>& samples) {
   PointwiseMean out;
-  const std::size_t n = samples.size(), size = samples.front()->size();
+  const std::size_t size = samples.front()->size();
   out.mean.assign(size, NAN);
   out.error.assign(size, NAN);
+  std::vector<double> column(samples.size());
   for (std::size_t i = 0; i < size; ++i) {
-    double sum = 0;
     bool all = true;
-    for (const auto* s : samples) {
-      if (s->size() != size) throw std::logic_error("ensemble: realisations have different grids");
-      all = all && std::isfinite((*s)[i]);
-      sum += (*s)[i];
+    for (std::size_t r = 0; r < samples.size(); ++r) {
+      if (samples[r]->size() != size) throw std::logic_error("ensemble: realisations have different grids");
+      column[r] = (*samples[r])[i];
+      all = all && std::isfinite(column[r]);
     }
     if (!all) continue;
-    const double mean = sum / static_cast<double>(n);
-    out.mean[i] = mean;
-    if (n < 2) continue;
-    double ss = 0;
-    for (const auto* s : samples) ss += ((*s)[i] - mean) * ((*s)[i] - mean);
-    out.error[i] = std::sqrt(ss / static_cast<double>(n - 1) / static_cast<double>(n));
+    const analysis::Estimate e = analysis::ensemble_mean(column);  // error NaN for one realisation
+    out.mean[i] = e.mean;
+    out.error[i] = e.error;
   }
   return out;
 }
@@ -68,48 +66,6 @@ analysis::Profile mean_profile(const std::vector<const Profile1D*>& profiles) {
     if (profiles.size() > 1) out.error.push_back(m.error[i]);
   }
   return out;
-}
-
-analysis::Profile to_analysis(const Profile1D& p) {
-  analysis::Profile out;
-  for (std::size_t i = 0; i < p.x.size(); ++i)
-    if (std::isfinite(p.value[i])) {
-      out.x.push_back(p.x[i]);
-      out.value.push_back(p.value[i]);
-    }
-  return out;
-}
-
-double mean_of(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x;
-  return sum / static_cast<double>(v.size());
-}
-
-// Peak features of a rescaled cut at depth h, heights above `baseline` (rescaled units).
-CutFeatures features_of(const analysis::Profile& cut, double h, double baseline) {
-  CutFeatures f;
-  f.baseline = baseline;
-  try {
-    const analysis::PeakAnalysis pa = analysis::analyse_peaks(cut, h, baseline);
-    f.shape = std::string(analysis::to_string(pa.shape));
-    f.axis_distance = pa.axis_distance;
-    for (const auto& pk : pa.maxima) {
-      f.peak_x.push_back(pk.x);
-      f.peak_height.push_back(pk.height);
-      f.peak_fwhm.push_back(pk.fwhm);
-    }
-    f.width = pa.width;
-    if (pa.dip) {
-      f.dip_x = pa.dip->x;
-      f.dip_height = pa.dip->height;
-      f.delta_r_peak = pa.separation();
-    }
-    f.note = pa.note;
-  } catch (const analysis::AnalysisError& e) {
-    f.note = e.what();
-  }
-  return f;
 }
 
 template <class F>
@@ -190,7 +146,7 @@ FeatureSet analyse(const std::vector<DepthData>& depths, double width, Baseline 
   const bool subtract = baseline == Baseline::global;
   analysis::Profile widths, separations;
   for (const DepthData& d : depths) {
-    CutFeatures f = features_of(d.cut, d.h, subtract ? d.background : 0.0);
+    CutFeatures f = profile_features(d.cut, d.h, subtract ? d.background : 0.0);
     if (f.shape == "double" && std::isfinite(f.width)) {
       widths.x.push_back(d.h);
       widths.value.push_back(f.width);
@@ -222,7 +178,7 @@ std::vector<DepthData> depth_data(const RunInputs& in, const std::vector<std::si
       backgrounds.push_back(dm.background);
     }
     const double h = first.depths[k].depth;
-    out.push_back({h, mean_profile(cuts), mean_of(backgrounds) * h * h / first.force});
+    out.push_back({h, mean_profile(cuts), analysis::ensemble_mean(backgrounds).mean * h * h / first.force});
   }
   return out;
 }
@@ -433,11 +389,6 @@ const std::vector<ShapeVariant>& shape_threshold_variants() {
 
 bool outside_linear_regime(const ResponseRun& run) {
   return run.contacts_broken + run.contacts_made > 0 || run.linear_difference > linear_regime_multiple * run.delta_d;
-}
-
-CutFeatures cut_features(const DepthMaps& d, const Profile1D& cut, double force, Baseline baseline) {
-  const double b = baseline == Baseline::global ? d.background * d.depth * d.depth / force : 0.0;
-  return features_of(to_analysis(cut), d.depth, b);
 }
 
 EnsembleResults summarise(const Workflow& w, std::vector<RealisationPtr> all,
