@@ -8,7 +8,7 @@
 #include "io/export_xdmf.hpp"
 #include "io/particle_export.hpp"
 #include "io/response_file.hpp"
-#include "run/ensemble.hpp"
+#include "stages/ensemble_stage.hpp"
 
 namespace gp::python {
 namespace {

@@ -10,8 +10,7 @@ namespace gp::io {
 namespace {
 
 void set_utf8_attr(H5::DataSet& ds, const std::string& name, const std::string& value) {
-  H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
-  type.setCset(H5T_CSET_UTF8);
+  const H5::StrType type = utf8_string_type();
   ds.createAttribute(name, type, H5::DataSpace()).write(type, value);
 }
 
@@ -60,18 +59,17 @@ void write_xdmf(const std::filesystem::path& xdmf, const ParticleTable& t) {
   const std::string n = std::to_string(t.N);
   write_atomically(data, [&](H5::H5File& file) {
     H5::Group g = file.createGroup("/particles");
-    set_attr(g, "L", t.L);
+    set_attr(g, "L", t.L, "d");
     set_attr(g, "source_file", t.origin);
     for (const ParticleField& f : t.fields) {
-      write_matrix(g, f.name, f.values, t.N, f.width());
+      write_matrix(g, f.name, f.values, t.N, f.width(), f.unit);
       H5::DataSet ds = g.openDataSet(f.name);
-      set_utf8_attr(ds, "unit", f.unit);
       set_utf8_attr(ds, "meaning", f.meaning);
       std::string columns;
       for (const std::string& c : f.columns) columns += (columns.empty() ? "" : " ") + c;
       set_utf8_attr(ds, "columns", columns);
       if (f.width() > 1 && f.name != "position" && f.name != "displacement")
-        for (std::size_t c = 0; c < f.width(); ++c) write_matrix(g, f.columns[c], column(f, c, t.N), t.N, 1);
+        for (std::size_t c = 0; c < f.width(); ++c) write_matrix(g, f.columns[c], column(f, c, t.N), t.N, 1, f.unit);
     }
   });
   const std::string h5 = data.filename().string();
