@@ -106,7 +106,7 @@ std::string fmt(const char* f, double x) {
 // have made for the study's source.
 gp::ResponseRun mapped(const Study& s, gp::ResponseMethod method, std::vector<gp::SymTensor> stress) {
   gp::ResponseResult r;
-  r.centre = gp::bench::response_source(s.rp.packing);
+  r.centre = gp::bench::response_source(s.rp.packing, gp::HookeanContact{s.rp.spec.k});
   r.sources = {r.centre};
   r.slab = gp::slab_for(s.spec, s.rp);
   gp::ResponseRun run;
@@ -121,7 +121,7 @@ gp::ResponseRun mapped(const Study& s, gp::ResponseMethod method, std::vector<gp
 
 void make_references(Study& s, std::size_t max_steps) {
   const gp::Packing& p = s.rp.packing;
-  const std::size_t source = gp::bench::response_source(p);
+  const std::size_t source = gp::bench::response_source(p, gp::HookeanContact{s.rp.spec.k});
   const std::vector<double> rate = gp::inflation_rate(p.size(), {source});
   const gp::HookeanContact contact{s.rp.spec.k};
   bool have_linear = false, have_fire = false;

@@ -193,9 +193,9 @@ int main(int argc, char** argv) {
     const gp::Packing& p = rp.packing;
     Context cx;
     cx.rp = &rp;
-    cx.source = gp::bench::response_source(p);
-    cx.rate = gp::inflation_rate(p.size(), {cx.source});
     cx.contact = gp::HookeanContact{rp.spec.k};
+    cx.source = gp::bench::response_source(p, cx.contact);
+    cx.rate = gp::inflation_rate(p.size(), {cx.source});
     cx.delta_d = delta_d;
     gp::ResponseSpec rs;  // slab 0: the response stage's automatic slab
     cx.grid = gp::MapGrid{rs.pixel, gp::slab_for(rs, rp), 0.0};
@@ -203,10 +203,10 @@ int main(int argc, char** argv) {
     std::vector<double> state_times;
     for (int k = 0; k < reps; ++k) {
       const auto t0 = Clock::now();
-      const gp::ResponseState state = gp::response_state(p);
+      const gp::ResponseState state = gp::response_state(p, cx.contact);
       state_times.push_back(seconds_since(t0));
     }
-    const gp::ResponseState state = gp::response_state(p);
+    const gp::ResponseState state = gp::response_state(p, cx.contact);
     const Stress s0 = gp::per_particle_stress(p, state.nlist, cx.contact, volume);
 
     std::printf("# bench_response: cells %d, removed %zu, seed %llu: N = %zu, L = %.6f, z = %.6f, rattlers %zu,"

@@ -80,7 +80,7 @@ const C2State& c2_state() {
     c.p = gp::remove_sites(gp::make_fcc({16, 0.742}), 1000, 1, 0.742);
     gp::minimise_fire(c.p, gp::HookeanContact{1.0}, gp::FireParams{});
     c.nlist.build(c.p);
-    c.active = gp::contact_network(c.p, c.nlist).non_rattlers();
+    c.active = gp::contact_network(c.p, c.nlist, gp::HookeanContact{1.0}).non_rattlers();
     c.hessian = std::make_unique<gp::HessianOperator>(c.p, c.nlist, gp::HookeanContact{1.0}, c.active);
     return c;
   }();

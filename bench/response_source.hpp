@@ -9,8 +9,8 @@
 
 namespace gp::bench {
 
-inline std::size_t response_source(const Packing& relaxed) {
-  return central_particle(relaxed, response_state(relaxed).network.rattler);
+inline std::size_t response_source(const Packing& relaxed, const ContactLaw& law) {
+  return central_particle(relaxed, response_state(relaxed, law).network.rattler);
 }
 
 }  // namespace gp::bench

@@ -32,7 +32,7 @@ greenpack_kernel_layer(neighbours
   SOURCES neighbours/neighbour_list.cpp
   LINKS greenpack_core)
 greenpack_kernel_layer(interaction
-  SOURCES interaction/forces.cpp interaction/contacts.cpp interaction/hessian.cpp
+  SOURCES interaction/contact_law.cpp interaction/forces.cpp interaction/contacts.cpp interaction/hessian.cpp
   LINKS greenpack_neighbours)
 greenpack_kernel_layer(stress
   SOURCES stress/stress.cpp stress/stress_maps.cpp stress/profiles.cpp

@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
       const gp::RelaxedPacking rp = packing_file.empty() ? gp::make_relaxed_packing(spec, "write_start")
                                                          : gp::io::read_packing_file(packing_file);
       spec = rp.spec;
-      const std::size_t source = gp::bench::response_source(rp.packing);
+      const std::size_t source = gp::bench::response_source(rp.packing, gp::HookeanContact{rp.spec.k});
       if (!data.empty()) {
         std::vector<int> types(rp.packing.size(), 1);
         types[source] = 2;

@@ -154,7 +154,7 @@ double kinetic_energy(std::span<const double> velocities) {
       [](double& a, const double& b) { a += b; });
 }
 
-MdResult damped_md(Packing& p, std::span<double> v, const HookeanContact& contact,
+MdResult damped_md(Packing& p, std::span<double> v, const ContactLaw& law,
                    const MdParams& params) {
   validate(p);
   if (v.size() != p.positions.size())
@@ -162,8 +162,8 @@ MdResult damped_md(Packing& p, std::span<double> v, const HookeanContact& contac
   if (!(std::isfinite(params.dt) && params.dt > 0)) throw std::invalid_argument("damped_md: dt must be positive");
   if (!(std::isfinite(params.damping) && params.damping >= 0))
     throw std::invalid_argument("damped_md: damping must be >= 0");
-  const double dt = params.dt / std::sqrt(contact.k);
-  const double gamma = params.damping * std::sqrt(contact.k);
+  const double dt = params.dt / std::sqrt(law_stiffness(law));
+  const double gamma = params.damping * std::sqrt(law_stiffness(law));
   const std::size_t n = p.size();
   std::vector<double> f(p.positions.size());
   NeighbourList nlist(params.skin);
@@ -171,7 +171,7 @@ MdResult damped_md(Packing& p, std::span<double> v, const HookeanContact& contac
   auto keep_in_box = [&](double x) { return (x < 0 || x >= p.box.L) ? p.box.wrap(x) : x; };
 
   MdResult result;
-  double potential = compute_forces(p, nlist, contact, f).energy;
+  double potential = compute_forces(p, nlist, law, f).energy;
   result.kinetic_start = kinetic_energy(v);
   result.potential_start = potential;
   const double e0 = result.kinetic_start + potential;
@@ -186,9 +186,9 @@ MdResult damped_md(Packing& p, std::span<double> v, const HookeanContact& contac
     });
     nlist.update(p);
     if (params.track_energy)
-      potential = compute_forces(p, nlist, contact, f).energy;
+      potential = compute_forces(p, nlist, law, f).energy;
     else
-      compute_forces_only(p, nlist, contact, f);
+      compute_forces_only(p, nlist, law, f);
     for_each_particle(n, [&](std::size_t i) {
       for (std::size_t c = 3 * i; c < 3 * i + 3; ++c) v[c] = (v[c] + half * f[c]) * implicit;
     });
@@ -201,14 +201,14 @@ MdResult damped_md(Packing& p, std::span<double> v, const HookeanContact& contac
     }
   }
   result.kinetic_end = kinetic_energy(v);
-  result.potential_end = compute_forces(p, nlist, contact, f).energy;
+  result.potential_end = compute_forces(p, nlist, law, f).energy;
   result.neighbour_builds = nlist.builds();
   if (!std::isfinite(result.kinetic_end + result.potential_end))
     throw std::runtime_error("damped_md: non-finite energy after " + std::to_string(result.steps) + " steps");
   return result;
 }
 
-MdResult anneal(Packing& p, const HookeanContact& contact, double temperature, double time,
+MdResult anneal(Packing& p, const ContactLaw& law, double temperature, double time,
                 double damping, double dt, std::uint64_t seed, double skin) {
   if (!(std::isfinite(time) && time >= 0)) throw std::invalid_argument("anneal: time must be >= 0");
   std::vector<double> v = thermal_velocities(p.size(), temperature, seed);
@@ -217,11 +217,11 @@ MdResult anneal(Packing& p, const HookeanContact& contact, double temperature, d
   md.steps = static_cast<std::size_t>(std::llround(time / dt));
   md.damping = damping;
   md.skin = skin;
-  return damped_md(p, v, contact, md);
+  return damped_md(p, v, law, md);
 }
 
 CompressionResult compress_stepwise(Packing& p, double phi, double phi_step,
-                                    const HookeanContact& contact, const FireParams& fire) {
+                                    const ContactLaw& law, const FireParams& fire) {
   validate(p);
   if (!(phi > 0 && phi < 1)) throw std::invalid_argument("compress_stepwise: phi must lie in (0, 1)");
   if (!(std::isfinite(phi_step) && phi_step > 0))
@@ -245,7 +245,7 @@ CompressionResult compress_stepwise(Packing& p, double phi, double phi_step,
       for (std::size_t c = 3 * i; c < 3 * i + 3; ++c) p.positions[c] = p.box.wrap(scale * p.positions[c]);
     });
     ++result.increments;
-    const FireResult r = minimise_fire(p, contact, fire);
+    const FireResult r = minimise_fire(p, law, fire);
     result.fire_iterations += r.iterations;
     if (r.status == FireStatus::non_finite)
       throw std::runtime_error("compress_stepwise: relaxation at phi = " + num(next) + " " + r.describe(fire));
@@ -259,7 +259,7 @@ CompressionResult compress_stepwise(Packing& p, double phi, double phi_step,
 
 Packing prepare_defected(const Packing& lattice, std::size_t remove, std::uint64_t seed,
                          double phi, const GenerationProtocol& protocol,
-                         const HookeanContact& contact, const FireParams& fire) {
+                         const ContactLaw& law, const FireParams& fire) {
   protocol.validate();
   using K = GenerationProtocol::Kind;
   const bool fixed = protocol.kind == K::stepwise && protocol.fixed_box;
@@ -276,12 +276,12 @@ Packing prepare_defected(const Packing& lattice, std::size_t remove, std::uint64
   if (protocol.kind == K::plain) return p;
   if (protocol.jitter > 0) jitter_positions(p, protocol.jitter, derived_seed(seed, 1));
   if ((protocol.kind == K::anneal || protocol.kind == K::stepwise) && protocol.anneal_time > 0)
-    anneal(p, contact, protocol.temperature, protocol.anneal_time, protocol.damping, protocol.md_dt,
+    anneal(p, law, protocol.temperature, protocol.anneal_time, protocol.damping, protocol.md_dt,
            derived_seed(seed, 2), fire.skin);
   if (protocol.kind == K::stepwise) {
     FireParams step = fire;
     step.f_tol = protocol.step_f_tol;
-    compress_stepwise(p, phi, protocol.phi_step, contact, step);
+    compress_stepwise(p, phi, protocol.phi_step, law, step);
   }
   return p;
 }

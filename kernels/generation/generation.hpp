@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "kernels/minimise/fire.hpp"
-#include "kernels/interaction/hookean.hpp"
+#include "kernels/interaction/contact_law.hpp"
 #include "kernels/core/packing.hpp"
 #include "kernels/core/random.hpp"
 
@@ -89,11 +89,11 @@ struct MdResult {
 // With gamma = 0 this is plain velocity Verlet (symplectic: K + U conserved to O(dt^2)).
 // Positions stay in [0, L); `velocities` (3N) is updated in place. Throws std::runtime_error
 // on a non-finite state.
-MdResult damped_md(Packing& p, std::span<double> velocities, const HookeanContact& contact,
+MdResult damped_md(Packing& p, std::span<double> velocities, const ContactLaw& law,
                    const MdParams& params);
 
 // thermal_velocities(T, seed) then damped_md for round(time / dt) steps; velocities dropped.
-MdResult anneal(Packing& p, const HookeanContact& contact, double temperature, double time,
+MdResult anneal(Packing& p, const ContactLaw& law, double temperature, double time,
                 double damping, double dt, std::uint64_t seed, double skin = 0.3);
 
 struct CompressionResult {
@@ -109,7 +109,7 @@ struct CompressionResult {
 // phi directly, so the result's packing_fraction() is phi to round-off. phi must be >= the
 // current volume fraction. Throws std::runtime_error if an intermediate relaxation diverges.
 CompressionResult compress_stepwise(Packing& p, double phi, double phi_step,
-                                    const HookeanContact& contact, const FireParams& fire);
+                                    const ContactLaw& law, const FireParams& fire);
 
 // The whole protocol: the defected, prepared but not yet finally relaxed packing at phi.
 // The caller relaxes it with minimise_fire(p, contact, fire) to fire.f_tol (as the relax
@@ -119,6 +119,6 @@ CompressionResult compress_stepwise(Packing& p, double phi, double phi_step,
 // and the velocities use derived_seed(seed, 1) and derived_seed(seed, 2).
 Packing prepare_defected(const Packing& lattice, std::size_t remove, std::uint64_t seed,
                          double phi, const GenerationProtocol& protocol,
-                         const HookeanContact& contact, const FireParams& fire);
+                         const ContactLaw& law, const FireParams& fire);
 
 }  // namespace gp

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "kernels/core/parallel.hpp"
+#include "kernels/interaction/contact_loop.hpp"
 
 namespace gp {
 
@@ -13,12 +15,16 @@ std::vector<bool> ContactNetwork::non_rattlers() const {
   return out;
 }
 
-ContactNetwork contact_network(const Packing& p, const NeighbourList& nlist) {
+namespace {
+
+template <ContactEvaluator Law>
+ContactNetwork network_of(const Packing& p, const NeighbourList& nlist) {
   const std::size_t n = p.size();
+  const FastImage image(p.box.L);
   ContactNetwork net;
   net.degree.assign(n, 0);
   for_each_particle(n, [&](std::size_t i) {
-    for (std::uint32_t j : nlist.neighbours(i)) net.degree[i] += in_contact(p, i, j);
+    for_each_contact<Law>(p, nlist, image, i, Partners::all, [&](const Contact&) { ++net.degree[i]; });
   });
   // Iterative removal, serial: it is cheap next to the force work. The non-rattlers are the
   // 4-core of the contact graph, which is unique, so the result does not depend on the order
@@ -31,37 +37,40 @@ ContactNetwork contact_network(const Packing& p, const NeighbourList& nlist) {
   while (!queue.empty()) {
     const std::size_t i = queue.back();
     queue.pop_back();
-    for (std::uint32_t j : nlist.neighbours(i)) {
-      if (net.rattler[j] || !in_contact(p, i, j)) continue;
-      if (--live[j] < 4) { net.rattler[j] = true; queue.push_back(j); }
-    }
+    for_each_contact<Law>(p, nlist, image, i, Partners::all, [&](std::uint32_t j) { return bool(net.rattler[j]); },
+                          [&](const Contact& c) {
+                            if (--live[c.j] < 4) { net.rattler[c.j] = true; queue.push_back(c.j); }
+                          });
   }
   return net;
 }
 
-ContactStats contact_statistics(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact) {
-  const ContactNetwork net = contact_network(p, nlist);
+template <ContactEvaluator Law>
+ContactStats statistics_of(const Packing& p, const NeighbourList& nlist, const Law& law) {
+  const ContactNetwork net = network_of<Law>(p, nlist);
+  const FastImage image(p.box.L);
   struct Sums {
     std::size_t contacts = 0, non_rattler = 0;
-    double overlap = 0, max_overlap = 0;
+    double overlap = 0, max_overlap = 0, force = 0;
   };
   const Sums s = reduce_particles(
       p.size(), Sums{},
       [&](std::size_t i, Sums& acc) {
-        for (std::uint32_t j : nlist.neighbours(i)) {
-          double overlap;
-          if (j <= i || !in_contact(p, i, j, &overlap)) continue;  // each pair once
+        for_each_contact<Law>(p, nlist, image, i, Partners::owned, [&](const Contact& c) {  // each pair once
+          const double overlap = c.overlap();
           ++acc.contacts;
-          acc.non_rattler += !net.rattler[i] && !net.rattler[j];
+          acc.non_rattler += !net.rattler[i] && !net.rattler[c.j];
           acc.overlap += overlap;
           acc.max_overlap = std::max(acc.max_overlap, overlap);
-        }
+          acc.force += law.force(overlap);
+        });
       },
       [](Sums& a, const Sums& b) {
         a.contacts += b.contacts;
         a.non_rattler += b.non_rattler;
         a.overlap += b.overlap;
         a.max_overlap = std::max(a.max_overlap, b.max_overlap);
+        a.force += b.force;
       });
   ContactStats st;
   st.particles = p.size();
@@ -71,10 +80,21 @@ ContactStats contact_statistics(const Packing& p, const NeighbourList& nlist, co
   st.contacts_non_rattler = s.non_rattler;
   const std::size_t stable = p.size() - st.rattlers;
   st.z_nr = stable ? 2.0 * static_cast<double>(s.non_rattler) / static_cast<double>(stable) : 0.0;
-  st.mean_overlap = s.contacts ? s.overlap / static_cast<double>(s.contacts) : 0.0;
-  st.f_av = contact.force(st.mean_overlap);  // Hookean: mean force = k * mean overlap
+  const double count = static_cast<double>(s.contacts);
+  st.mean_overlap = s.contacts ? s.overlap / count : 0.0;
+  st.f_av = s.contacts ? s.force / count : 0.0;
   st.max_overlap = s.max_overlap;
   return st;
+}
+
+}  // namespace
+
+ContactNetwork contact_network(const Packing& p, const NeighbourList& nlist, const ContactLaw& law) {
+  return with_law(law, [&](const auto& l) { return network_of<std::decay_t<decltype(l)>>(p, nlist); });
+}
+
+ContactStats contact_statistics(const Packing& p, const NeighbourList& nlist, const ContactLaw& law) {
+  return with_law(law, [&](const auto& l) { return statistics_of(p, nlist, l); });
 }
 
 }  // namespace gp

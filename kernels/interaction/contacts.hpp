@@ -1,7 +1,8 @@
 #pragma once
 // Contact network statistics of a packing (PROTOCOL.md "Packings" 4).
 //
-// Two particles are in contact when r_ij < d_ij. Rattlers are found iteratively: a particle
+// Two particles are in contact when r_ij < d_ij (the law's contact distance; the test is
+// for_each_contact's, contact_loop.hpp). Rattlers are found iteratively: a particle
 // with fewer than 4 contacts (the minimum for a frictionless sphere to be stable in 3D) is
 // removed together with its contacts, and the count is repeated until no particle changes.
 #include <cmath>
@@ -9,22 +10,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "kernels/interaction/hookean.hpp"
+#include "kernels/interaction/contact_law.hpp"
 #include "kernels/neighbours/neighbour_list.hpp"
 #include "kernels/core/packing.hpp"
 
 namespace gp {
-
-// Whether i and j touch (r_ij < d_ij, minimum image); if so and `overlap` is given, stores
-// d_ij - r_ij there.
-inline bool in_contact(const Packing& p, std::size_t i, std::size_t j, double* overlap = nullptr) {
-  const Vec3 rij = p.box.separation(p.position(i), p.position(j));
-  const double dij = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]);
-  const double r2 = dot(rij, rij);
-  if (r2 >= dij * dij) return false;
-  if (overlap) *overlap = dij - std::sqrt(r2);
-  return true;
-}
 
 struct ContactStats {
   std::size_t particles = 0;
@@ -33,7 +23,7 @@ struct ContactStats {
   std::size_t rattlers = 0;             // N_r
   std::size_t contacts_non_rattler = 0; // N_c' (both ends non-rattlers)
   double z_nr = 0;                      // 2 N_c' / (N - N_r); 0 if every particle rattles
-  double f_av = 0;                      // mean contact force, k d
+  double f_av = 0;                      // mean contact force f(delta) over contacts, k d
   double mean_overlap = 0;              // mean of d_ij - r_ij over contacts, d
   double max_overlap = 0;               // d
 };
@@ -47,7 +37,7 @@ struct ContactNetwork {
   std::vector<bool> non_rattlers() const;
 };
 
-ContactNetwork contact_network(const Packing& p, const NeighbourList& nlist);
-ContactStats contact_statistics(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact);
+ContactNetwork contact_network(const Packing& p, const NeighbourList& nlist, const ContactLaw& law);
+ContactStats contact_statistics(const Packing& p, const NeighbourList& nlist, const ContactLaw& law);
 
 }  // namespace gp

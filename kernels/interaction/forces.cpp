@@ -6,6 +6,7 @@
 #include "kernels/core/fast_image.hpp"
 #include "kernels/core/lanes.hpp"
 #include "kernels/core/parallel.hpp"
+#include "kernels/interaction/contact_loop.hpp"
 
 namespace gp {
 namespace {
@@ -20,32 +21,25 @@ namespace {
 // here: the list build rejects coincident ones, and two centres that met exactly during a
 // minimisation would push each other with +0 instead of the 0/0 of the bare formula.
 constexpr double r_floor = 1e-150;
-template <class T>
-T force_over_distance(const HookeanContact& contact, const T& r2, const T& dij) {
+template <ContactEvaluator Law, class T>
+T force_over_distance(const Law& law, const T& r2, const T& dij) {
   const T r = sqrt_each(r2);
-  return contact.force(positive_part(dij - r)) / max_each(r, T(r_floor));
+  return law.force(positive_part(dij - r)) / max_each(r, T(r_floor));
 }
 
 // Energy, virial and contacts of particle i's owned pairs (i, j > i), in row order: each
 // pair once.
-void owned_pairs_energy(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact,
-                        const FastImage& image, std::size_t i, ForceSummary& acc) {
-  const Vec3 ri = p.position(i);
-  const double di = p.diameters[i];
-  const auto row = nlist.neighbours(i);
+template <ContactEvaluator Law>
+void owned_pairs_energy(const Packing& p, const NeighbourList& nlist, const Law& law, const FastImage& image,
+                        std::size_t i, ForceSummary& acc) {
   double energy = 0;
   SymTensor w{};
   std::size_t contacts = 0;
-  for (std::size_t m = nlist.upper_begin(i); m < row.size(); ++m) {
-    const std::uint32_t j = row[m];
-    const Vec3 rij = image.separation(ri, p.position(j));
-    const double r2 = dot(rij, rij);
-    const double dij = HookeanContact::contact_distance(di, p.diameters[j]);
-    if (!(r2 < dij * dij)) continue;
-    energy += contact.energy(dij - std::sqrt(r2));
-    add_outer(w, force_over_distance(contact, r2, dij), rij);
+  for_each_contact<Law>(p, nlist, image, i, Partners::owned, [&](const Contact& c) {
+    energy += law.energy(c.overlap());
+    add_outer(w, force_over_distance(law, c.r2, c.dij), c.rij);
     ++contacts;
-  }
+  });
   acc.energy += energy;
   for (int c = 0; c < 6; ++c) acc.virial[c] += w[c];
   acc.contacts += contacts;
@@ -70,8 +64,9 @@ struct ParticleSums {
 constexpr std::size_t W = NeighbourList::slice_width;
 static_assert(W == lane_count, "a slice is one vector of lanes");
 
-void slice_forces(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact,
-                  const FastImage& image, std::size_t s, double (&f)[3][W]) {
+template <ContactEvaluator Law>
+void slice_forces(const Packing& p, const NeighbourList& nlist, const Law& law, const FastImage& image,
+                  std::size_t s, double (&f)[3][W]) {
   const std::uint32_t* js = nlist.slice_neighbours(s).data();
   const std::size_t rows = nlist.slice_rows(s);
   const double* x = p.positions.data();
@@ -93,13 +88,11 @@ void slice_forces(const Packing& p, const NeighbourList& nlist, const HookeanCon
     const std::size_t count = std::min(block, rows - m0);
     for (std::size_t m = 0; m < count; ++m) {
       gather_xyz(x, js + m * W, xj, yj, zj);
-      const Lanes rx = image(xj - xi), ry = image(yj - yi), rz = image(zj - zi);
-      const Lanes r2 = rx * rx + ry * ry + rz * rz;
-      const Lanes f_over_r =
-          force_over_distance(contact, r2, HookeanContact::contact_distance(di, gather(d, js + m * W, 1, 0)));
-      rx.copy_to(buffer[0][m], stdx::vector_aligned);
-      ry.copy_to(buffer[1][m], stdx::vector_aligned);
-      rz.copy_to(buffer[2][m], stdx::vector_aligned);
+      const PairSetup<Lanes> pair = pair_setup<Law>(image, xi, yi, zi, di, xj, yj, zj, gather(d, js + m * W, 1, 0));
+      const Lanes f_over_r = force_over_distance(law, pair.r2, pair.dij);
+      pair.x.copy_to(buffer[0][m], stdx::vector_aligned);
+      pair.y.copy_to(buffer[1][m], stdx::vector_aligned);
+      pair.z.copy_to(buffer[2][m], stdx::vector_aligned);
       f_over_r.copy_to(buffer[3][m], stdx::vector_aligned);
     }
     for (std::size_t m = 0; m < count; ++m) {
@@ -117,13 +110,13 @@ void slice_forces(const Packing& p, const NeighbourList& nlist, const HookeanCon
 // Particles [begin, end): F_i, stored, and i's terms of the sums (component order x, y, z),
 // added to total in index order. A slice that straddles a chunk boundary is computed by both
 // chunks, each keeping its own particles.
-void sum_range(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact,
-               const FastImage& image, std::size_t begin, std::size_t end, std::span<double> forces,
+template <ContactEvaluator Law>
+void sum_range(const Packing& p, const NeighbourList& nlist, const Law& law, const FastImage& image, std::size_t begin, std::size_t end, std::span<double> forces,
                const double* velocities, ParticleSums& total) {
   ParticleSums acc = total;  // in registers: the stores to forces could alias total
   for (std::size_t s = begin / W; s * W < end; ++s) {
     double f[3][W];
-    slice_forces(p, nlist, contact, image, s, f);
+    slice_forces(p, nlist, law, image, s, f);
     for (std::size_t l = 0; l < W; ++l) {
       const std::size_t i = s * W + l;
       if (i < begin || i >= end) continue;
@@ -143,48 +136,51 @@ void sum_range(const Packing& p, const NeighbourList& nlist, const HookeanContac
   total = acc;
 }
 
-ParticleSums sum_forces(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact,
+ParticleSums sum_forces(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
                         std::span<double> forces, const double* velocities) {
   const FastImage image(p.box.L);
-  return reduce_particle_ranges(
-      p.size(), ParticleSums{},
-      [&](std::size_t begin, std::size_t end, ParticleSums& acc) {
-        sum_range(p, nlist, contact, image, begin, end, forces, velocities, acc);
-      },
+  return with_law(law, [&](const auto& l) {
+    return reduce_particle_ranges(
+        p.size(), ParticleSums{},
+        [&](std::size_t begin, std::size_t end, ParticleSums& acc) {
+          sum_range(p, nlist, l, image, begin, end, forces, velocities, acc);
+        },
       [](ParticleSums& a, const ParticleSums& b) {
         a.max_f2 = std::max(a.max_f2, b.max_f2);
         a.fv += b.fv;
         a.ff += b.ff;
-        a.vv += b.vv;
-      });
+          a.vv += b.vv;
+        });
+  });
 }
 
 }  // namespace
 
-ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist,
-                            const HookeanContact& contact, std::span<double> forces) {
+ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                            std::span<double> forces) {
   const FastImage image(p.box.L);
-  ForceSummary total = reduce_particles(
-      p.size(), ForceSummary{},
-      [&](std::size_t i, ForceSummary& acc) { owned_pairs_energy(p, nlist, contact, image, i, acc); },
-      [](ForceSummary& a, const ForceSummary& b) {
-        a.energy += b.energy;
-        for (int c = 0; c < 6; ++c) a.virial[c] += b.virial[c];
-        a.contacts += b.contacts;
-      });
-  total.max_force = std::sqrt(sum_forces(p, nlist, contact, forces, nullptr).max_f2);
+  ForceSummary total = with_law(law, [&](const auto& l) {
+    return reduce_particles(
+        p.size(), ForceSummary{},
+        [&](std::size_t i, ForceSummary& acc) { owned_pairs_energy(p, nlist, l, image, i, acc); },
+        [](ForceSummary& a, const ForceSummary& b) {
+          a.energy += b.energy;
+          for (int c = 0; c < 6; ++c) a.virial[c] += b.virial[c];
+          a.contacts += b.contacts;
+        });
+  });
+  total.max_force = std::sqrt(sum_forces(p, nlist, law, forces, nullptr).max_f2);
   return total;
 }
 
-double compute_forces_only(const Packing& p, const NeighbourList& nlist,
-                           const HookeanContact& contact, std::span<double> forces) {
-  return std::sqrt(sum_forces(p, nlist, contact, forces, nullptr).max_f2);
+double compute_forces_only(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                           std::span<double> forces) {
+  return std::sqrt(sum_forces(p, nlist, law, forces, nullptr).max_f2);
 }
 
-ForcePowers compute_forces_and_powers(const Packing& p, const NeighbourList& nlist,
-                                      const HookeanContact& contact, std::span<double> forces,
-                                      std::span<const double> velocities) {
-  const ParticleSums s = sum_forces(p, nlist, contact, forces, velocities.data());
+ForcePowers compute_forces_and_powers(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                                      std::span<double> forces, std::span<const double> velocities) {
+  const ParticleSums s = sum_forces(p, nlist, law, forces, velocities.data());
   return {std::sqrt(s.max_f2), s.fv, s.ff, s.vv};
 }
 

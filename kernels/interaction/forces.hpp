@@ -1,5 +1,6 @@
 #pragma once
-// Forces, energy and virial of the Hookean packing, multithreaded and deterministic.
+// Forces, energy and virial of a packing under a contact law (contact_law.hpp),
+// multithreaded and deterministic.
 //
 // Conventions: F_i is the total force on particle i (units k d); the virial is
 // W^{ab} = sum over contacts of r_ij^a f_ij^b with r_ij = r_j - r_i and f_ij the force of i on
@@ -8,7 +9,7 @@
 #include <array>
 #include <span>
 
-#include "kernels/interaction/hookean.hpp"
+#include "kernels/interaction/contact_law.hpp"
 #include "kernels/neighbours/neighbour_list.hpp"
 #include "kernels/core/packing.hpp"
 
@@ -43,15 +44,15 @@ struct ForceSummary {
 // law holds exactly pair by pair). No atomics, and each F_i is summed in an order fixed by the
 // list alone. With energy and virial, a first pass evaluates each pair once, from the
 // owned half of each row (j > i).
-ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist,
-                            const HookeanContact& contact, std::span<double> forces);
+ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                            std::span<double> forces);
 
 // The minimiser's inner-loop variant: writes forces and returns max_i |F_i| only, skipping
 // energy and virial. A NaN force does not show in the max (comparisons with NaN are false);
 // callers detect it from a sum such as |F|^2.
 // The forces are bit-identical to compute_forces'.
-double compute_forces_only(const Packing& p, const NeighbourList& nlist,
-                           const HookeanContact& contact, std::span<double> forces);
+double compute_forces_only(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                           std::span<double> forces);
 
 // The minimiser's per-step sums, fused into the force pass so that FIRE makes one pass over
 // the particles less per step. Sums over particles in the deterministic tree of
@@ -63,8 +64,7 @@ struct ForcePowers {
   double vv = 0;         // sum_i |v_i|^2
 };
 // compute_forces_only (the same forces to the bit) plus the sums with `velocities` (3N).
-ForcePowers compute_forces_and_powers(const Packing& p, const NeighbourList& nlist,
-                                      const HookeanContact& contact, std::span<double> forces,
-                                      std::span<const double> velocities);
+ForcePowers compute_forces_and_powers(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                                      std::span<double> forces, std::span<const double> velocities);
 
 }  // namespace gp

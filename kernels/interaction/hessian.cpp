@@ -8,6 +8,7 @@
 #include "kernels/core/fast_image.hpp"
 #include "kernels/core/lanes.hpp"
 #include "kernels/core/parallel.hpp"
+#include "kernels/interaction/contact_loop.hpp"
 
 namespace gp {
 
@@ -19,37 +20,37 @@ static_assert(particle_grain % C == 0, "a grain block must hold whole slices");
 
 }  // namespace
 
-HessianOperator::HessianOperator(const Packing& p, const NeighbourList& nlist,
-                                 const HookeanContact& contact, const std::vector<bool>& active)
+HessianOperator::HessianOperator(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                                 const std::vector<bool>& active)
     : n_(p.size()), active_(active) {
+  if (active.size() != n_) throw std::invalid_argument("Hessian: active mask has the wrong size");
+  with_law(law, [&](const auto& l) { assemble(p, nlist, l); });
+}
+
+template <ContactEvaluator Law>
+void HessianOperator::assemble(const Packing& p, const NeighbourList& nlist, const Law& law) {
   const std::size_t n = n_;
-  if (active.size() != n) throw std::invalid_argument("Hessian: active mask has the wrong size");
+  const std::vector<bool>& active = active_;
   const FastImage image(p.box.L);  // list pairs are in reach: the box's bits (fast_image.hpp)
+  auto inactive = [&](std::uint32_t j) { return !active[j]; };
   // Row i keeps the contacts of an active i with active partners. A bond is stored as
-  // m = sqrt(k + f/r) n and b = f/r, K_ij = m m^T - b I (Bond); its block for the diagonal.
-  auto bond = [&](std::size_t i, std::uint32_t j, Bond* stored, Block3* out) {
-    if (!active[i] || !active[j]) return false;
-    const Vec3 rij = image.separation(p.position(i), p.position(j));
-    const double dij = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]);
-    const double r2 = dot(rij, rij);
-    if (r2 >= dij * dij) return false;
-    if (out) {
-      const double r = std::sqrt(r2);
-      const double f_over_r = contact.force(dij - r) / r;
-      const Vec3 u = (1.0 / r) * rij;
-      const double nn = contact.normal_stiffness() + f_over_r;  // coefficient of n n^T
-      *out = {nn * u.x * u.x - f_over_r, nn * u.y * u.y - f_over_r, nn * u.z * u.z - f_over_r,
-              nn * u.x * u.y,            nn * u.x * u.z,            nn * u.y * u.z};
-      const Vec3 m = (std::sqrt(nn) / r) * rij;  // odd in r_ij: row j stores -m, the same block
-      *stored = {m.x, m.y, m.z, f_over_r};
-    }
-    return true;
+  // m = sqrt(k_n + f/r) n and b = f/r, K_ij = m m^T - b I (Bond); its block for the diagonal.
+  auto bond = [&](const Contact& c, Bond& stored, Block3& out) {
+    const double r = c.distance();
+    const double delta = c.dij - r;
+    const double f_over_r = law.force(delta) / r;
+    const Vec3 u = (1.0 / r) * c.rij;
+    const double nn = law.stiffness(delta) + f_over_r;  // coefficient of n n^T
+    out = {nn * u.x * u.x - f_over_r, nn * u.y * u.y - f_over_r, nn * u.z * u.z - f_over_r,
+           nn * u.x * u.y,            nn * u.x * u.z,            nn * u.y * u.z};
+    const Vec3 m = (std::sqrt(nn) / r) * c.rij;  // odd in r_ij: row j stores -m, the same block
+    stored = {m.x, m.y, m.z, f_over_r};
   };
   const std::size_t slices = (n + C - 1) / C;
   length_.assign(slices * C, 0);  // rows past the last particle stay empty
   for_each_particle(n, [&](std::size_t i) {
     std::uint32_t count = 0;
-    for (std::uint32_t j : nlist.neighbours(i)) count += bond(i, j, nullptr, nullptr);
+    if (active[i]) for_each_contact<Law>(p, nlist, image, i, Partners::all, inactive, [&](const Contact&) { ++count; });
     length_[i] = count;
   });
   column_ = slice_columns(n, C, [&](std::size_t i) { return length_[i]; });
@@ -64,19 +65,19 @@ HessianOperator::HessianOperator(const Packing& p, const NeighbourList& nlist,
     std::uint32_t* partner = &partner_[C * column_[s] + k];
     double* value = &value_[bond_components * C * column_[s] + k];
     std::size_t e = 0;
-    if (i < n)
-      for (std::uint32_t j : nlist.neighbours(i)) {
+    if (i < n && active[i])
+      for_each_contact<Law>(p, nlist, image, i, Partners::all, inactive, [&](const Contact& c) {
         Bond stored;
         Block3 b;
-        if (!bond(i, j, &stored, &b)) continue;
-        partner[C * e] = j;
-        for (std::size_t c = 0; c < bond_components; ++c) value[bond_components * C * e + C * c] = stored[c];
-        for (std::size_t c = 0; c < 6; ++c) diagonal_[i][c] += b[c];
+        bond(c, stored, b);
+        partner[C * e] = c.j;
+        for (std::size_t q = 0; q < bond_components; ++q) value[bond_components * C * e + C * q] = stored[q];
+        for (std::size_t q = 0; q < 6; ++q) diagonal_[i][q] += b[q];
         ++e;
-      }
+      });
     for (; e < width; ++e) {
       partner[C * e] = static_cast<std::uint32_t>(std::min(i, n - 1));
-      for (std::size_t c = 0; c < bond_components; ++c) value[bond_components * C * e + C * c] = 0.0;
+      for (std::size_t q = 0; q < bond_components; ++q) value[bond_components * C * e + C * q] = 0.0;
     }
   });
 }

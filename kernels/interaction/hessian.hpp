@@ -1,15 +1,17 @@
 #pragma once
-// Matrix-free Hessian of the Hookean energy at a given state.
+// Matrix-free Hessian of the contact energy at a given state, for any contact law
+// (contact_law.hpp).
 //
-//   (H u)_i = sum_j K_ij (u_i - u_j),   K_ij = k n n^T - (f/r) (I - n n^T)
+//   (H u)_i = sum_j K_ij (u_i - u_j),   K_ij = k_n n n^T - (f/r) (I - n n^T)
 //
 // over the contacts (r < d_ij) among `active` particles, n the unit vector between the
-// centres, f = k (d_ij - r) >= 0. Rattlers are excluded by passing them as inactive: their
+// centres, f = f(delta) >= 0 and k_n = df/d(delta) > 0 at the contact's overlap
+// delta = d_ij - r (Hookean: f = k delta, k_n = k). Rattlers are excluded by passing them as inactive: their
 // rows are zero and their bonds are dropped (they carry no load at equilibrium). The bonds
 // are computed once at construction, so apply() is one pass over the contacts.
 //
-// A bond is stored as 4 numbers, m = sqrt(k + f/r) n and b = f/r, since K_ij = m m^T - b I
-// (k + f/r > 0), and applied as K v = (m . v) m - b v: 32 bytes an entry instead of the 48 of
+// A bond is stored as 4 numbers, m = sqrt(k_n + f/r) n and b = f/r, since K_ij = m m^T - b I
+// (k_n + f/r > 0), and applied as K v = (m . v) m - b v: 32 bytes an entry instead of the 48 of
 // a symmetric block, in a product bound by memory traffic (docs/response-benchmarks.md).
 // m is odd in r_ij, so rows i and j hold the same K_ij to the bit (H is exactly symmetric).
 // Units: H in k (force per length); u in d; H u in k d.
@@ -29,7 +31,7 @@
 #include <utility>
 #include <vector>
 
-#include "kernels/interaction/hookean.hpp"
+#include "kernels/interaction/contact_law.hpp"
 #include "kernels/neighbours/neighbour_list.hpp"
 #include "kernels/core/packing.hpp"
 #include "kernels/core/sliced_layout.hpp"
@@ -60,7 +62,7 @@ struct UninitialisedAllocator : std::allocator<T> {
 
 class HessianOperator {
  public:
-  HessianOperator(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact,
+  HessianOperator(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
                   const std::vector<bool>& active);
 
   // out = H u (both 3N). Deterministic for any thread count.
@@ -77,6 +79,9 @@ class HessianOperator {
   const std::vector<bool>& active() const { return active_; }
 
  private:
+  // The bonds and diagonal blocks for one law (hessian.cpp).
+  template <ContactEvaluator Law>
+  void assemble(const Packing& p, const NeighbourList& nlist, const Law& law);
   // Rows [C s, C s + C) of H u, written to hu[3 k + a] for row C s + k, component a (rows
   // past the last particle: zero).
   void slice_product(const double* u, std::size_t s, double* hu) const;

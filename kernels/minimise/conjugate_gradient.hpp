@@ -1,5 +1,5 @@
 #pragma once
-// Preconditioned conjugate gradients for H x = b with the Hookean Hessian, restricted to the
+// Preconditioned conjugate gradients for H x = b with the contact Hessian (hessian.hpp), restricted to the
 // active (non-rattler) particles and orthogonal to the three rigid translations, which are
 // H's zero modes in a periodic box. b must have zero net force over the active particles
 // (it is projected to make sure). The preconditioner is block Jacobi: the inverse of each

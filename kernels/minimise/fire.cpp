@@ -104,12 +104,12 @@ double kick_mix_drift(Packing& p, std::span<const double> f, std::span<double> v
 
 }  // namespace
 
-FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FireParams& params) {
+FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& params) {
   params.validate();
   validate(p);
   const auto start = std::chrono::steady_clock::now();
   const std::size_t n3 = p.positions.size();
-  const double time_unit = 1.0 / std::sqrt(contact.k);  // sqrt(m/k) with m = 1
+  const double time_unit = 1.0 / std::sqrt(law_stiffness(law));  // sqrt(m/k) with m = 1
   const double dt_max = params.dt_max * time_unit, dt_min = params.dt_min * time_unit;
   double dt = params.dt_start * time_unit;
   double alpha = params.alpha_start;
@@ -122,13 +122,13 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
   FireResult result;
   ForcePowers pw;  // max|F| and F.v, |F|^2, |v|^2 at the current positions and velocities
   auto evaluate = [&] {  // nlist must be valid for the current positions
-    pw = compute_forces_and_powers(p, nlist, contact, f, v);
+    pw = compute_forces_and_powers(p, nlist, law, f, v);
     ++result.force_evals;
   };
   auto finish = [&](FireStatus status) {
     // Energy and virial of the result; the forces are recomputed by the same arithmetic, so
     // the residual is the one the convergence test saw.
-    result.final = compute_forces(p, nlist, contact, f);
+    result.final = compute_forces(p, nlist, law, f);
     result.status = std::isfinite(result.final.energy) ? status : FireStatus::non_finite;
     result.neighbour_builds = nlist.builds();
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -155,7 +155,7 @@ FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FirePa
     if (!std::isfinite(pw.ff) || !std::isfinite(pw.vv)) return finish(FireStatus::non_finite);
     if (pw.max_force < params.f_tol) return finish(FireStatus::converged);
     if (pw.max_force < newton_below) {
-      const NewtonResult nr = polish_newton(p, nlist, contact, params.f_tol, pw.max_force, params.newton);
+      const NewtonResult nr = polish_newton(p, nlist, law, params.f_tol, pw.max_force, params.newton);
       NewtonTotals& t = result.newton;
       ++t.handovers;
       t.steps += nr.steps;

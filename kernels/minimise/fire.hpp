@@ -13,8 +13,8 @@
 // - dt_start 0.05 and dt_max 0.5: dt_max 0.3 or 0.7 and dt_start 0.1 or 0.2 were tried on C2
 //   and C12 and lost on one or the other (C12, a disordered packing, is path dependent).
 //
-// Units: times in sqrt(m/k); the time steps below are scaled by 1/sqrt(k) internally, so the
-// defaults are right for any spring constant. Masses are all m = 1.
+// Units: times in sqrt(m/k), k the law's stiffness prefactor (contact_law.hpp); the time
+// steps below are scaled by 1/sqrt(k) internally, so the defaults are right for any k. Masses are all m = 1.
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -76,7 +76,7 @@ struct FireResult {
 // for an invalid packing or parameters (see validate); otherwise never throws for physics
 // reasons: a NaN or a stall is reported in the status, so callers can name the stage and
 // realisation (see require_converged).
-FireResult minimise_fire(Packing& p, const HookeanContact& contact, const FireParams& params);
+FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& params);
 
 // Throws gp::ConvergenceError("<context>: <describe>") unless the result converged.
 struct ConvergenceError : std::runtime_error {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -12,29 +13,26 @@
 #include "kernels/interaction/forces.hpp"
 #include "kernels/interaction/hessian.hpp"
 #include "kernels/core/parallel.hpp"
+#include "kernels/interaction/contact_loop.hpp"
 
 namespace gp {
 namespace {
 
-// The unit vector from particle i towards j (minimum image).
-Vec3 unit_separation(const Packing& p, std::size_t i, std::size_t j) {
-  const Vec3 sep = p.box.separation(p.position(i), p.position(j));
-  return (1.0 / norm(sep)) * sep;
-}
-
 // F without the contacts that touch a rattler: the forces the non-rattlers will feel once the
 // rattlers have left their contacts (at the minimum a rattler touches nothing, so the
 // Hessian, which drops those bonds, and this right-hand side describe the same system).
-void remove_rattler_contacts(const Packing& p, const NeighbourList& nlist, const HookeanContact& contact,
+template <ContactEvaluator Law>
+void remove_rattler_contacts(const Packing& p, const NeighbourList& nlist, const Law& law,
                              const ContactNetwork& network, std::span<double> f) {
+  const FastImage image(p.box.L);
   for (std::size_t r = 0; r < p.size(); ++r) {
     if (!network.rattler[r]) continue;
     store3(f, r, Vec3{});
-    for (std::uint32_t j : nlist.neighbours(r)) {
-      double overlap = 0;
-      if (network.rattler[j] || !in_contact(p, r, j, &overlap)) continue;
-      store3(f, j, load3(f, j) - contact.force(overlap) * unit_separation(p, r, j));  // r pushed j away
-    }
+    for_each_contact<Law>(p, nlist, image, r, Partners::all, [&](std::uint32_t j) { return bool(network.rattler[j]); },
+                          [&](const Contact& c) {
+                            const Vec3 n = (1.0 / c.distance()) * c.rij;
+                            store3(f, c.j, load3(f, c.j) - law.force(c.overlap()) * n);  // r pushed j away
+                          });
   }
 }
 
@@ -42,15 +40,14 @@ void remove_rattler_contacts(const Packing& p, const NeighbourList& nlist, const
 // to first order: n_c . y = -2 overlap_c (least squares if over-determined). Merely closing the
 // overlap would leave the pair at r = d_ij to round-off, in or out of contact by chance. Returns
 // whether it had contacts.
+template <ContactEvaluator Law>
 bool free_rattler(Packing& p, const NeighbourList& nlist, std::size_t r) {
   std::vector<Vec3> normals;
   std::vector<double> overlaps;
-  for (std::uint32_t j : nlist.neighbours(r)) {
-    double overlap = 0;
-    if (!in_contact(p, r, j, &overlap)) continue;
-    normals.push_back(unit_separation(p, r, j));
-    overlaps.push_back(overlap);
-  }
+  for_each_contact<Law>(p, nlist, FastImage(p.box.L), r, Partners::all, [&](const Contact& c) {
+    normals.push_back((1.0 / c.distance()) * c.rij);
+    overlaps.push_back(c.overlap());
+  });
   if (normals.empty()) return false;
   Eigen::MatrixXd a(normals.size(), 3);
   Eigen::VectorXd b(normals.size());
@@ -65,12 +62,13 @@ bool free_rattler(Packing& p, const NeighbourList& nlist, std::size_t r) {
 
 // Frees the rattlers in index order, sweeping again while a sweep moved one: freeing a rattler
 // can push it into another rattler. Serial: rattlers are a few per thousand particles.
+template <ContactEvaluator Law>
 void free_rattlers(Packing& p, const NeighbourList& nlist, const ContactNetwork& network) {
   constexpr int max_sweeps = 10;
   for (int sweep = 0; sweep < max_sweeps; ++sweep) {
     bool moved = false;
     for (std::size_t r = 0; r < p.size(); ++r)
-      if (network.rattler[r]) moved = free_rattler(p, nlist, r) || moved;
+      if (network.rattler[r]) moved = free_rattler<Law>(p, nlist, r) || moved;
     if (!moved) return;
   }
 }
@@ -85,22 +83,22 @@ void NewtonParams::validate() const {
   if (max_steps == 0) throw std::invalid_argument("Newton max_steps must be at least 1");
 }
 
-NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContact& contact, double f_tol,
+NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const ContactLaw& law, double f_tol,
                            double max_force, const NewtonParams& params) {
   params.validate();
   NewtonResult out;
   out.max_force = max_force;
   const std::size_t n = p.size();
   std::vector<double> f(3 * n), dx(3 * n), before;
-  compute_forces_only(p, nlist, contact, f);
+  compute_forces_only(p, nlist, law, f);
   while (!(out.max_force < f_tol)) {
     if (out.steps == params.max_steps) {
       out.stopped = "Newton step limit";
       break;
     }
-    const ContactNetwork network = contact_network(p, nlist);
-    const HessianOperator h(p, nlist, contact, network.non_rattlers());
-    remove_rattler_contacts(p, nlist, contact, network, f);
+    const ContactNetwork network = contact_network(p, nlist, law);
+    const HessianOperator h(p, nlist, law, network.non_rattlers());
+    with_law(law, [&](const auto& l) { remove_rattler_contacts(p, nlist, l, network, f); });
     // Solve only as far as the next step needs: the linear residual 0.3 f_tol suffices for the
     // last step, and a looser solve costs fewer iterations while the quadratic term dominates.
     CgParams cg;
@@ -124,14 +122,14 @@ NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContac
         [](bool& a, bool b) { a = a && b; });
     if (finite) {
       nlist.update(p);  // free_rattlers reads the neighbours at the stepped positions
-      free_rattlers(p, nlist, network);
+      with_law(law, [&](const auto& l) { free_rattlers<std::decay_t<decltype(l)>>(p, nlist, network); });
       nlist.update(p);
     }
-    const double trial = finite ? compute_forces_only(p, nlist, contact, f) : 0.0;
+    const double trial = finite ? compute_forces_only(p, nlist, law, f) : 0.0;
     if (!finite || !(trial < params.min_decrease * out.max_force)) {
       p.positions = before;
       nlist.update(p);
-      compute_forces_only(p, nlist, contact, f);
+      compute_forces_only(p, nlist, law, f);
       ++out.rejected;
       out.stopped = finite ? "a Newton step did not reduce max|F| enough" : "non-finite Newton step";
       break;

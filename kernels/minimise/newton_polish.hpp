@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <string>
 
-#include "kernels/interaction/hookean.hpp"
+#include "kernels/interaction/contact_law.hpp"
 #include "kernels/neighbours/neighbour_list.hpp"
 #include "kernels/core/packing.hpp"
 
@@ -41,7 +41,7 @@ struct NewtonResult {
 // Newton steps from p (whose max|F| is `max_force`, evaluated with `nlist`) until
 // max|F| < f_tol, a step fails to decrease it enough, or max_steps. p keeps only the kept
 // steps; nlist stays valid for p (it is updated or rebuilt as the positions move).
-NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContact& contact, double f_tol,
+NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const ContactLaw& law, double f_tol,
                            double max_force, const NewtonParams& params);
 
 }  // namespace gp

@@ -6,7 +6,7 @@
 namespace gp {
 
 LinearResponse linear_response(const Packing& relaxed, const ResponseState& state, std::span<const double> rate,
-                               const HookeanContact& contact, const CgParams& cg) {
+                               const ContactLaw& law, const CgParams& cg) {
   const ContactNetwork& net = state.network;
   LinearResponse out;
   for (std::size_t i = 0; i < relaxed.size(); ++i) {
@@ -16,18 +16,18 @@ LinearResponse linear_response(const Packing& relaxed, const ResponseState& stat
                                   std::to_string(net.degree[i]) + " contacts): nothing to perturb");
   }
   const std::vector<bool> active = state.active();
-  const HessianOperator h(relaxed, state.nlist, contact, active);
-  const std::vector<double> g = source_force(relaxed, state.nlist, contact, rate, active);
+  const HessianOperator h(relaxed, state.nlist, law, active);
+  const std::vector<double> g = source_force(relaxed, state.nlist, law, rate, active);
   out.displacement_rate.assign(g.size(), 0.0);
   out.solve = solve_cg(h, g, out.displacement_rate, cg);
-  out.stress_rate = stress_rate(relaxed, state.nlist, contact, out.displacement_rate, rate, active,
+  out.stress_rate = stress_rate(relaxed, state.nlist, law, out.displacement_rate, rate, active,
                                 volume_per_particle(relaxed));
   return out;
 }
 
-LinearResponse linear_response(const Packing& relaxed, std::span<const double> rate, const HookeanContact& contact,
+LinearResponse linear_response(const Packing& relaxed, std::span<const double> rate, const ContactLaw& law,
                                const CgParams& cg) {
-  return linear_response(relaxed, response_state(relaxed), rate, contact, cg);
+  return linear_response(relaxed, response_state(relaxed, law), rate, law, cg);
 }
 
 }  // namespace gp

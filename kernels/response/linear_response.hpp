@@ -24,9 +24,9 @@ struct LinearResponse {
 // std::invalid_argument if a source is a rattler (it carries no load to perturb). Does not
 // throw on solver failure: check solve.status (require_converged).
 LinearResponse linear_response(const Packing& relaxed, const ResponseState& state, std::span<const double> rate,
-                               const HookeanContact& contact, const CgParams& cg);
+                               const ContactLaw& law, const CgParams& cg);
 // The same, building the state.
 LinearResponse linear_response(const Packing& relaxed, std::span<const double> rate,
-                               const HookeanContact& contact, const CgParams& cg);
+                               const ContactLaw& law, const CgParams& cg);
 
 }  // namespace gp

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 
 #include "kernels/core/parallel.hpp"
+#include "kernels/interaction/contact_loop.hpp"
 
 namespace gp {
 
@@ -44,36 +46,46 @@ std::vector<double> inflation_rate(std::size_t n, const std::vector<std::size_t>
   return rate;
 }
 
-std::vector<double> source_force(const Packing& p, const NeighbourList& nlist,
-                                 const HookeanContact& contact, std::span<const double> rate,
-                                 const std::vector<bool>& active) {
+namespace {
+
+template <ContactEvaluator Law>
+std::vector<double> source_force_of(const Packing& p, const NeighbourList& nlist, const Law& law,
+                                    std::span<const double> rate, const std::vector<bool>& active) {
   std::vector<double> g(3 * p.size(), 0.0);
+  const FastImage image(p.box.L);
   for_each_particle(p.size(), [&](std::size_t i) {
     if (!active[i]) return;
     Vec3 gi;
-    for (std::uint32_t j : nlist.neighbours(i)) {
-      const double c = HookeanContact::contact_distance(rate[i], rate[j]);
-      if (c == 0 || !active[j]) continue;
-      const Vec3 rij = p.box.separation(p.position(i), p.position(j));
-      const double dij = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]);
-      const double r2 = dot(rij, rij);
-      if (r2 >= dij * dij) continue;
-      gi -= (contact.normal_stiffness() * c / std::sqrt(r2)) * rij;  // pushes i away from j
-    }
+    auto unchanged = [&](std::uint32_t j) { return Law::contact_distance(rate[i], rate[j]) == 0 || !active[j]; };
+    for_each_contact<Law>(p, nlist, image, i, Partners::all, unchanged, [&](const Contact& c) {
+      const double growth = Law::contact_distance(rate[i], rate[c.j]);
+      gi -= (law.stiffness(c.overlap()) * growth / c.distance()) * c.rij;  // pushes i away from j
+    });
     store3(g, i, gi);
   });
   return g;
+}
+
+}  // namespace
+
+std::vector<double> source_force(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                                 std::span<const double> rate, const std::vector<bool>& active) {
+  return with_law(law, [&](const auto& l) { return source_force_of(p, nlist, l, rate, active); });
 }
 
 namespace {
 
 // Pairs in contact in `a` (found through a's neighbour list) that are not in contact in `b`,
 // the same particles in another state.
+template <ContactEvaluator Law>
 std::size_t contacts_lost(const Packing& a, const NeighbourList& a_nlist, const Packing& b) {
+  const FastImage image_a(a.box.L), image_b(b.box.L);
   return reduce_particles(
       a.size(), std::size_t{0},
       [&](std::size_t i, std::size_t& lost) {
-        for (std::uint32_t j : a_nlist.neighbours(i)) lost += j > i && in_contact(a, i, j) && !in_contact(b, i, j);
+        Contact after;
+        for_each_contact<Law>(a, a_nlist, image_a, i, Partners::owned,
+                              [&](const Contact& c) { lost += !touching<Law>(b, image_b, i, c.j, after); });
       },
       [](std::size_t& x, std::size_t y) { x += y; });
 }
@@ -81,22 +93,25 @@ std::size_t contacts_lost(const Packing& a, const NeighbourList& a_nlist, const 
 }  // namespace
 
 ContactChanges contact_changes(const Packing& before, const NeighbourList& before_nlist, const Packing& after,
-                               const NeighbourList& after_nlist) {
-  return {contacts_lost(before, before_nlist, after), contacts_lost(after, after_nlist, before)};
+                               const NeighbourList& after_nlist, const ContactLaw& law) {
+  return with_law(law, [&](const auto& l) {
+    using Law = std::decay_t<decltype(l)>;
+    return ContactChanges{contacts_lost<Law>(before, before_nlist, after), contacts_lost<Law>(after, after_nlist, before)};
+  });
 }
 
 NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState& state, std::span<const double> rate,
-                                     double delta_d, const HookeanContact& contact, const FireParams& fire) {
+                                     double delta_d, const ContactLaw& law, const FireParams& fire) {
   if (!(delta_d > 0 && std::isfinite(delta_d))) throw std::invalid_argument("delta_d must be positive");
   NonlinearResponse out;
   out.final = relaxed;
   for (std::size_t i = 0; i < relaxed.size(); ++i) out.final.diameters[i] += delta_d * rate[i];
-  out.relax = minimise_fire(out.final, contact, fire);
+  out.relax = minimise_fire(out.final, law, fire);
   const double volume = volume_per_particle(relaxed);
   NeighbourList after(contact_list_skin);  // contacts only, as the state's
   after.build(out.final);
-  const auto s0 = per_particle_stress(relaxed, state.nlist, contact, volume);
-  const auto s1 = per_particle_stress(out.final, after, contact, volume);
+  const auto s0 = per_particle_stress(relaxed, state.nlist, law, volume);
+  const auto s1 = per_particle_stress(out.final, after, law, volume);
   out.stress_change.resize(relaxed.size());
   out.displacement.resize(3 * relaxed.size());
   for (std::size_t i = 0; i < relaxed.size(); ++i) {
@@ -105,13 +120,13 @@ NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState
     store3(out.displacement, i, d);
     out.max_displacement = std::max(out.max_displacement, norm(d));
   }
-  out.changes = contact_changes(relaxed, state.nlist, out.final, after);
+  out.changes = contact_changes(relaxed, state.nlist, out.final, after, law);
   return out;
 }
 
 NonlinearResponse nonlinear_response(const Packing& relaxed, std::span<const double> rate, double delta_d,
-                                     const HookeanContact& contact, const FireParams& fire) {
-  return nonlinear_response(relaxed, response_state(relaxed), rate, delta_d, contact, fire);
+                                     const ContactLaw& law, const FireParams& fire) {
+  return nonlinear_response(relaxed, response_state(relaxed, law), rate, delta_d, law, fire);
 }
 
 }  // namespace gp

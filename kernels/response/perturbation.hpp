@@ -22,11 +22,11 @@ std::vector<std::size_t> source_particles(const Packing& p, double radius, const
 std::vector<double> inflation_rate(std::size_t n, const std::vector<std::size_t>& sources);
 
 // g = dF/d(delta_d) at fixed positions (3N): for every contact, the contact distance grows by
-// (rate_i + rate_j)/2 per unit delta_d, so the force on j grows by k (rate_i + rate_j)/2 n_ij.
+// (rate_i + rate_j)/2 per unit delta_d, so the force on j grows by k_n (rate_i + rate_j)/2 n_ij,
+// k_n the law's stiffness at the contact's overlap (Hookean: k).
 // Only contacts between active particles count.
-std::vector<double> source_force(const Packing& p, const NeighbourList& nlist,
-                                 const HookeanContact& contact, std::span<const double> rate,
-                                 const std::vector<bool>& active);
+std::vector<double> source_force(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                                 std::span<const double> rate, const std::vector<bool>& active);
 
 struct ContactChanges {
   std::size_t broken = 0;  // in contact before, not after
@@ -35,7 +35,7 @@ struct ContactChanges {
 // Compares the contact sets of two states of the same particles, each with a neighbour list
 // built for it.
 ContactChanges contact_changes(const Packing& before, const NeighbourList& before_nlist, const Packing& after,
-                               const NeighbourList& after_nlist);
+                               const NeighbourList& after_nlist, const ContactLaw& law);
 
 struct NonlinearResponse {
   Packing final;                       // relaxed with the inflated diameters
@@ -50,9 +50,9 @@ struct NonlinearResponse {
 // neighbour list `state` holds (for the initial stress and contact set). Does not throw on
 // non-convergence: check relax.status (require_converged).
 NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState& state, std::span<const double> rate,
-                                     double delta_d, const HookeanContact& contact, const FireParams& fire);
+                                     double delta_d, const ContactLaw& law, const FireParams& fire);
 // The same, building the state with the FIRE skin.
 NonlinearResponse nonlinear_response(const Packing& relaxed, std::span<const double> rate, double delta_d,
-                                     const HookeanContact& contact, const FireParams& fire);
+                                     const ContactLaw& law, const FireParams& fire);
 
 }  // namespace gp

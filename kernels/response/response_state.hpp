@@ -21,6 +21,6 @@ struct ResponseState {
 // a small skin, contact_list_skin: half the cell candidates of the relax stage's 0.3, and the
 // same contacts in the same (sorted) order, so the same bits. Throws as NeighbourList::build.
 inline constexpr double contact_list_skin = 0.01;  // d
-ResponseState response_state(const Packing& relaxed);
+ResponseState response_state(const Packing& relaxed, const ContactLaw& law);
 
 }  // namespace gp

@@ -16,15 +16,16 @@ namespace gp {
 // V = L^3 / N, the volume per particle used to normalise sigma_i.
 double volume_per_particle(const Packing& p);
 
-std::vector<SymTensor> per_particle_stress(const Packing& p, const NeighbourList& nlist,
-                                           const HookeanContact& contact, double volume);
+std::vector<SymTensor> per_particle_stress(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                                           double volume);
 
 // d sigma_i / d(delta_d) at the state p, for displacements u (3N) and diameter changes
-// diameter_rate (N), both per unit delta_d. Only contacts between active particles change
-// (rattlers do not move in the linear model). Exact derivative of per_particle_stress.
-std::vector<SymTensor> stress_rate(const Packing& p, const NeighbourList& nlist,
-                                   const HookeanContact& contact, std::span<const double> u,
-                                   std::span<const double> diameter_rate,
+// diameter_rate (N), both per unit of the source's amplitude (delta_d for an inflation).
+// Only contacts between active particles change (rattlers do not move in the linear model).
+// Exact derivative of per_particle_stress for the law: a contact's force changes by
+// k_n (d d_ij - d r).
+std::vector<SymTensor> stress_rate(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                                   std::span<const double> u, std::span<const double> diameter_rate,
                                    const std::vector<bool>& active, double volume);
 
 }  // namespace gp

@@ -77,14 +77,14 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
     throw std::invalid_argument(s.str());
   }
   ResponseResult out;
+  const ContactLaw contact = HookeanContact{rp.spec.k};
   // One neighbour list and contact network for the source choice and every run.
-  const ResponseState state = response_state(p);
+  const ResponseState state = response_state(p, contact);
   // Rattlers are passed over as sources: they carry no load (docs/response.md).
   out.centre = central_particle(p, state.network.rattler);
   out.sources = source_particles(p, spec.radius, state.network.rattler);
   out.slab = slab_for(spec, rp);
   const std::vector<double> rate = inflation_rate(p.size(), out.sources);
-  const HookeanContact contact{rp.spec.k};
   for (ResponseMethod method : spec.methods) {
     if (method == ResponseMethod::linear) {
       // One solve serves every delta_d: the response is linear in it.

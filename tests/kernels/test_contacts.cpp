@@ -25,7 +25,7 @@ TEST(Contacts, RattlersAreRemovedIteratively) {
   add(7.5, 5.2, 6);
   NeighbourList nlist(0.3);
   nlist.build(p);
-  const ContactNetwork net = contact_network(p, nlist);
+  const ContactNetwork net = contact_network(p, nlist, HookeanContact{1.0});
   EXPECT_EQ(net.degree[0], 5u);
   EXPECT_EQ(net.degree[1], 3u);
   const ContactStats st = contact_statistics(p, nlist, HookeanContact{1.0});

@@ -33,7 +33,7 @@ const Defected& defected() {
     s.p = remove_sites(make_fcc({6, 0.742}), 91, 11, 0.742);  // N = 773: odd, a partial slice for 2, 4 or 8 lanes
     EXPECT_TRUE(minimise_fire(s.p, HookeanContact{1.0}, FireParams{}).converged());
     s.nlist.build(s.p);
-    const ContactNetwork net = contact_network(s.p, s.nlist);
+    const ContactNetwork net = contact_network(s.p, s.nlist, HookeanContact{1.0});
     s.active.resize(s.p.size());
     for (std::size_t i = 0; i < s.p.size(); ++i) {
       s.active[i] = !net.rattler[i];

@@ -62,7 +62,7 @@ TEST(NewtonPolish, ConvergesQuadraticallyNearAMinimum) {
   const Packing minimum = fire_minimum(5, 1);
   NeighbourList nlist(0.3);
   nlist.build(minimum);
-  const ContactNetwork net = contact_network(minimum, nlist);
+  const ContactNetwork net = contact_network(minimum, nlist, spring);
   const double coarse = one_exact_step(displaced(minimum, net, 1e-5, 7));
   const double fine = one_exact_step(displaced(minimum, net, 1e-6, 7));
   EXPECT_GT(coarse, 1e-13) << "the residual should sit above round-off";
@@ -74,7 +74,7 @@ TEST(NewtonPolish, ReturnsToTheMinimumFireFinds) {
   const Packing minimum = fire_minimum(5, 1);
   NeighbourList ref_list(0.3);
   ref_list.build(minimum);
-  const ContactNetwork net = contact_network(minimum, ref_list);
+  const ContactNetwork net = contact_network(minimum, ref_list, spring);
   Packing q = displaced(minimum, net, 1e-5, 11);
   NeighbourList nlist(0.3);
   nlist.build(q);
@@ -109,7 +109,7 @@ TEST(NewtonPolish, FreesARattlerPushedIntoContact) {
   Packing q = fire_minimum(5, 1);
   NeighbourList nlist(0.3);
   nlist.build(q);
-  const ContactNetwork net = contact_network(q, nlist);
+  const ContactNetwork net = contact_network(q, nlist, spring);
   std::size_t rattler = q.size();
   for (std::size_t i = 0; i < q.size() && rattler == q.size(); ++i)
     if (net.rattler[i] && net.degree[i] == 0) rattler = i;
@@ -133,14 +133,14 @@ TEST(NewtonPolish, FreesARattlerPushedIntoContact) {
   const NewtonResult r = polish_newton(q, nlist, spring, 1e-13, before, NewtonParams{});
   ASSERT_TRUE(r.converged) << r.stopped;
   EXPECT_LT(max_force(q, nlist), 1e-13);
-  EXPECT_EQ(contact_network(q, nlist).degree[rattler], 0u);
+  EXPECT_EQ(contact_network(q, nlist, spring).degree[rattler], 0u);
 }
 
 TEST(NewtonPolish, AStepThatDoesNotPayIsUndoneExactly) {
   const Packing minimum = fire_minimum(4, 2);
   NeighbourList nlist(0.3);
   nlist.build(minimum);
-  Packing q = displaced(minimum, contact_network(minimum, nlist), 1e-5, 3);
+  Packing q = displaced(minimum, contact_network(minimum, nlist, spring), 1e-5, 3);
   const Packing start = q;
   nlist.update(q);
   NewtonParams demanding;

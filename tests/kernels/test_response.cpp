@@ -278,7 +278,7 @@ TEST(NonlinearResponse, ContactChangesMatchABruteForceCount) {
   NeighbourList nb(0.3), na(0.3);
   nb.build(before);
   na.build(after);
-  const ContactChanges c = contact_changes(before, nb, after, na);
+  const ContactChanges c = contact_changes(before, nb, after, na, HookeanContact{1.0});
   EXPECT_EQ(c.broken, broken.size());
   EXPECT_EQ(c.made, made.size());
 }
