@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "kernels/core/lanes.hpp"
+#include "kernels/interaction/hertzian.hpp"
 #include "kernels/interaction/hookean.hpp"
 
 namespace gp {
@@ -43,7 +44,7 @@ concept ContactEvaluator = requires(const L& law, double x, Lanes lanes) {
 
 // The registry: the laws the kernels are instantiated for, the first being the default
 // (files without a law attribute are Hookean).
-using ContactLaw = std::variant<HookeanContact>;
+using ContactLaw = std::variant<HookeanContact, HertzianContact>;
 
 namespace detail {
 template <class... L>

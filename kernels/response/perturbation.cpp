@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include "kernels/core/parallel.hpp"
@@ -71,6 +72,21 @@ std::vector<double> source_force_of(const Packing& p, const NeighbourList& nlist
 std::vector<double> source_force(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
                                  std::span<const double> rate, const std::vector<bool>& active) {
   return with_law(law, [&](const auto& l) { return source_force_of(p, nlist, l, rate, active); });
+}
+
+double inflation_force_scale(const Packing& p, const NeighbourList& nlist, const ContactLaw& law, std::size_t source) {
+  return with_law(law, [&](const auto& l) {
+    using Law = std::decay_t<decltype(l)>;
+    double overlap = 0;
+    std::size_t contacts = 0;
+    for_each_contact<Law>(p, nlist, FastImage(p.box.L), source, Partners::all, [&](const Contact& c) {
+      overlap += c.overlap();
+      ++contacts;
+    });
+    if (contacts == 0)
+      throw std::invalid_argument("source particle " + std::to_string(source) + " has no contact: no force scale");
+    return 0.5 * l.stiffness(overlap / static_cast<double>(contacts));
+  });
 }
 
 namespace {

@@ -28,6 +28,13 @@ std::vector<double> inflation_rate(std::size_t n, const std::vector<std::size_t>
 std::vector<double> source_force(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
                                  std::span<const double> rate, const std::vector<bool>& active);
 
+// The force scale F of an inflation per unit delta_d (F = inflation_force_scale * delta_d):
+// the first-order force change of a contact of `source` when its diameter grows by delta_d,
+// k_n delta_d / 2, with k_n the law's stiffness at the mean overlap of the source's contacts
+// (Hookean: F = k delta_d / 2, PROTOCOL.md). Throws std::invalid_argument if the source has no
+// contact.
+double inflation_force_scale(const Packing& p, const NeighbourList& nlist, const ContactLaw& law, std::size_t source);
+
 struct ContactChanges {
   std::size_t broken = 0;  // in contact before, not after
   std::size_t made = 0;    // not in contact before, in contact after

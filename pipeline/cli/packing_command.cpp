@@ -25,6 +25,7 @@ nlohmann::json packing_json(const RelaxedPacking& rp, const std::string& out) {
           {"removed", rp.spec.remove},
           {"seed", rp.spec.seed},
           {"k", rp.spec.k},
+          {"law", rp.spec.law},
           {"contacts", s.contacts},
           {"z", s.z},
           {"z_nr", s.z_nr},
@@ -65,7 +66,8 @@ void add_packing_command(CLI::App& app) {
   auto& s = opts->spec;
   cmd->add_option("--cells", s.cells, "FCC cells a side (N = 4 cells^3)")->capture_default_str();
   cmd->add_option("--phi", s.phi, "Volume fraction")->capture_default_str();
-  cmd->add_option("--k", s.k, "Spring stiffness")->capture_default_str();
+  cmd->add_option("--k", s.k, "Stiffness prefactor of the contact law")->capture_default_str();
+  cmd->add_option("--law", s.law, "Contact law")->check(CLI::IsMember(contact_law_names()))->capture_default_str();
   cmd->add_option("--remove", s.remove, "Sites removed at random (M)")->capture_default_str();
   cmd->add_option("--seed", s.seed, "Seed for the removed sites")->capture_default_str();
   cmd->add_option("--f-tol", s.fire.f_tol, "FIRE tolerance on max|F|, k d")->capture_default_str();

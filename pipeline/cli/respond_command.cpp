@@ -45,7 +45,7 @@ nlohmann::json peaks_json(const Profile1D& cut) {
   return j;
 }
 
-nlohmann::json summary_json(const ResponseResult& r, const std::string& out) {
+nlohmann::json summary_json(const ResponseResult& r, const std::string& law, const std::string& out) {
   nlohmann::json runs = nlohmann::json::array();
   for (const ResponseRun& run : r.runs) {
     nlohmann::json depths = nlohmann::json::array();
@@ -61,7 +61,7 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& out) {
                     {"max_displacement", run.max_displacement},
                     {"depths", depths}});
   }
-  return {{"source", r.centre}, {"sources", r.sources.size()}, {"slab", r.slab}, {"runs", runs}, {"out", out}};
+  return {{"law", law}, {"source", r.centre}, {"sources", r.sources.size()}, {"slab", r.slab}, {"runs", runs}, {"out", out}};
 }
 
 void run(RespondOptions& o) {
@@ -85,7 +85,7 @@ void run(RespondOptions& o) {
   if (o.f_tol > 0) spec.fire.f_tol = o.f_tol;
   const ResponseResult result = compute_response(rp, spec, o.packing);
   if (!o.out.empty()) io::write_response_file(o.out, result, spec, rp, o.packing);
-  const nlohmann::json j = summary_json(result, o.out);
+  const nlohmann::json j = summary_json(result, rp.spec.law, o.out);
   if (o.json) {
     std::cout << j.dump() << '\n';
     return;

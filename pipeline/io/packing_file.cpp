@@ -12,6 +12,7 @@ void write_spec(H5::Group& g, const PackingSpec& s) {
   set_attr(g, "cells", i64{s.cells});
   set_attr(g, "phi", s.phi);
   set_attr(g, "k", s.k);
+  set_attr(g, "law", s.law);
   set_attr(g, "removed", static_cast<i64>(s.remove));
   set_attr(g, "seed", static_cast<i64>(s.seed));
   set_attr(g, "f_tol", s.fire.f_tol);
@@ -28,6 +29,8 @@ PackingSpec read_spec(const H5::Group& g) {
   s.cells = static_cast<int>(get_int(g, "cells"));
   s.phi = get_double(g, "phi");
   s.k = get_double(g, "k");
+  // Files written before the contact-law seam hold Hookean packings.
+  s.law = has_attr(g, "law") ? get_string(g, "law") : std::string(law_name(ContactLaw{}));
   s.remove = static_cast<std::size_t>(get_int(g, "removed"));
   s.seed = static_cast<std::uint64_t>(get_int(g, "seed"));
   s.fire.f_tol = get_double(g, "f_tol");
@@ -79,6 +82,11 @@ RelaxedPacking read_packing_file(const std::filesystem::path& path) {
     throw FileError(where(g) + ": format '" + get_string(g, "format") + "' is not " + packing_format);
   RelaxedPacking rp;
   rp.spec = read_spec(g);
+  try {
+    rp.spec.contact_law();
+  } catch (const std::invalid_argument& e) {
+    throw FileError(where(g) + ": attribute 'law': " + e.what());
+  }
   rp.packing.box.L = get_double(g, "L");
   std::size_t rows = 0, drows = 0;
   rp.packing.positions = read_matrix(g, "positions", 3, &rows);

@@ -50,6 +50,7 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
     set_attr(g, "packing_file", packing_path);
     set_attr(g, "N", static_cast<i64>(rp.packing.size()));
     set_attr(g, "L", rp.packing.box.L);
+    set_attr(g, "law", rp.spec.law);
     set_attr(g, "source", static_cast<i64>(result.centre));
     set_attr(g, "radius", spec.radius);
     set_attr(g, "slab", result.slab);

@@ -33,7 +33,7 @@ StageKey packing_key(const PackingSpec& s) {
   t << "packing/3 cells=" << s.cells << " phi=" << hex(s.phi) << " k=" << hex(s.k) << " remove=" << s.remove
     << " seed=" << s.seed << " f_tol=" << hex(s.fire.f_tol) << " max_steps=" << s.fire.max_steps
     << " dt=" << hex(s.fire.dt_start) << "," << hex(s.fire.dt_max) << "," << hex(s.fire.dt_min)
-    << " skin=" << hex(s.fire.skin) << " newton_below=" << hex(s.fire.newton.start_below);
+    << " skin=" << hex(s.fire.skin) << " newton_below=" << hex(s.fire.newton.start_below) << " law=" << s.law;
   return finish(t.str());
 }
 

@@ -13,6 +13,7 @@ void PackingSpec::validate() const {
   if (cells < 1 || cells > 128) bad("cells = " + std::to_string(cells) + " must lie in [1, 128]");
   if (!(phi > 0 && phi < 1)) bad("phi = " + format_number(phi) + " must lie in (0, 1)");
   if (!(std::isfinite(k) && k > 0)) bad("k must be finite and positive");
+  contact_law();  // names the known laws if `law` is not one
   if (remove >= sites())
     bad("remove = " + std::to_string(remove) + " must be below the number of sites N = " +
         std::to_string(sites()));
@@ -30,7 +31,7 @@ RelaxedPacking relax_packing(Packing packing, const PackingSpec& spec, const std
   validate(packing);
   RelaxedPacking out;
   out.spec = spec;
-  const HookeanContact contact{spec.k};
+  const ContactLaw contact = spec.contact_law();
   out.relax = minimise_fire(packing, contact, spec.fire);
   require_converged(out.relax, spec.fire, "relax (" + context + ")");
   NeighbourList nlist(spec.fire.skin);

@@ -14,12 +14,15 @@ namespace gp {
 struct PackingSpec {
   int cells = 16;          // FCC cells a side, N = 4 cells^3 sites
   double phi = 0.742;      // volume fraction, kept through the defect step
-  double k = 1.0;          // spring stiffness
+  double k = 1.0;          // stiffness prefactor of the contact law
+  std::string law = "hooke";  // contact law by registered name (contact_law.hpp): hooke, ...
   std::size_t remove = 0;  // sites removed (M); 0 keeps the perfect crystal
   std::uint64_t seed = 1;  // seeds the choice of removed sites
   FireParams fire;         // relaxation; fire.f_tol is the packing's f_tol
 
   std::size_t sites() const { return 4 * static_cast<std::size_t>(cells) * cells * cells; }
+  // The law with its stiffness; throws std::invalid_argument for an unknown law name.
+  ContactLaw contact_law() const { return make_contact_law(law, k); }
   // Throws std::invalid_argument naming the parameter, e.g. "phi = 1.2 must lie in (0, 1)".
   void validate() const;
 };

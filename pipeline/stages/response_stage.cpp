@@ -77,7 +77,7 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
     throw std::invalid_argument(s.str());
   }
   ResponseResult out;
-  const ContactLaw contact = HookeanContact{rp.spec.k};
+  const ContactLaw contact = rp.spec.contact_law();
   // One neighbour list and contact network for the source choice and every run.
   const ResponseState state = response_state(p, contact);
   // Rattlers are passed over as sources: they carry no load (docs/response.md).
@@ -85,6 +85,7 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
   out.sources = source_particles(p, spec.radius, state.network.rattler);
   out.slab = slab_for(spec, rp);
   const std::vector<double> rate = inflation_rate(p.size(), out.sources);
+  const double force_scale = inflation_force_scale(p, state.nlist, contact, out.centre);
   for (ResponseMethod method : spec.methods) {
     if (method == ResponseMethod::linear) {
       // One solve serves every delta_d: the response is linear in it.
@@ -94,7 +95,7 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
         ResponseRun run;
         run.method = method;
         run.delta_d = dd;
-        run.force = rp.spec.k * dd / 2;
+        run.force = force_scale * dd;
         run.displacement = lr.displacement_rate;
         for (double& x : run.displacement) x *= dd;
         run.stress = scaled(lr.stress_rate, dd);
@@ -114,7 +115,7 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
         ResponseRun run;
         run.method = method;
         run.delta_d = dd;
-        run.force = rp.spec.k * dd / 2;
+        run.force = force_scale * dd;
         run.displacement = std::move(nl.displacement);
         run.stress = std::move(nl.stress_change);
         run.iterations = nl.relax.iterations;

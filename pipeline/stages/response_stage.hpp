@@ -49,7 +49,7 @@ struct DepthMaps {
 struct ResponseRun {
   ResponseMethod method = ResponseMethod::linear;
   double delta_d = 0;
-  double force = 0;                      // F = k delta_d / 2
+  double force = 0;                      // F = k_n delta_d / 2 (inflation_force_scale; Hookean k delta_d / 2)
   std::vector<double> displacement;      // 3N, d
   std::vector<SymTensor> stress;         // N, per-particle stress change, k/d
   std::vector<DepthMaps> depths;

@@ -184,11 +184,17 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   if (!preset) r.fail(accuracy, "accuracy", "= \"" + w.accuracy + "\" must be one of " + names);
 
   const toml::table* packing = r.section("packing", true);
-  r.only(*packing, "packing.", {"cells", "phi", "k", "configs"});
+  r.only(*packing, "packing.", {"cells", "phi", "k", "law", "configs"});
   PackingSpec& ps = w.packing;
   ps.cells = static_cast<int>(r.integer(packing, "packing", "cells", 16, 1, 128));
   ps.phi = r.number(packing, "packing", "phi", 0.742, 0.0, 0.99, true);
   ps.k = r.number(packing, "packing", "k", 1.0, 0.0, 1e12, true);
+  ps.law = r.string(packing, "packing", "law", ps.law);
+  try {
+    ps.contact_law();
+  } catch (const std::invalid_argument& e) {
+    r.fail(r.node(packing, "law"), "packing.law", e.what());
+  }
   const toml::node* configs = r.node(packing, "configs");
   if (!configs) r.fail(packing, "packing.configs", "missing (e.g. configs = { C2 = 1000 })");
   if (!configs->is_table()) r.fail(configs, "packing.configs", "must be a table of name = sites removed");

@@ -5,6 +5,7 @@ greenpack_add_test(test_kernels
   test_forces.cpp
   test_fire.cpp
   test_newton_polish.cpp
+  test_contact_law.cpp
   test_contacts.cpp
   test_stress_maps.cpp
   test_profiles.cpp

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "kernels/minimise/fire.hpp"
 #include "test_support.hpp"
@@ -16,42 +17,45 @@ Packing small_defected(int cells, std::uint64_t seed) {
 
 }  // namespace
 
-class FireOnDefectedPackings : public ::testing::TestWithParam<int> {};
+template <class Law>
+class Fire : public ::testing::Test {};
+TYPED_TEST_SUITE(Fire, test::AllLaws, test::LawName);
 
-TEST_P(FireOnDefectedPackings, ReachesTheToleranceAtATrueMinimum) {
-  Packing p = small_defected(GetParam(), 1);
-  FireParams params;  // default f_tol = 1e-13
-  const FireResult r = minimise_fire(p, HookeanContact{1.0}, params);
-  ASSERT_TRUE(r.converged()) << r.describe(params);
-  EXPECT_LT(r.final.max_force, 1e-13);
-  // One re-evaluation per uphill step, and the Newton finish's own.
-  EXPECT_EQ(r.force_evals, r.iterations + 1 + r.uphill_steps + r.newton.force_evals);
-  EXPECT_NO_THROW(validate(p));  // positions back in [0, L)
-  // A minimum: every small random displacement raises the energy (to second order).
-  const double u0 = test::brute_force_energy(p, 1.0);
-  EXPECT_NEAR(u0, r.final.energy, 1e-12);
-  Rng rng(99);
-  for (int trial = 0; trial < 20; ++trial) {
-    Packing q = p;
-    for (double& x : q.positions) x = q.box.wrap(x + 1e-5 * (uniform_unit(rng) - 0.5));
-    EXPECT_GT(test::brute_force_energy(q, 1.0), u0) << "trial " << trial;
+TYPED_TEST(Fire, ReachesTheToleranceAtATrueMinimumOfDefectedPackings) {
+  for (int cells : {4, 5, 6}) {
+    SCOPED_TRACE("cells " + std::to_string(cells));
+    Packing p = small_defected(cells, 1);
+    FireParams params;  // default f_tol = 1e-13
+    const FireResult r = minimise_fire(p, TypeParam{1.0}, params);
+    ASSERT_TRUE(r.converged()) << r.describe(params);
+    EXPECT_LT(r.final.max_force, 1e-13);
+    // One re-evaluation per uphill step, and the Newton finish's own.
+    EXPECT_EQ(r.force_evals, r.iterations + 1 + r.uphill_steps + r.newton.force_evals);
+    EXPECT_NO_THROW(validate(p));  // positions back in [0, L)
+    // A minimum: every small random displacement raises the energy (to second order).
+    const double u0 = test::brute_force_energy<TypeParam>(p, 1.0);
+    EXPECT_NEAR(u0, r.final.energy, 1e-12);
+    Rng rng(99);
+    for (int trial = 0; trial < 20; ++trial) {
+      Packing q = p;
+      for (double& x : q.positions) x = q.box.wrap(x + 1e-5 * (uniform_unit(rng) - 0.5));
+      EXPECT_GT(test::brute_force_energy<TypeParam>(q, 1.0), u0) << "trial " << trial;
+    }
   }
 }
-
-INSTANTIATE_TEST_SUITE_P(Cells, FireOnDefectedPackings, ::testing::Values(4, 5, 6));
 
 // The forces do not depend on the skin while the list holds every pair in contact (pairs out
 // of contact add +0), so runs with different skins follow the same trajectory to the bit
 // unless a list went stale. A small skin makes FIRE rebuild dozens of times through the
 // collapse of the vacancies, each time decided by its drift bound (fire.cpp).
-TEST(Fire, TheSkinChangesTheRebuildsNotTheTrajectory) {
+TYPED_TEST(Fire, TheSkinChangesTheRebuildsNotTheTrajectory) {
   const Packing lattice = make_fcc({5, 0.742});
   const Packing start = remove_sites(lattice, lattice.size() / 3, 4, 0.742);
   auto relax = [&](double skin) {
     Packing p = start;
     FireParams params;
     params.skin = skin;
-    const FireResult r = minimise_fire(p, HookeanContact{1.0}, params);
+    const FireResult r = minimise_fire(p, TypeParam{1.0}, params);
     EXPECT_TRUE(r.converged()) << r.describe(params);
     return std::pair{p, r};
   };
@@ -61,32 +65,32 @@ TEST(Fire, TheSkinChangesTheRebuildsNotTheTrajectory) {
   EXPECT_GT(r_thin.neighbour_builds, 30u);
   EXPECT_EQ(r_thin.iterations, r_wide.iterations);
   EXPECT_EQ(thin.positions, wide.positions);
-  EXPECT_NEAR(r_thin.final.energy, test::brute_force_energy(thin, 1.0), 1e-12);
+  EXPECT_NEAR(r_thin.final.energy, test::brute_force_energy<TypeParam>(thin, 1.0), 1e-12);
 }
 
-TEST(Fire, BitIdenticalPositionsForOneAndTwoThreads) {
+TYPED_TEST(Fire, BitIdenticalPositionsForOneAndTwoThreads) {
   auto relax = [] {
     Packing p = small_defected(6, 2);
-    minimise_fire(p, HookeanContact{1.0}, FireParams{});
+    minimise_fire(p, TypeParam{1.0}, FireParams{});
     return p.positions;
   };
   EXPECT_EQ(test::with_threads(1, relax), test::with_threads(2, relax));
 }
 
-TEST(Fire, ZeroEnergyStartReturnsAtOnce) {
+TYPED_TEST(Fire, ZeroEnergyStartReturnsAtOnce) {
   // Dilute crystal, no contacts: U = 0 exactly (the endless-loop case reported for a peer).
   Packing p = make_fcc({3, 0.3});
-  const FireResult r = minimise_fire(p, HookeanContact{1.0}, FireParams{});
+  const FireResult r = minimise_fire(p, TypeParam{1.0}, FireParams{});
   EXPECT_TRUE(r.converged());
   EXPECT_EQ(r.iterations, 0u);
   EXPECT_EQ(r.final.energy, 0.0);
 }
 
-TEST(Fire, StepLimitIsReportedNotHidden) {
+TYPED_TEST(Fire, StepLimitIsReportedNotHidden) {
   Packing p = small_defected(4, 3);
   FireParams params;
   params.max_steps = 5;
-  const FireResult r = minimise_fire(p, HookeanContact{1.0}, params);
+  const FireResult r = minimise_fire(p, TypeParam{1.0}, params);
   EXPECT_EQ(r.status, FireStatus::max_steps);
   EXPECT_EQ(r.iterations, 5u);
   EXPECT_THROW(require_converged(r, params, "relax (test)"), ConvergenceError);
@@ -97,39 +101,39 @@ TEST(Fire, StepLimitIsReportedNotHidden) {
   }
 }
 
-TEST(Fire, HostileStartsAreRejectedClearly) {
+TYPED_TEST(Fire, HostileStartsAreRejectedClearly) {
   Packing p = small_defected(4, 4);
   p.positions[5] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(minimise_fire(p, HookeanContact{1.0}, FireParams{}), std::invalid_argument);
+  EXPECT_THROW(minimise_fire(p, TypeParam{1.0}, FireParams{}), std::invalid_argument);
   p = small_defected(4, 4);
   p.diameters[2] = 0;
-  EXPECT_THROW(minimise_fire(p, HookeanContact{1.0}, FireParams{}), std::invalid_argument);
+  EXPECT_THROW(minimise_fire(p, TypeParam{1.0}, FireParams{}), std::invalid_argument);
   p = small_defected(4, 4);
   p.positions[0] = p.box.L + 1;  // outside the box
-  EXPECT_THROW(minimise_fire(p, HookeanContact{1.0}, FireParams{}), std::invalid_argument);
+  EXPECT_THROW(minimise_fire(p, TypeParam{1.0}, FireParams{}), std::invalid_argument);
   p = small_defected(4, 4);
   p.diameters[1] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(minimise_fire(p, HookeanContact{1.0}, FireParams{}), std::invalid_argument);
+  EXPECT_THROW(minimise_fire(p, TypeParam{1.0}, FireParams{}), std::invalid_argument);
   p = small_defected(4, 4);
   for (int a = 0; a < 3; ++a) p.positions[3 + a] = p.positions[a];  // two particles coincide
-  const std::string what = test::invalid_argument_message([&] { minimise_fire(p, HookeanContact{1.0}, FireParams{}); });
+  const std::string what = test::invalid_argument_message([&] { minimise_fire(p, TypeParam{1.0}, FireParams{}); });
   EXPECT_NE(what.find("particles 0 and 1 sit at the same position"), std::string::npos) << what;
   Packing tiny = make_fcc({1, 0.742});  // L = 1.41 < 2 d: too small for a unique minimum image
-  EXPECT_THROW(minimise_fire(tiny, HookeanContact{1.0}, FireParams{}), std::invalid_argument);
+  EXPECT_THROW(minimise_fire(tiny, TypeParam{1.0}, FireParams{}), std::invalid_argument);
 }
 
-TEST(Fire, OverlapLargerThanARadiusIsResolved) {
+TYPED_TEST(Fire, OverlapLargerThanARadiusIsResolved) {
   // Two particles 0.3 d apart (overlap 0.7 d): the bounded Hookean force pushes them apart.
   Packing p = make_fcc({3, 0.4});
   p.positions[3] = p.box.wrap(p.positions[0] + 0.3);
   p.positions[4] = p.positions[1];
   p.positions[5] = p.positions[2];
-  const FireResult r = minimise_fire(p, HookeanContact{1.0}, FireParams{});
+  const FireResult r = minimise_fire(p, TypeParam{1.0}, FireParams{});
   EXPECT_TRUE(r.converged()) << r.describe(FireParams{});
   EXPECT_GE(norm(p.box.separation(p.position(0), p.position(1))), 1.0 - 1e-12);
 }
 
-TEST(Fire, ParticlesThatCrossAFaceAreFoldedBackIntoTheBox) {
+TYPED_TEST(Fire, ParticlesThatCrossAFaceAreFoldedBackIntoTheBox) {
   // Two particles 0.6 d apart along the diagonal, just inside the corner at the origin: they
   // push each other apart along the diagonal, about their fixed centre, until out of contact
   // (FIRE may overshoot, so 1 d apart or more). That takes the first through the x, y and z
@@ -139,7 +143,7 @@ TEST(Fire, ParticlesThatCrossAFaceAreFoldedBackIntoTheBox) {
   const double s = 0.6 / std::sqrt(3.0);
   p.positions = {0.05, 0.05, 0.05, 0.05 + s, 0.05 + s, 0.05 + s};
   p.diameters = {1.0, 1.0};
-  const FireResult r = minimise_fire(p, HookeanContact{1.0}, FireParams{});
+  const FireResult r = minimise_fire(p, TypeParam{1.0}, FireParams{});
   ASSERT_TRUE(r.converged()) << r.describe(FireParams{});
   EXPECT_NO_THROW(validate(p));  // every coordinate in [0, L)
   const double centre = 0.05 + 0.5 * s;
@@ -151,28 +155,28 @@ TEST(Fire, ParticlesThatCrossAFaceAreFoldedBackIntoTheBox) {
   }
 }
 
-TEST(Fire, NanForcesMidRunAreReportedAsDivergence) {
+TYPED_TEST(Fire, NanForcesMidRunAreReportedAsDivergence) {
   // k = NaN passes no validation on purpose here: the first forces are NaN, which FIRE must
   // report as a divergence rather than as convergence (max|F| < f_tol is false for NaN, but a
   // max over NaN can hide it, so the check runs on the |F|^2 sum).
   Packing p = small_defected(4, 5);
-  const FireResult r = minimise_fire(p, HookeanContact{std::numeric_limits<double>::quiet_NaN()}, FireParams{});
+  const FireResult r = minimise_fire(p, TypeParam{std::numeric_limits<double>::quiet_NaN()}, FireParams{});
   EXPECT_EQ(r.status, FireStatus::non_finite);
 }
 
-TEST(Fire, NearlyCoincidentParticlesAreSeparatedWithoutLoss) {
+TYPED_TEST(Fire, NearlyCoincidentParticlesAreSeparatedWithoutLoss) {
   // Two particles 1e-6 apart (a peer's minimiser loses atoms from such starts): the huge
   // overlap force is bounded (k d), so FIRE separates them and converges.
   Packing p = make_fcc({3, 0.5});
   p.positions[0] = p.positions[3] + 1e-6;
   p.positions[1] = p.positions[4];
   p.positions[2] = p.positions[5];
-  const FireResult r = minimise_fire(p, HookeanContact{1.0}, FireParams{});
+  const FireResult r = minimise_fire(p, TypeParam{1.0}, FireParams{});
   EXPECT_TRUE(r.converged()) << r.describe(FireParams{});
   EXPECT_GT(norm(p.box.separation(p.position(0), p.position(1))), 0.99);
 }
 
-TEST(Fire, BadParametersAreRejected) {
+TEST(FireParameters, BadParametersAreRejected) {
   FireParams params;
   params.f_tol = -1;
   EXPECT_THROW(params.validate(), std::invalid_argument);

@@ -14,11 +14,12 @@ struct Evaluated {
   ForceSummary s;
 };
 
+template <class Law>
 Evaluated evaluate(const Packing& p, double k = 1.0) {
   NeighbourList nlist(0.3);
   nlist.build(p);
   Evaluated e{std::vector<double>(p.positions.size()), {}};
-  e.s = compute_forces(p, nlist, HookeanContact{k}, e.f);
+  e.s = compute_forces(p, nlist, Law{k}, e.f);
   return e;
 }
 
@@ -33,29 +34,34 @@ Packing test_packing() {
 
 }  // namespace
 
-TEST(Forces, EnergyMatchesBruteForce) {
+template <class Law>
+class Forces : public ::testing::Test {};
+TYPED_TEST_SUITE(Forces, test::AllLaws, test::LawName);
+
+TYPED_TEST(Forces, EnergyMatchesBruteForce) {
   const Packing p = test_packing();
-  EXPECT_NEAR(evaluate(p, 2.5).s.energy, test::brute_force_energy(p, 2.5), 1e-12);
+  EXPECT_NEAR(evaluate<TypeParam>(p, 2.5).s.energy, test::brute_force_energy<TypeParam>(p, 2.5), 1e-12);
 }
 
-TEST(Forces, AreMinusTheFiniteDifferenceGradient) {
+TYPED_TEST(Forces, AreMinusTheFiniteDifferenceGradient) {
   const Packing p = test_packing();
-  const Evaluated e = evaluate(p);
+  const Evaluated e = evaluate<TypeParam>(p);
   const double h = 1e-6;
   double worst = 0;
   for (std::size_t c = 0; c < p.positions.size(); c += 7) {
     Packing plus = p, minus = p;
     plus.positions[c] += h;
     minus.positions[c] -= h;
-    const double fd = -(test::brute_force_energy(plus, 1.0) - test::brute_force_energy(minus, 1.0)) / (2 * h);
+    const double fd =
+        -(test::brute_force_energy<TypeParam>(plus, 1.0) - test::brute_force_energy<TypeParam>(minus, 1.0)) / (2 * h);
     worst = std::max(worst, std::abs(fd - e.f[c]));
   }
   EXPECT_LT(worst, 1e-8);  // central difference error O(h^2) plus round-off U eps / h
 }
 
-TEST(Forces, VirialIsMinusTheStrainDerivativeOfTheEnergy) {
+TYPED_TEST(Forces, VirialIsMinusTheStrainDerivativeOfTheEnergy) {
   const Packing p = test_packing();
-  const Evaluated e = evaluate(p);
+  const Evaluated e = evaluate<TypeParam>(p);
   // Homogeneous strain x -> (I + eps) x of all separations, eps = h in one component (a, b):
   // dU/d eps_ab = -W^{ab}. Evaluated on the unwrapped minimum-image separations through a
   // pair sum written here, independent of the kernel.
@@ -68,7 +74,7 @@ TEST(Forces, VirialIsMinusTheStrainDerivativeOfTheEnergy) {
         s[a] += h * d[b];
         const double dij = 0.5 * (p.diameters[i] + p.diameters[j]);
         const double r = norm(s);
-        if (r < dij) u += 0.5 * (dij - r) * (dij - r);
+        if (r < dij) u += test::Truth<TypeParam>::energy(1.0, dij - r);
       }
     return u;
   };
@@ -81,23 +87,23 @@ TEST(Forces, VirialIsMinusTheStrainDerivativeOfTheEnergy) {
   }
 }
 
-TEST(Forces, NewtonsThirdLawGivesZeroTotalForce) {
-  const Evaluated e = evaluate(test_packing());
+TYPED_TEST(Forces, NewtonsThirdLawGivesZeroTotalForce) {
+  const Evaluated e = evaluate<TypeParam>(test_packing());
   Vec3 total;
   for (std::size_t i = 0; i < e.f.size() / 3; ++i) total += load3(e.f, i);
   EXPECT_LT(norm(total), 1e-12);
 }
 
-TEST(Forces, BitIdenticalForOneAndTwoThreads) {
+TYPED_TEST(Forces, BitIdenticalForOneAndTwoThreads) {
   const Packing p = test::jittered_fcc(8, 0.742, 0.02, 3);
-  const Evaluated one = test::with_threads(1, [&] { return evaluate(p); });
-  const Evaluated two = test::with_threads(2, [&] { return evaluate(p); });
+  const Evaluated one = test::with_threads(1, [&] { return evaluate<TypeParam>(p); });
+  const Evaluated two = test::with_threads(2, [&] { return evaluate<TypeParam>(p); });
   EXPECT_EQ(one.f, two.f);
   EXPECT_EQ(one.s.energy, two.s.energy);
   EXPECT_EQ(one.s.virial, two.s.virial);
 }
 
-TEST(Forces, BitIdenticalToAScalarSumOverTheRows) {
+TYPED_TEST(Forces, BitIdenticalToAScalarSumOverTheRows) {
   // The reference: per particle, in row order, F_i = -g over the pairs (i, j > i), then + g
   // over the pairs (j < i, i), with g = (f / r) r_ij of the owner's pair, computed one pair at
   // a time in scalar code. The kernel must give these bits for any lane count, particle count
@@ -112,12 +118,12 @@ TEST(Forces, BitIdenticalToAScalarSumOverTheRows) {
     for (const Packing* q : {&p, &bigger}) {
       NeighbourList nlist(0.3);
       nlist.build(*q);
-      const HookeanContact contact{1.7};
+      const TypeParam contact{1.7};
       const FastImage image(q->box.L);
       auto g = [&](std::size_t i, std::size_t j) {  // the pair (i < j)
         const Vec3 r = image.separation(q->position(i), q->position(j));
         const double r2 = dot(r, r);
-        const double dij = HookeanContact::contact_distance(q->diameters[i], q->diameters[j]);
+        const double dij = TypeParam::contact_distance(q->diameters[i], q->diameters[j]);
         const double f_over_r = contact.force(std::max(0.0, dij - std::sqrt(r2))) / std::sqrt(r2);
         return Vec3{f_over_r * r.x, f_over_r * r.y, f_over_r * r.z};
       };
@@ -145,18 +151,18 @@ TEST(Forces, BitIdenticalToAScalarSumOverTheRows) {
   }
 }
 
-TEST(Forces, FastVariantGivesTheSameForces) {
+TYPED_TEST(Forces, FastVariantGivesTheSameForces) {
   const Packing p = test_packing();
   NeighbourList nlist(0.3);
   nlist.build(p);
   std::vector<double> fast(p.positions.size());
-  const double max_force = compute_forces_only(p, nlist, HookeanContact{1.0}, fast);
-  const Evaluated e = evaluate(p);
+  const double max_force = compute_forces_only(p, nlist, TypeParam{1.0}, fast);
+  const Evaluated e = evaluate<TypeParam>(p);
   EXPECT_EQ(fast, e.f);
   EXPECT_EQ(max_force, e.s.max_force);
 }
 
-TEST(Forces, FusedPowersAreTheSumsOverParticles) {
+TYPED_TEST(Forces, FusedPowersAreTheSumsOverParticles) {
   const Packing p = test_packing();
   NeighbourList nlist(0.3);
   nlist.build(p);
@@ -165,8 +171,8 @@ TEST(Forces, FusedPowersAreTheSumsOverParticles) {
   for (double& x : v) x = uniform_unit(rng) - 0.5;
   std::vector<double> f(p.positions.size()), plain(p.positions.size());
   const ForcePowers pw = test::with_threads(
-      1, [&] { return compute_forces_and_powers(p, nlist, HookeanContact{1.0}, f, v); });
-  EXPECT_EQ(pw.max_force, compute_forces_only(p, nlist, HookeanContact{1.0}, plain));
+      1, [&] { return compute_forces_and_powers(p, nlist, TypeParam{1.0}, f, v); });
+  EXPECT_EQ(pw.max_force, compute_forces_only(p, nlist, TypeParam{1.0}, plain));
   EXPECT_EQ(f, plain);
   double fv = 0, ff = 0, vv = 0;  // serial sums: another order, so equal to round-off only
   for (std::size_t c = 0; c < f.size(); ++c) {
@@ -179,7 +185,7 @@ TEST(Forces, FusedPowersAreTheSumsOverParticles) {
   EXPECT_NEAR(pw.vv, vv, 1e-12 * vv);
   const ForcePowers two = test::with_threads(2, [&] {
     std::vector<double> f2(f.size());
-    return compute_forces_and_powers(p, nlist, HookeanContact{1.0}, f2, v);
+    return compute_forces_and_powers(p, nlist, TypeParam{1.0}, f2, v);
   });
   EXPECT_EQ(two.fv, pw.fv);
   EXPECT_EQ(two.ff, pw.ff);

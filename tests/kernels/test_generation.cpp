@@ -67,14 +67,18 @@ TEST(Generation, ThermalVelocitiesHaveZeroMomentumAndEquipartition) {
 // periods) the largest |K + U - E0| must stay below 2e-5 E0. Measured: 1.1e-5 E0 at dt = 0.005,
 // 4.3e-5 E0 at dt = 0.01 (x4: second order), 1.1e-3 E0 at dt = 0.05, so the test fails for a
 // first-order or inconsistent integrator, or a time step twice as large.
-TEST(Generation, UndampedVerletConservesEnergy) {
+template <class Law>
+class GenerationUnderEachLaw : public ::testing::Test {};
+TYPED_TEST_SUITE(GenerationUnderEachLaw, test::AllLaws, test::LawName);
+
+TYPED_TEST(GenerationUnderEachLaw, UndampedVerletConservesEnergy) {
   Packing p = test::jittered_fcc(4, 0.742, 0.05, 3);
   std::vector<double> v = thermal_velocities(p.size(), 1e-4, 9);
   MdParams md;
   md.dt = 0.005;
   md.steps = 4000;
   md.track_energy = true;
-  const MdResult r = damped_md(p, v, HookeanContact{1.0}, md);
+  const MdResult r = damped_md(p, v, TypeParam{1.0}, md);
   EXPECT_EQ(r.steps, 4000u);
   EXPECT_GT(r.kinetic_start, 0);
   EXPECT_GT(r.potential_start, 0);
@@ -86,27 +90,27 @@ TEST(Generation, UndampedVerletConservesEnergy) {
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(momentum_component(v, a), 0.0, 1e-10);
 }
 
-TEST(Generation, DampingRemovesEnergy) {
+TYPED_TEST(GenerationUnderEachLaw, DampingRemovesEnergy) {
   Packing p = test::jittered_fcc(4, 0.742, 0.05, 3);
   std::vector<double> v = thermal_velocities(p.size(), 1e-4, 9);
   MdParams md;
   md.dt = 0.02;
   md.steps = 2000;
   md.damping = 0.5;
-  const MdResult r = damped_md(p, v, HookeanContact{1.0}, md);
+  const MdResult r = damped_md(p, v, TypeParam{1.0}, md);
   EXPECT_LT(r.kinetic_end + r.potential_end, 0.01 * (r.kinetic_start + r.potential_start));
 }
 
-TEST(Generation, StepwiseEndsExactlyAtPhi) {
+TYPED_TEST(GenerationUnderEachLaw, StepwiseEndsExactlyAtPhi) {
   Packing p = remove_sites(make_fcc({4, 0.742}), 20, 4, 0.62);
   jitter_positions(p, 0.1, 2);
   FireParams loose;
   loose.f_tol = 1e-6;
-  const CompressionResult r = compress_stepwise(p, 0.742, 0.02, HookeanContact{1.0}, loose);
+  const CompressionResult r = compress_stepwise(p, 0.742, 0.02, TypeParam{1.0}, loose);
   EXPECT_NEAR(p.packing_fraction(), 0.742, 1e-14);
   EXPECT_EQ(r.increments, 7u);  // 0.62 -> 0.64, ..., 0.74, 0.742
   validate(p);
-  EXPECT_THROW(compress_stepwise(p, 0.70, 0.01, HookeanContact{1.0}, loose), std::invalid_argument);
+  EXPECT_THROW(compress_stepwise(p, 0.70, 0.01, TypeParam{1.0}, loose), std::invalid_argument);
 }
 
 TEST(Generation, PlainReproducesRemoveSites) {
@@ -136,7 +140,7 @@ TEST(Generation, ValidateNamesTheField) {
   EXPECT_EQ(parse_generation_kind("anneal"), GenerationProtocol::Kind::anneal);
 }
 
-TEST(Generation, EveryProtocolIsBitIdenticalForOneAndTwoThreads) {
+TYPED_TEST(GenerationUnderEachLaw, EveryProtocolIsBitIdenticalForOneAndTwoThreads) {
   // N = 2048 sites (cells 8) so that loops and reductions split into several chunks.
   const Packing lattice = make_fcc({8, 0.742});
   std::vector<GenerationProtocol> protocols(4);
@@ -158,8 +162,8 @@ TEST(Generation, EveryProtocolIsBitIdenticalForOneAndTwoThreads) {
     auto run = [&] {
       FireParams fire;
       fire.f_tol = 1e-10;
-      Packing p = prepare_defected(lattice, 120, 6, 0.742, g, HookeanContact{1.0}, fire);
-      const FireResult r = minimise_fire(p, HookeanContact{1.0}, fire);
+      Packing p = prepare_defected(lattice, 120, 6, 0.742, g, TypeParam{1.0}, fire);
+      const FireResult r = minimise_fire(p, TypeParam{1.0}, fire);
       EXPECT_TRUE(r.converged()) << g.label();
       return p;
     };

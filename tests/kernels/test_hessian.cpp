@@ -27,13 +27,14 @@ struct Defected {
   std::size_t rattlers = 0, extra_inactive = 0;
 };
 
+template <class Law>
 const Defected& defected() {
   static const Defected d = [] {
     Defected s;
     s.p = remove_sites(make_fcc({6, 0.742}), 91, 11, 0.742);  // N = 773: odd, a partial slice for 2, 4 or 8 lanes
-    EXPECT_TRUE(minimise_fire(s.p, HookeanContact{1.0}, FireParams{}).converged());
+    EXPECT_TRUE(minimise_fire(s.p, Law{1.0}, FireParams{}).converged());
     s.nlist.build(s.p);
-    const ContactNetwork net = contact_network(s.p, s.nlist, HookeanContact{1.0});
+    const ContactNetwork net = contact_network(s.p, s.nlist, Law{1.0});
     s.active.resize(s.p.size());
     for (std::size_t i = 0; i < s.p.size(); ++i) {
       s.active[i] = !net.rattler[i];
@@ -52,7 +53,9 @@ const Defected& defected() {
 
 // The truth: bonds assembled here from the positions, in list order, and each row summed
 // as acc += K_ij (u_i - u_j) in that order, one particle at a time, K_ij v = (m . v) m - b v
-// (hessian.hpp); the diagonal blocks sum K_ij written out as a symmetric block.
+// (hessian.hpp); the diagonal blocks sum K_ij written out as a symmetric block. The law's f
+// and k_n come from its struct: this test is about the layout (the physics of the bond is
+// tested against finite differences in test_response.cpp).
 struct Reference {
   std::vector<double> hu;
   std::vector<Block3> diagonal;
@@ -62,7 +65,9 @@ struct Reference {
 
 constexpr double stiffness = 1.5;  // k of the Hessians below (the packing was relaxed at 1)
 
+template <class Law>
 Reference reference_product(const Defected& d, const std::vector<double>& u) {
+  const Law law{stiffness};
   const Packing& p = d.p;
   Reference ref;
   ref.hu.assign(u.size(), 0.0);
@@ -77,7 +82,7 @@ Reference reference_product(const Defected& d, const std::vector<double>& u) {
       const Vec3 rij = p.box.separation(p.position(i), p.position(j));
       const double dij = 0.5 * (p.diameters[i] + p.diameters[j]), r2 = dot(rij, rij);
       if (r2 >= dij * dij) continue;
-      const double r = std::sqrt(r2), f_over_r = stiffness * (dij - r) / r, nn = stiffness + f_over_r;
+      const double r = std::sqrt(r2), f_over_r = law.force(dij - r) / r, nn = law.stiffness(dij - r) + f_over_r;
       const Vec3 n = (1.0 / r) * rij;
       const Block3 k{nn * n.x * n.x - f_over_r, nn * n.y * n.y - f_over_r, nn * n.z * n.z - f_over_r,
                      nn * n.x * n.y,            nn * n.x * n.z,            nn * n.y * n.z};
@@ -122,9 +127,13 @@ std::vector<double> random_vector(std::size_t size, std::uint64_t seed) {
 
 }  // namespace
 
-TEST(HessianLayout, TestPackingHasVaryingAndEmptyRows) {
-  const Defected& d = defected();
-  const Reference ref = reference_product(d, std::vector<double>(d.p.positions.size(), 0.0));
+template <class Law>
+class HessianLayout : public ::testing::Test {};
+TYPED_TEST_SUITE(HessianLayout, test::AllLaws, test::LawName);
+
+TYPED_TEST(HessianLayout, TestPackingHasVaryingAndEmptyRows) {
+  const Defected& d = defected<TypeParam>();
+  const Reference ref = reference_product<TypeParam>(d, std::vector<double>(d.p.positions.size(), 0.0));
   EXPECT_EQ(d.p.size(), 773u);
   EXPECT_GT(d.rattlers, 0u);
   EXPECT_GT(d.extra_inactive, 3u);
@@ -132,13 +141,13 @@ TEST(HessianLayout, TestPackingHasVaryingAndEmptyRows) {
   EXPECT_NE(d.p.size() % lane_count, 0u);  // a partial last slice
 }
 
-TEST(HessianLayout, ProductHasTheBitsOfTheScalarRowLoop) {
-  const Defected& d = defected();
+TYPED_TEST(HessianLayout, ProductHasTheBitsOfTheScalarRowLoop) {
+  const Defected& d = defected<TypeParam>();
   const std::vector<double> u = random_vector(d.p.positions.size(), 31);
-  const Reference ref = reference_product(d, u);
+  const Reference ref = reference_product<TypeParam>(d, u);
   for (std::size_t threads : {1, 2}) {
     const std::vector<double> hu = test::with_threads(threads, [&] {
-      const HessianOperator h(d.p, d.nlist, HookeanContact{stiffness}, d.active);
+      const HessianOperator h(d.p, d.nlist, TypeParam{stiffness}, d.active);
       std::vector<double> out(u.size(), -1.0);
       h.apply(u, out);
       return out;
@@ -147,15 +156,15 @@ TEST(HessianLayout, ProductHasTheBitsOfTheScalarRowLoop) {
   }
 }
 
-TEST(HessianLayout, FusedCurvatureHasTheBitsOfTheRowLoopAndTheTreeDot) {
-  const Defected& d = defected();
+TYPED_TEST(HessianLayout, FusedCurvatureHasTheBitsOfTheRowLoopAndTheTreeDot) {
+  const Defected& d = defected<TypeParam>();
   const std::vector<double> u = random_vector(d.p.positions.size(), 32);
-  const Reference ref = reference_product(d, u);
+  const Reference ref = reference_product<TypeParam>(d, u);
   const double expected = tree_dot(u, ref.hu);
   for (std::size_t threads : {1, 2}) {
     std::vector<double> hu(u.size(), -1.0);
     const double curvature = test::with_threads(threads, [&] {
-      const HessianOperator h(d.p, d.nlist, HookeanContact{stiffness}, d.active);
+      const HessianOperator h(d.p, d.nlist, TypeParam{stiffness}, d.active);
       return h.apply_and_dot(u, hu);
     });
     EXPECT_TRUE(same_bits(hu, ref.hu)) << threads << " threads";
@@ -163,10 +172,10 @@ TEST(HessianLayout, FusedCurvatureHasTheBitsOfTheRowLoopAndTheTreeDot) {
   }
 }
 
-TEST(HessianLayout, DiagonalBlocksAndBondCountMatchTheAssembly) {
-  const Defected& d = defected();
-  const Reference ref = reference_product(d, std::vector<double>(d.p.positions.size(), 0.0));
-  const HessianOperator h(d.p, d.nlist, HookeanContact{stiffness}, d.active);
+TYPED_TEST(HessianLayout, DiagonalBlocksAndBondCountMatchTheAssembly) {
+  const Defected& d = defected<TypeParam>();
+  const Reference ref = reference_product<TypeParam>(d, std::vector<double>(d.p.positions.size(), 0.0));
+  const HessianOperator h(d.p, d.nlist, TypeParam{stiffness}, d.active);
   EXPECT_EQ(2 * h.bonds(), ref.entries);
   EXPECT_GE(h.stored_entries(), ref.entries);
   EXPECT_EQ(h.dimension(), d.p.positions.size());
@@ -176,8 +185,8 @@ TEST(HessianLayout, DiagonalBlocksAndBondCountMatchTheAssembly) {
 
 // Padding lanes add nothing, so an empty row stays +0 even where u_i is not finite (the
 // scalar loop never reads u_i of an empty row), and no row reads an inactive partner.
-TEST(HessianLayout, EmptyRowsIgnoreNonFiniteInput) {
-  const Defected& d = defected();
+TYPED_TEST(HessianLayout, EmptyRowsIgnoreNonFiniteInput) {
+  const Defected& d = defected<TypeParam>();
   std::vector<double> u = random_vector(d.p.positions.size(), 33);
   for (std::size_t i = 0; i < d.p.size(); ++i)
     if (!d.active[i]) {
@@ -185,8 +194,8 @@ TEST(HessianLayout, EmptyRowsIgnoreNonFiniteInput) {
       u[3 * i + 1] = std::numeric_limits<double>::infinity();
       u[3 * i + 2] = -std::numeric_limits<double>::infinity();
     }
-  const Reference ref = reference_product(d, u);
-  const HessianOperator h(d.p, d.nlist, HookeanContact{stiffness}, d.active);
+  const Reference ref = reference_product<TypeParam>(d, u);
+  const HessianOperator h(d.p, d.nlist, TypeParam{stiffness}, d.active);
   std::vector<double> hu(u.size(), -1.0);
   h.apply(u, hu);
   EXPECT_TRUE(same_bits(hu, ref.hu));

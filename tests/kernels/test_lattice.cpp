@@ -6,6 +6,7 @@
 #include "kernels/interaction/contacts.hpp"
 #include "kernels/interaction/forces.hpp"
 #include "kernels/generation/lattice.hpp"
+#include "law_truth.hpp"
 
 namespace gp {
 
@@ -26,20 +27,28 @@ TEST(Fcc, SizeBoxAndOverlapAsProtocolSays) {
   EXPECT_TRUE(centre);
 }
 
-TEST(Fcc, PerfectCrystalHasTwelveContactsAndNoNetForce) {
+template <class Law>
+class FccUnderEachLaw : public ::testing::Test {};
+TYPED_TEST_SUITE(FccUnderEachLaw, test::AllLaws, test::LawName);
+
+TYPED_TEST(FccUnderEachLaw, PerfectCrystalHasTwelveContactsAndNoNetForce) {
   const Packing p = make_fcc({6, 0.742});
   NeighbourList nlist(0.3);
   nlist.build(p);
   std::vector<double> f(p.positions.size());
-  const ForceSummary s = compute_forces(p, nlist, HookeanContact{1.0}, f);
+  const ForceSummary s = compute_forces(p, nlist, TypeParam{1.0}, f);
   EXPECT_LT(s.max_force, 1e-14);  // by symmetry, up to round-off
-  const ContactStats st = contact_statistics(p, nlist, HookeanContact{1.0});
+  const ContactStats st = contact_statistics(p, nlist, TypeParam{1.0});
   EXPECT_DOUBLE_EQ(st.z, 12.0);
   EXPECT_EQ(st.rattlers, 0u);
   EXPECT_DOUBLE_EQ(st.z_nr, 12.0);
   const double overlap = 1.0 - p.box.L / 6 / std::numbers::sqrt2;
   EXPECT_NEAR(st.mean_overlap, overlap, 1e-12);
-  EXPECT_NEAR(st.f_av, overlap, 1e-12);
+  const double h = 1e-6 * overlap;  // every contact has the same overlap: f_av = f(overlap) = U'
+  const double force =
+      (test::Truth<TypeParam>::energy(1.0, overlap + h) - test::Truth<TypeParam>::energy(1.0, overlap - h)) / (2 * h);
+  EXPECT_NEAR(st.f_av, force, 1e-8 * force);
+  EXPECT_NEAR(s.energy, 6.0 * static_cast<double>(p.size()) * test::Truth<TypeParam>::energy(1.0, overlap), 1e-12);
 }
 
 TEST(Defects, RemovesDistinctSitesAndKeepsPhi) {

@@ -12,22 +12,24 @@ namespace gp {
 namespace {
 
 // A relaxed defected packing (n = 5, 10% vacancies): the state the response is taken at.
+template <class Law>
 const Packing& relaxed_defected() {
   static const Packing p = [] {
     const Packing lattice = make_fcc({5, 0.742});
     Packing q = remove_sites(lattice, 50, 3, 0.742);
-    const FireResult r = minimise_fire(q, HookeanContact{1.0}, FireParams{});
+    const FireResult r = minimise_fire(q, Law{1.0}, FireParams{});
     EXPECT_TRUE(r.converged());
     return q;
   }();
   return p;
 }
 
+template <class Law>
 std::vector<double> forces_of(const Packing& p) {
   NeighbourList nlist(0.3);
   nlist.build(p);
   std::vector<double> f(p.positions.size());
-  compute_forces(p, nlist, HookeanContact{1.0}, f);
+  compute_forces(p, nlist, Law{1.0}, f);
   return f;
 }
 
@@ -48,11 +50,24 @@ std::vector<double> flatten(const std::vector<SymTensor>& t) {
 
 }  // namespace
 
-TEST(Hessian, ProductEqualsTheFiniteDifferenceOfForces) {
+template <class Law>
+class Hessian : public ::testing::Test {};
+TYPED_TEST_SUITE(Hessian, test::AllLaws, test::LawName);
+template <class Law>
+class Stress : public ::testing::Test {};
+TYPED_TEST_SUITE(Stress, test::AllLaws, test::LawName);
+template <class Law>
+class LinearResponseOf : public ::testing::Test {};
+TYPED_TEST_SUITE(LinearResponseOf, test::AllLaws, test::LawName);
+template <class Law>
+class NonlinearResponseOf : public ::testing::Test {};
+TYPED_TEST_SUITE(NonlinearResponseOf, test::AllLaws, test::LawName);
+
+TYPED_TEST(Hessian, ProductEqualsTheFiniteDifferenceOfForces) {
   const Packing p = test::jittered_fcc(4, 0.76, 0.05, 21);  // many contacts, no rattlers
   NeighbourList nlist(0.3);
   nlist.build(p);
-  const HessianOperator h(p, nlist, HookeanContact{1.0}, std::vector<bool>(p.size(), true));
+  const HessianOperator h(p, nlist, TypeParam{1.0}, std::vector<bool>(p.size(), true));
   Rng rng(4);
   std::vector<double> u(p.positions.size()), hu(u.size());
   for (double& x : u) x = uniform_unit(rng) - 0.5;
@@ -63,17 +78,17 @@ TEST(Hessian, ProductEqualsTheFiniteDifferenceOfForces) {
     plus.positions[c] = p.box.wrap(p.positions[c] + eps * u[c]);
     minus.positions[c] = p.box.wrap(p.positions[c] - eps * u[c]);
   }
-  const auto fp = forces_of(plus), fm = forces_of(minus);
+  const auto fp = forces_of<TypeParam>(plus), fm = forces_of<TypeParam>(minus);
   std::vector<double> fd(u.size());
   for (std::size_t c = 0; c < u.size(); ++c) fd[c] = -(fp[c] - fm[c]) / (2 * eps);  // H = -dF/dx
   EXPECT_LT(rel_l2(hu, fd), 1e-6);
 }
 
-TEST(Hessian, IsSymmetric) {
-  const Packing& p = relaxed_defected();
+TYPED_TEST(Hessian, IsSymmetric) {
+  const Packing& p = relaxed_defected<TypeParam>();
   NeighbourList nlist(0.3);
   nlist.build(p);
-  const HessianOperator h(p, nlist, HookeanContact{1.0}, std::vector<bool>(p.size(), true));
+  const HessianOperator h(p, nlist, TypeParam{1.0}, std::vector<bool>(p.size(), true));
   Rng rng(8);
   std::vector<double> a(p.positions.size()), b(a.size()), ha(a.size()), hb(a.size());
   for (double& x : a) x = uniform_unit(rng) - 0.5;
@@ -88,11 +103,11 @@ TEST(Hessian, IsSymmetric) {
   EXPECT_NEAR(bha, ahb, 1e-12 * std::abs(bha));
 }
 
-TEST(Hessian, FusedCurvatureMatchesTheSeparateProduct) {
+TYPED_TEST(Hessian, FusedCurvatureMatchesTheSeparateProduct) {
   const Packing p = test::jittered_fcc(5, 0.76, 0.05, 8);  // 500 particles: two reduce chunks
   NeighbourList nlist(0.3);
   nlist.build(p);
-  const HessianOperator h(p, nlist, HookeanContact{1.0}, std::vector<bool>(p.size(), true));
+  const HessianOperator h(p, nlist, TypeParam{1.0}, std::vector<bool>(p.size(), true));
   Rng rng(9);
   std::vector<double> u(p.positions.size()), hu(u.size()), fused(u.size());
   for (double& x : u) x = uniform_unit(rng) - 0.5;
@@ -104,14 +119,14 @@ TEST(Hessian, FusedCurvatureMatchesTheSeparateProduct) {
   EXPECT_NEAR(curvature, serial, 1e-13 * std::abs(serial));
 }
 
-TEST(Stress, ParticleStressesAddUpToTheVirial) {
-  const Packing& p = relaxed_defected();
+TYPED_TEST(Stress, ParticleStressesAddUpToTheVirial) {
+  const Packing& p = relaxed_defected<TypeParam>();
   NeighbourList nlist(0.3);
   nlist.build(p);
   std::vector<double> f(p.positions.size());
-  const ForceSummary s = compute_forces(p, nlist, HookeanContact{1.0}, f);
+  const ForceSummary s = compute_forces(p, nlist, TypeParam{1.0}, f);
   const double v = volume_per_particle(p);
-  const auto sigma = per_particle_stress(p, nlist, HookeanContact{1.0}, v);
+  const auto sigma = per_particle_stress(p, nlist, TypeParam{1.0}, v);
   for (int c = 0; c < 6; ++c) {
     double sum = 0;
     for (const auto& t : sigma) sum += t[c];
@@ -119,9 +134,9 @@ TEST(Stress, ParticleStressesAddUpToTheVirial) {
   }
 }
 
-TEST(Stress, RateIsTheDerivativeOfTheStress) {
+TYPED_TEST(Stress, RateIsTheDerivativeOfTheStress) {
   // Finite difference of per_particle_stress along (u, rate) against stress_rate.
-  const Packing& p = relaxed_defected();
+  const Packing& p = relaxed_defected<TypeParam>();
   NeighbourList nlist(0.3);
   nlist.build(p);
   Rng rng(17);
@@ -130,13 +145,13 @@ TEST(Stress, RateIsTheDerivativeOfTheStress) {
   rate[central_particle(p)] = 1.0;
   const std::vector<bool> all(p.size(), true);
   const double v = volume_per_particle(p);
-  const auto exact = stress_rate(p, nlist, HookeanContact{1.0}, u, rate, all, v);
+  const auto exact = stress_rate(p, nlist, TypeParam{1.0}, u, rate, all, v);
   const double eps = 1e-7;
   auto shifted = [&](double s) {
     Packing q = p;
     for (std::size_t c = 0; c < u.size(); ++c) q.positions[c] = q.box.wrap(p.positions[c] + s * u[c]);
     for (std::size_t i = 0; i < p.size(); ++i) q.diameters[i] += s * rate[i];
-    return flatten(per_particle_stress(q, nlist, HookeanContact{1.0}, v));
+    return flatten(per_particle_stress(q, nlist, TypeParam{1.0}, v));
   };
   const auto plus = shifted(eps), minus = shifted(-eps);
   std::vector<double> fd(plus.size());
@@ -144,10 +159,10 @@ TEST(Stress, RateIsTheDerivativeOfTheStress) {
   EXPECT_LT(rel_l2(flatten(exact), fd), 1e-6);
 }
 
-TEST(LinearResponse, SolvesTheEquilibriumEquation) {
-  const Packing& p = relaxed_defected();
+TYPED_TEST(LinearResponseOf, SolvesTheEquilibriumEquation) {
+  const Packing& p = relaxed_defected<TypeParam>();
   const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
-  const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, CgParams{});
+  const gp::LinearResponse lr = linear_response(p, rate, TypeParam{1.0}, CgParams{});
   ASSERT_TRUE(lr.solve.converged()) << lr.solve.describe(CgParams{});
   // The forces at x + delta u with inflated diameters vanish to O(delta^2).
   // delta_d where the contact network holds: at 1e-3 one weak contact of this packing opens.
@@ -155,22 +170,22 @@ TEST(LinearResponse, SolvesTheEquilibriumEquation) {
     Packing q = p;
     for (std::size_t c = 0; c < q.positions.size(); ++c) q.positions[c] = q.box.wrap(q.positions[c] + dd * lr.displacement_rate[c]);
     for (std::size_t i = 0; i < q.size(); ++i) q.diameters[i] += dd * rate[i];
-    const auto f = forces_of(q);
+    const auto f = forces_of<TypeParam>(q);
     double fmax = 0;
     for (double x : f) fmax = std::max(fmax, std::abs(x));
     EXPECT_LT(fmax, 50 * dd * dd + 1e-12) << dd;  // source force is dd/2: first order cancelled
   }
 }
 
-TEST(LinearResponse, AgreesWithTheNonlinearRelaxationToOrderDeltaD) {
-  const Packing& p = relaxed_defected();
+TYPED_TEST(LinearResponseOf, AgreesWithTheNonlinearRelaxationToOrderDeltaD) {
+  const Packing& p = relaxed_defected<TypeParam>();
   const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
-  const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, CgParams{});
+  const gp::LinearResponse lr = linear_response(p, rate, TypeParam{1.0}, CgParams{});
   ASSERT_TRUE(lr.solve.converged());
   std::vector<double> errors;
   // delta_d where the contact network holds: at 1e-3 one weak contact of this packing opens.
   for (double dd : {1e-4, 1e-5}) {
-    const NonlinearResponse nl = nonlinear_response(p, rate, dd, HookeanContact{1.0}, FireParams{});
+    const gp::NonlinearResponse nl = nonlinear_response(p, rate, dd, TypeParam{1.0}, FireParams{});
     ASSERT_TRUE(nl.relax.converged());
     EXPECT_EQ(nl.changes.broken, 0u);
     std::vector<double> linear = flatten(lr.stress_rate);
@@ -184,16 +199,16 @@ TEST(LinearResponse, AgreesWithTheNonlinearRelaxationToOrderDeltaD) {
   EXPECT_LT(errors[1], errors[0] / 3);
 }
 
-TEST(LinearResponse, BitIdenticalForOneAndTwoThreads) {
+TYPED_TEST(LinearResponseOf, BitIdenticalForOneAndTwoThreads) {
   // 1900 particles: eight chunks for the fused CG reductions to split between threads.
   Packing p = remove_sites(make_fcc({8, 0.742}), 148, 5, 0.742);
-  ASSERT_TRUE(minimise_fire(p, HookeanContact{1.0}, FireParams{}).converged());
+  ASSERT_TRUE(minimise_fire(p, TypeParam{1.0}, FireParams{}).converged());
   const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
   for (bool precondition : {true, false}) {
     CgParams cg;
     cg.precondition = precondition;
-    auto solve = [&] { return linear_response(p, rate, HookeanContact{1.0}, cg); };
-    const LinearResponse one = test::with_threads(1, solve), two = test::with_threads(2, solve);
+    auto solve = [&] { return linear_response(p, rate, TypeParam{1.0}, cg); };
+    const gp::LinearResponse one = test::with_threads(1, solve), two = test::with_threads(2, solve);
     ASSERT_TRUE(one.solve.converged());
     EXPECT_EQ(one.solve.iterations, two.solve.iterations);
     EXPECT_EQ(one.solve.rel_residual, two.solve.rel_residual);
@@ -202,11 +217,11 @@ TEST(LinearResponse, BitIdenticalForOneAndTwoThreads) {
   }
 }
 
-TEST(LinearResponse, PerfectCrystalRespectsCubicSymmetry) {
+TYPED_TEST(LinearResponseOf, PerfectCrystalRespectsCubicSymmetry) {
   const Packing p = make_fcc({6, 0.742});
   const std::size_t s = central_particle(p);
   const auto rate = inflation_rate(p.size(), {s});
-  const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, CgParams{});
+  const gp::LinearResponse lr = linear_response(p, rate, TypeParam{1.0}, CgParams{});
   ASSERT_TRUE(lr.solve.converged());
   // The displacement field is odd under inversion through the source, and the stress is the
   // same at sites related by the cubic point group: compare each site with its image under
@@ -233,7 +248,7 @@ TEST(LinearResponse, PerfectCrystalRespectsCubicSymmetry) {
   EXPECT_LT(worst, 1e-8 * scale);
 }
 
-TEST(NonlinearResponse, PerfectCrystalContactChangesAsDocumented) {
+TEST(HookeanNonlinearResponse, PerfectCrystalContactChangesAsDocumented) {
   // At phi = 0.742 the crystal's overlap is only 6.8e-4 d. Up to delta_d = 1e-3 no contact
   // breaks. At 1e-2 the first shell is pushed out by more than that overlap and exactly the
   // 24 bonds among the source's 12 neighbours open (docs/response.md); with more compression
@@ -252,10 +267,10 @@ TEST(NonlinearResponse, PerfectCrystalContactChangesAsDocumented) {
   EXPECT_EQ(broken(0.76, 1e-2), 0u);
 }
 
-TEST(NonlinearResponse, ContactChangesMatchABruteForceCount) {
+TYPED_TEST(NonlinearResponseOf, ContactChangesMatchABruteForceCount) {
   // Two states of the same particles: the relaxed packing, and one jittered with grown
   // diameters, so that contacts both open and close.
-  const Packing& before = relaxed_defected();
+  const Packing& before = relaxed_defected<TypeParam>();
   Packing after = before;
   jitter_positions(after, 0.05, 17);
   for (double& d : after.diameters) d *= 1.01;
@@ -278,7 +293,7 @@ TEST(NonlinearResponse, ContactChangesMatchABruteForceCount) {
   NeighbourList nb(0.3), na(0.3);
   nb.build(before);
   na.build(after);
-  const ContactChanges c = contact_changes(before, nb, after, na, HookeanContact{1.0});
+  const ContactChanges c = contact_changes(before, nb, after, na, TypeParam{1.0});
   EXPECT_EQ(c.broken, broken.size());
   EXPECT_EQ(c.made, made.size());
 }

@@ -9,6 +9,7 @@
 #include "kernels/generation/generation.hpp"
 #include "kernels/generation/lattice.hpp"
 #include "kernels/core/random.hpp"
+#include "law_truth.hpp"
 
 namespace gp::test {
 
@@ -20,8 +21,9 @@ inline Packing jittered_fcc(int cells, double phi, double amplitude, std::uint64
 }
 
 // Energy by brute force over all pairs with the minimum image: the truth the kernels are
-// compared with. Written without the neighbour list or the HookeanContact struct.
-inline double brute_force_energy(const Packing& p, double k) {
+// compared with. Written without the neighbour list or the law's struct (law_truth.hpp).
+template <class Law>
+double brute_force_energy(const Packing& p, double k) {
   double u = 0;
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i)
@@ -34,7 +36,7 @@ inline double brute_force_energy(const Packing& p, double k) {
       }
       const double dij = 0.5 * (p.diameters[i] + p.diameters[j]);
       const double r = std::sqrt(r2);
-      if (r < dij) u += 0.5 * k * (dij - r) * (dij - r);
+      if (r < dij) u += Truth<Law>::energy(k, dij - r);
     }
   return u;
 }

@@ -48,6 +48,37 @@ TEST(PackingFile, RoundTripKeepsEveryBitAndParameter) {
   std::filesystem::remove(path);
 }
 
+TEST(PackingFile, TheContactLawIsStoredAndOlderFilesAreHookean) {
+  PackingSpec spec;
+  spec.cells = 3;
+  spec.remove = 10;
+  spec.law = "hertz";
+  const RelaxedPacking rp = make_relaxed_packing(spec, "test");
+  const auto path = temp_path("hertz.h5");
+  io::write_packing_file(path, rp);
+  EXPECT_EQ(io::read_packing_file(path).spec.law, "hertz");
+  // A file from before the law attribute: read as Hookean.
+  {
+    H5::H5File file(path.string(), H5F_ACC_RDWR);
+    file.openGroup("packing").removeAttr("law");
+  }
+  EXPECT_EQ(io::read_packing_file(path).spec.law, "hooke");
+  // An unknown law is an error naming the file and the attribute.
+  {
+    H5::H5File file(path.string(), H5F_ACC_RDWR);
+    H5::Group g = file.openGroup("packing");
+    io::set_attr(g, "law", std::string("coulomb"));
+  }
+  try {
+    io::read_packing_file(path);
+    ADD_FAILURE() << "no error";
+  } catch (const io::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'law': contact law \"coulomb\" must be one of"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(PackingFile, MissingTruncatedAndForeignFilesGiveClearErrors) {
   auto expect_error = [](const std::filesystem::path& p, const std::string& fragment) {
     try {
@@ -99,6 +130,9 @@ TEST(PackingSpec, OutOfRangeParametersNameTheParameter) {
   s = PackingSpec{};
   s.k = 0;
   EXPECT_NE(message(s).find("k "), std::string::npos);
+  s = PackingSpec{};
+  s.law = "hookean";
+  EXPECT_EQ(message(s), "contact law \"hookean\" must be one of \"hooke\", \"hertz\"");
 }
 
 }  // namespace gp

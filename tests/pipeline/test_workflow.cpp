@@ -89,6 +89,14 @@ TEST(Workflow, ErrorsNameFileLineAndKey) {
   }
 }
 
+TEST(Workflow, TheContactLawIsAPackingKey) {
+  EXPECT_EQ(parse_workflow_text(valid, "w.toml").packing.law, "hooke");
+  EXPECT_EQ(parse_workflow_text(valid, "w.toml", {"packing.law=\"hertz\""}).packing.law, "hertz");
+  EXPECT_EQ(error_for("phi = 0.742", "phi = 0.742\nlaw = \"hertzian\""),
+            "w.toml:5:7: packing.law: contact law \"hertzian\" must be one of \"hooke\", \"hertz\"");
+  EXPECT_NE(error_for("phi = 0.742", "phi = 0.742\nlaw = 2").find("packing.law: must be a string"), std::string::npos);
+}
+
 TEST(Workflow, OverridesReplaceValuesAndAreValidated) {
   const Workflow w = parse_workflow_text(valid, "w.toml", {"packing.cells=8", "ensemble.realisations=1",
                                                            "stress.depths=[2.5]", "relax.f_tol=1e-12"});
