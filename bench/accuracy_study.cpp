@@ -122,14 +122,14 @@ gp::ResponseRun mapped(const Study& s, gp::ResponseMethod method, std::vector<gp
 void make_references(Study& s, std::size_t max_steps) {
   const gp::Packing& p = s.rp.packing;
   const std::size_t source = gp::bench::response_source(p, gp::HookeanContact{s.rp.spec.k});
-  const std::vector<double> rate = gp::inflation_rate(p.size(), {source});
+  const gp::Source inflation = gp::inflation_source(p, source, {source});
   const gp::HookeanContact contact{s.rp.spec.k};
   bool have_linear = false, have_fire = false;
   for (double tol : {1e-14, 2e-14, 5e-14, 1e-13}) {
     gp::CgParams cg;
     cg.rel_tol = tol;
     cg.max_iterations = 20000;  // ~100x what a reachable tolerance needs: a stall ends soon
-    const gp::LinearResponse r = gp::linear_response(p, rate, contact, cg);
+    const gp::LinearResponse r = gp::linear_response(p, inflation, contact, cg);
     std::printf("# %s linear reference attempt: rel_tol %.0e -> %s, %zu iterations, residual %.3g\n", s.name.c_str(),
                 tol, r.solve.converged() ? "converged" : r.solve.describe(cg).c_str(), r.solve.iterations,
                 r.solve.rel_residual);
@@ -147,7 +147,7 @@ void make_references(Study& s, std::size_t max_steps) {
     gp::FireParams fire = s.rp.spec.fire;
     fire.f_tol = tol;
     fire.max_steps = max_steps;
-    const gp::NonlinearResponse r = gp::nonlinear_response(p, rate, kDeltaD, contact, fire);
+    const gp::NonlinearResponse r = gp::nonlinear_response(p, inflation, kDeltaD, contact, fire);
     std::printf("# %s nonlinear reference attempt: f_tol %.0e -> %s, %zu steps, max|F| %.3g\n", s.name.c_str(), tol,
                 r.relax.converged() ? "converged" : r.relax.describe(fire).c_str(), r.relax.iterations,
                 r.relax.final.max_force);

@@ -80,7 +80,7 @@ Stress scaled(const Stress& t, double s) {
 struct Context {
   const gp::RelaxedPacking* rp = nullptr;
   std::size_t source = 0;
-  std::vector<double> rate;
+  gp::Source source_terms;
   gp::HookeanContact contact;
   double delta_d = 1e-4;
   double depth = 3 * std::sqrt(2.0);
@@ -133,7 +133,7 @@ gp::CgParams cg_params(double tol, bool pre) {
 }
 
 gp::LinearResponse run_linear(const Context& cx, double tol, bool pre) {
-  return gp::linear_response(cx.rp->packing, cx.rate, cx.contact, cg_params(tol, pre));
+  return gp::linear_response(cx.rp->packing, cx.source_terms, cx.contact, cg_params(tol, pre));
 }
 
 // The packing's FIRE parameters with another f_tol (and step limit, if max_steps > 0).
@@ -145,7 +145,7 @@ gp::FireParams fire_params(const Context& cx, double f_tol, std::size_t max_step
 }
 
 gp::NonlinearResponse run_fire(const Context& cx, double f_tol, std::size_t max_steps) {
-  return gp::nonlinear_response(cx.rp->packing, cx.rate, cx.delta_d, cx.contact, fire_params(cx, f_tol, max_steps));
+  return gp::nonlinear_response(cx.rp->packing, cx.source_terms, cx.delta_d, cx.contact, fire_params(cx, f_tol, max_steps));
 }
 
 }  // namespace
@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
     cx.rp = &rp;
     cx.contact = gp::HookeanContact{rp.spec.k};
     cx.source = gp::bench::response_source(p, cx.contact);
-    cx.rate = gp::inflation_rate(p.size(), {cx.source});
+    cx.source_terms = gp::inflation_source(p, cx.source, {cx.source});
     cx.delta_d = delta_d;
     gp::ResponseSpec rs;  // slab 0: the response stage's automatic slab
     cx.grid = gp::MapGrid{rs.pixel, gp::slab_for(rs, rp), 0.0};

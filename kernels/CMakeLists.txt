@@ -44,7 +44,7 @@ greenpack_kernel_layer(generation
   SOURCES generation/lattice.cpp generation/generation.cpp
   LINKS greenpack_minimise)
 greenpack_kernel_layer(response
-  SOURCES response/response_state.cpp response/perturbation.cpp response/linear_response.cpp
+  SOURCES response/response_state.cpp response/source.cpp response/perturbation.cpp response/linear_response.cpp
   LINKS greenpack_minimise greenpack_stress)
 
 # All layers at once, for the pipeline, the tests and the benchmarks.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "kernels/core/fast_image.hpp"
 #include "kernels/core/lanes.hpp"
@@ -107,11 +109,12 @@ void slice_forces(const Packing& p, const NeighbourList& nlist, const Law& law, 
   fz.copy_to(f[2], stdx::element_aligned);
 }
 
-// Particles [begin, end): F_i, stored, and i's terms of the sums (component order x, y, z),
-// added to total in index order. A slice that straddles a chunk boundary is computed by both
-// chunks, each keeping its own particles.
+// Particles [begin, end): F_i (plus the external force, if any), stored, and i's terms of
+// the sums (component order x, y, z), added to total in index order. A slice that straddles a
+// chunk boundary is computed by both chunks, each keeping its own particles.
 template <ContactEvaluator Law>
-void sum_range(const Packing& p, const NeighbourList& nlist, const Law& law, const FastImage& image, std::size_t begin, std::size_t end, std::span<double> forces,
+void sum_range(const Packing& p, const NeighbourList& nlist, const Law& law, const FastImage& image,
+               std::size_t begin, std::size_t end, std::span<double> forces, const double* external,
                const double* velocities, ParticleSums& total) {
   ParticleSums acc = total;  // in registers: the stores to forces could alias total
   for (std::size_t s = begin / W; s * W < end; ++s) {
@@ -120,7 +123,8 @@ void sum_range(const Packing& p, const NeighbourList& nlist, const Law& law, con
     for (std::size_t l = 0; l < W; ++l) {
       const std::size_t i = s * W + l;
       if (i < begin || i >= end) continue;
-      const Vec3 fi{f[0][l], f[1][l], f[2][l]};
+      Vec3 fi{f[0][l], f[1][l], f[2][l]};
+      if (external) fi += Vec3{external[3 * i], external[3 * i + 1], external[3 * i + 2]};
       store3(forces, i, fi);
       acc.max_f2 = std::max(acc.max_f2, dot(fi, fi));
       if (velocities) {
@@ -137,18 +141,22 @@ void sum_range(const Packing& p, const NeighbourList& nlist, const Law& law, con
 }
 
 ParticleSums sum_forces(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
-                        std::span<double> forces, const double* velocities) {
+                        std::span<double> forces, std::span<const double> external, const double* velocities) {
+  if (!external.empty() && external.size() != p.positions.size())
+    throw std::invalid_argument("external forces: " + std::to_string(external.size()) + " components for " +
+                                std::to_string(p.size()) + " particles");
   const FastImage image(p.box.L);
+  const double* ext = external.empty() ? nullptr : external.data();
   return with_law(law, [&](const auto& l) {
     return reduce_particle_ranges(
         p.size(), ParticleSums{},
         [&](std::size_t begin, std::size_t end, ParticleSums& acc) {
-          sum_range(p, nlist, l, image, begin, end, forces, velocities, acc);
+          sum_range(p, nlist, l, image, begin, end, forces, ext, velocities, acc);
         },
-      [](ParticleSums& a, const ParticleSums& b) {
-        a.max_f2 = std::max(a.max_f2, b.max_f2);
-        a.fv += b.fv;
-        a.ff += b.ff;
+        [](ParticleSums& a, const ParticleSums& b) {
+          a.max_f2 = std::max(a.max_f2, b.max_f2);
+          a.fv += b.fv;
+          a.ff += b.ff;
           a.vv += b.vv;
         });
   });
@@ -157,7 +165,7 @@ ParticleSums sum_forces(const Packing& p, const NeighbourList& nlist, const Cont
 }  // namespace
 
 ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
-                            std::span<double> forces) {
+                            std::span<double> forces, std::span<const double> external) {
   const FastImage image(p.box.L);
   ForceSummary total = with_law(law, [&](const auto& l) {
     return reduce_particles(
@@ -169,18 +177,19 @@ ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist, const 
           a.contacts += b.contacts;
         });
   });
-  total.max_force = std::sqrt(sum_forces(p, nlist, law, forces, nullptr).max_f2);
+  total.max_force = std::sqrt(sum_forces(p, nlist, law, forces, external, nullptr).max_f2);
   return total;
 }
 
 double compute_forces_only(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
-                           std::span<double> forces) {
-  return std::sqrt(sum_forces(p, nlist, law, forces, nullptr).max_f2);
+                           std::span<double> forces, std::span<const double> external) {
+  return std::sqrt(sum_forces(p, nlist, law, forces, external, nullptr).max_f2);
 }
 
 ForcePowers compute_forces_and_powers(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
-                                      std::span<double> forces, std::span<const double> velocities) {
-  const ParticleSums s = sum_forces(p, nlist, law, forces, velocities.data());
+                                      std::span<double> forces, std::span<const double> velocities,
+                                      std::span<const double> external) {
+  const ParticleSums s = sum_forces(p, nlist, law, forces, external, velocities.data());
   return {std::sqrt(s.max_f2), s.fv, s.ff, s.vv};
 }
 

@@ -2,7 +2,9 @@
 // Forces, energy and virial of a packing under a contact law (contact_law.hpp),
 // multithreaded and deterministic.
 //
-// Conventions: F_i is the total force on particle i (units k d); the virial is
+// Conventions: F_i is the total force on particle i (units k d): the contact forces plus, where
+// a caller gives them, constant external forces (3N, k d; empty: none), as a force source adds
+// (kernels/response/source.hpp). Energy and virial are the contacts' only. The virial is
 // W^{ab} = sum over contacts of r_ij^a f_ij^b with r_ij = r_j - r_i and f_ij the force of i on
 // j (positive trace in compression), stored xx, yy, zz, xy, xz, yz. For an affine strain eps
 // of the box, dU/d eps_ab = -W^{ab}, and the global virial stress is W / L^3.
@@ -45,14 +47,14 @@ struct ForceSummary {
 // list alone. With energy and virial, a first pass evaluates each pair once, from the
 // owned half of each row (j > i).
 ForceSummary compute_forces(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
-                            std::span<double> forces);
+                            std::span<double> forces, std::span<const double> external = {});
 
 // The minimiser's inner-loop variant: writes forces and returns max_i |F_i| only, skipping
 // energy and virial. A NaN force does not show in the max (comparisons with NaN are false);
 // callers detect it from a sum such as |F|^2.
 // The forces are bit-identical to compute_forces'.
 double compute_forces_only(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
-                           std::span<double> forces);
+                           std::span<double> forces, std::span<const double> external = {});
 
 // The minimiser's per-step sums, fused into the force pass so that FIRE makes one pass over
 // the particles less per step. Sums over particles in the deterministic tree of
@@ -65,6 +67,7 @@ struct ForcePowers {
 };
 // compute_forces_only (the same forces to the bit) plus the sums with `velocities` (3N).
 ForcePowers compute_forces_and_powers(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
-                                      std::span<double> forces, std::span<const double> velocities);
+                                      std::span<double> forces, std::span<const double> velocities,
+                                      std::span<const double> external = {});
 
 }  // namespace gp

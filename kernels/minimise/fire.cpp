@@ -6,6 +6,7 @@
 #include <span>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "kernels/core/parallel.hpp"
@@ -104,9 +105,15 @@ double kick_mix_drift(Packing& p, std::span<const double> f, std::span<double> v
 
 }  // namespace
 
-FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& params) {
+FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& params,
+                         std::span<const double> external) {
   params.validate();
   validate(p);
+  if (!external.empty() && external.size() != p.positions.size())
+    throw std::invalid_argument("FIRE: external forces have " + std::to_string(external.size()) +
+                                " components for " + std::to_string(p.size()) + " particles");
+  for (double x : external)
+    if (!std::isfinite(x)) throw std::invalid_argument("FIRE: an external force is not finite");
   const auto start = std::chrono::steady_clock::now();
   const std::size_t n3 = p.positions.size();
   const double time_unit = 1.0 / std::sqrt(law_stiffness(law));  // sqrt(m/k) with m = 1
@@ -122,13 +129,13 @@ FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& pa
   FireResult result;
   ForcePowers pw;  // max|F| and F.v, |F|^2, |v|^2 at the current positions and velocities
   auto evaluate = [&] {  // nlist must be valid for the current positions
-    pw = compute_forces_and_powers(p, nlist, law, f, v);
+    pw = compute_forces_and_powers(p, nlist, law, f, v, external);
     ++result.force_evals;
   };
   auto finish = [&](FireStatus status) {
     // Energy and virial of the result; the forces are recomputed by the same arithmetic, so
     // the residual is the one the convergence test saw.
-    result.final = compute_forces(p, nlist, law, f);
+    result.final = compute_forces(p, nlist, law, f, external);
     result.status = std::isfinite(result.final.energy) ? status : FireStatus::non_finite;
     result.neighbour_builds = nlist.builds();
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -155,7 +162,7 @@ FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& pa
     if (!std::isfinite(pw.ff) || !std::isfinite(pw.vv)) return finish(FireStatus::non_finite);
     if (pw.max_force < params.f_tol) return finish(FireStatus::converged);
     if (pw.max_force < newton_below) {
-      const NewtonResult nr = polish_newton(p, nlist, law, params.f_tol, pw.max_force, params.newton);
+      const NewtonResult nr = polish_newton(p, nlist, law, params.f_tol, pw.max_force, params.newton, external);
       NewtonTotals& t = result.newton;
       ++t.handovers;
       t.steps += nr.steps;

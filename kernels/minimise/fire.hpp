@@ -16,6 +16,7 @@
 // Units: times in sqrt(m/k), k the law's stiffness prefactor (contact_law.hpp); the time
 // steps below are scaled by 1/sqrt(k) internally, so the defaults are right for any k. Masses are all m = 1.
 #include <cstddef>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -76,7 +77,11 @@ struct FireResult {
 // for an invalid packing or parameters (see validate); otherwise never throws for physics
 // reasons: a NaN or a stall is reported in the status, so callers can name the stage and
 // realisation (see require_converged).
-FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& params);
+// `external`: constant forces (3N, k d) added to the contact forces, as a force source applies
+// them (kernels/response/source.hpp); empty for none. The convergence test is on the total
+// force; the energy reported is the contacts'.
+FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& params,
+                         std::span<const double> external = {});
 
 // Throws gp::ConvergenceError("<context>: <describe>") unless the result converged.
 struct ConvergenceError : std::runtime_error {

@@ -84,13 +84,13 @@ void NewtonParams::validate() const {
 }
 
 NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const ContactLaw& law, double f_tol,
-                           double max_force, const NewtonParams& params) {
+                           double max_force, const NewtonParams& params, std::span<const double> external) {
   params.validate();
   NewtonResult out;
   out.max_force = max_force;
   const std::size_t n = p.size();
   std::vector<double> f(3 * n), dx(3 * n), before;
-  compute_forces_only(p, nlist, law, f);
+  compute_forces_only(p, nlist, law, f, external);
   while (!(out.max_force < f_tol)) {
     if (out.steps == params.max_steps) {
       out.stopped = "Newton step limit";
@@ -125,11 +125,11 @@ NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const ContactLaw& l
       with_law(law, [&](const auto& l) { free_rattlers<std::decay_t<decltype(l)>>(p, nlist, network); });
       nlist.update(p);
     }
-    const double trial = finite ? compute_forces_only(p, nlist, law, f) : 0.0;
+    const double trial = finite ? compute_forces_only(p, nlist, law, f, external) : 0.0;
     if (!finite || !(trial < params.min_decrease * out.max_force)) {
       p.positions = before;
       nlist.update(p);
-      compute_forces_only(p, nlist, law, f);
+      compute_forces_only(p, nlist, law, f, external);
       ++out.rejected;
       out.stopped = finite ? "a Newton step did not reduce max|F| enough" : "non-finite Newton step";
       break;

@@ -12,6 +12,7 @@
 //
 // Units: forces k d, displacements d. Deterministic for any thread count (every kernel used is).
 #include <cstddef>
+#include <span>
 #include <string>
 
 #include "kernels/interaction/contact_law.hpp"
@@ -41,7 +42,8 @@ struct NewtonResult {
 // Newton steps from p (whose max|F| is `max_force`, evaluated with `nlist`) until
 // max|F| < f_tol, a step fails to decrease it enough, or max_steps. p keeps only the kept
 // steps; nlist stays valid for p (it is updated or rebuilt as the positions move).
+// `external`: constant forces (3N, k d) added to the contact forces, as in minimise_fire.
 NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const ContactLaw& law, double f_tol,
-                           double max_force, const NewtonParams& params);
+                           double max_force, const NewtonParams& params, std::span<const double> external = {});
 
 }  // namespace gp

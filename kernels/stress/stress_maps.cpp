@@ -175,24 +175,27 @@ Accumulator side_accumulator(const StressSample& s, const MapGrid& grid) {
                      static_cast<std::size_t>(K + 1));
 }
 
-void add_face(const StressSample& s, Face face, double depth, const MapGrid& grid, Accumulator& acc) {
+// The face's particles in the slab at `depth`, values times `sign` (1.0 leaves their bits).
+void add_face(const StressSample& s, Face face, double depth, const MapGrid& grid, Accumulator& acc,
+              double sign = 1.0) {
   const Frame f = frame_of(face);
   for (std::size_t i = 0; i < s.weights.size(); ++i) {
     const FramePoint q = to_frame(s, i, f);
     // Periodic distance to the plane: a slab that crosses L/2 continues on the far side.
     if (!(std::abs(s.box.minimum_image(q.depth - depth)) < grid.slab / 2)) continue;
-    acc.add(q.u, q.v, q.weight, q.sigma);
+    acc.add(q.u, q.v, q.weight, sign * q.sigma);
   }
 }
 
-void add_side(const StressSample& s, Face face, SideAxis horizontal, const MapGrid& grid, Accumulator& acc) {
+void add_side(const StressSample& s, Face face, SideAxis horizontal, const MapGrid& grid, Accumulator& acc,
+              double sign = 1.0) {
   const Frame f = frame_of(face);
   for (std::size_t i = 0; i < s.weights.size(); ++i) {
     const FramePoint q = to_frame(s, i, f);
     const double along = horizontal == SideAxis::u ? q.u : q.v;
     const double across = horizontal == SideAxis::u ? q.v : q.u;
     if (!(std::abs(across) < grid.slab / 2)) continue;
-    acc.add(along, q.depth, q.weight, q.sigma);
+    acc.add(along, q.depth, q.weight, sign * q.sigma);
   }
 }
 
@@ -220,11 +223,16 @@ StressMap face_map(const StressSample& sample, Face face, double depth, const Ma
 }
 
 StressMap six_face_mean(const StressSample& sample, double depth, const MapGrid& grid) {
+  return pooled_face_map(sample, six_faces, depth, grid);
+}
+
+StressMap pooled_face_map(const StressSample& sample, std::span<const SignedFace> faces, double depth,
+                          const MapGrid& grid) {
   require_sample(sample);
   require_grid(grid, sample.box.L);
   require_depth(depth, sample.box.L);
   Accumulator acc = face_accumulator(sample, grid);
-  for (Face face : all_faces) add_face(sample, face, depth, grid, acc);
+  for (const SignedFace& f : faces) add_face(sample, f.face, depth, grid, acc, f.sign);
   return std::move(acc).finish();
 }
 
@@ -237,11 +245,15 @@ StressMap side_view(const StressSample& sample, Face face, SideAxis horizontal, 
 }
 
 StressMap side_view(const StressSample& sample, const MapGrid& grid) {
+  return pooled_side_view(sample, six_faces, grid);
+}
+
+StressMap pooled_side_view(const StressSample& sample, std::span<const SignedFace> faces, const MapGrid& grid) {
   require_sample(sample);
   require_grid(grid, sample.box.L);
   Accumulator acc = side_accumulator(sample, grid);
-  for (Face face : all_faces)
-    for (SideAxis horizontal : {SideAxis::u, SideAxis::v}) add_side(sample, face, horizontal, grid, acc);
+  for (const SignedFace& f : faces)
+    for (SideAxis horizontal : {SideAxis::u, SideAxis::v}) add_side(sample, f.face, horizontal, grid, acc, f.sign);
   return std::move(acc).finish();
 }
 

@@ -21,6 +21,7 @@
 // The code is serial with a fixed particle order, hence deterministic; a map touches each
 // particle once per face, far below the cost of producing the stress field.
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "kernels/core/box.hpp"
@@ -43,6 +44,14 @@ std::vector<double> volume_weights(const std::vector<double>& diameters);
 
 enum class Face { px, mx, py, my, pz, mz };  // +x, -x, +y, -y, +z, -z
 inline constexpr Face all_faces[6] = {Face::px, Face::mx, Face::py, Face::my, Face::pz, Face::mz};
+
+// A face and the sign its values enter a pooled map with: -1 folds the face onto the others
+// for a field that is odd under inversion through the source (a point force's), +1 otherwise.
+struct SignedFace {
+  Face face;
+  double sign = 1.0;
+};
+inline constexpr SignedFace six_faces[6] = {{Face::px}, {Face::mx}, {Face::py}, {Face::my}, {Face::pz}, {Face::mz}};
 
 struct MapGrid {
   double pixel = 0.5;           // pixel side p, 0 < p <= L/2
@@ -87,6 +96,10 @@ StressMap face_map(const StressSample& sample, Face face, double depth, const Ma
 // weighted mean sum_f W_f v_f / sum_f W_f (the plain mean of six whenever the six pixel
 // weights agree, as on a lattice). NaN only where all six faces are empty.
 StressMap six_face_mean(const StressSample& sample, double depth, const MapGrid& grid);
+// The same pooling over the given faces, each face's values times its sign:
+// sum_f W_f s_f v_f / sum_f W_f per pixel. six_face_mean is the pool of six_faces.
+StressMap pooled_face_map(const StressSample& sample, std::span<const SignedFace> faces, double depth,
+                          const MapGrid& grid);
 
 // Side view of one face: the slab |(other in-plane coordinate)| < slab/2 through the source,
 // horizontal coordinate = the face's u (SideAxis::u) or v (SideAxis::v), rows = depth s r_n
@@ -98,5 +111,7 @@ StressMap side_view(const StressSample& sample, Face face, SideAxis horizontal, 
 // PROTOCOL's side view: the 12 orientations (6 faces x 2 horizontal axes) pooled as in
 // six_face_mean.
 StressMap side_view(const StressSample& sample, const MapGrid& grid);
+// The side views of the given faces (both horizontal axes of each) pooled with their signs.
+StressMap pooled_side_view(const StressSample& sample, std::span<const SignedFace> faces, const MapGrid& grid);
 
 }  // namespace gp

@@ -19,12 +19,18 @@ struct RespondOptions {
   std::string packing;
   std::string out;
   std::string method = "linear";
+  std::string source = "inflation";
+  std::string axis = "z";
   double f_tol = 0;  // 0: the packing's own f_tol, or the preset's
   bool no_precondition = false;
   std::string accuracy;  // empty: no preset (workflow/accuracy.hpp)
   // Whether the solver flags were given: they win over a preset.
   const CLI::Option* cg_tol_flag = nullptr;
   const CLI::Option* precondition_flag = nullptr;
+  // The amplitude flags of the two kinds of source, to refuse the one that does not apply.
+  const CLI::Option* delta_d_flag = nullptr;
+  const CLI::Option* force_flag = nullptr;
+  const CLI::Option* axis_flag = nullptr;
   bool json = false;
   ResponseSpec spec;
 };
@@ -61,7 +67,9 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& law, con
                     {"max_displacement", run.max_displacement},
                     {"depths", depths}});
   }
-  return {{"law", law}, {"source", r.centre}, {"sources", r.sources.size()}, {"slab", r.slab}, {"runs", runs}, {"out", out}};
+  return {{"law", law},        {"source_kind", to_string(r.source_kind)}, {"axis", axis_name(r.axis)},
+          {"source", r.centre}, {"sources", r.sources.size()},              {"slab", r.slab},
+          {"runs", runs},       {"out", out}};
 }
 
 void run(RespondOptions& o) {
@@ -73,6 +81,12 @@ void run(RespondOptions& o) {
     spec.methods = {ResponseMethod::nonlinear};
   else
     spec.methods = {ResponseMethod::linear, ResponseMethod::nonlinear};
+  spec.source = parse_source_kind(o.source);
+  spec.axis = parse_axis(o.axis);
+  if (spec.source == SourceKind::inflation && (o.force_flag->count() || o.axis_flag->count()))
+    throw std::invalid_argument("--force and --axis apply to --source point or dipole, not inflation");
+  if (spec.source != SourceKind::inflation && o.delta_d_flag->count())
+    throw std::invalid_argument("--delta-d applies to --source inflation; a " + o.source + " source takes --force");
   spec.fire = rp.spec.fire;
   spec.cg.precondition = !o.no_precondition;
   if (!o.accuracy.empty()) {  // as in a workflow: the preset fills what the flags leave open
@@ -105,12 +119,23 @@ void add_respond_command(CLI::App& app) {
   auto o = std::make_shared<RespondOptions>();
   CLI::App* cmd = app.add_subcommand("respond", "Stress response of a relaxed packing file");
   cmd->add_option("packing", o->packing, "Packing file (from `greenpack packing --out`)")->required();
-  cmd->add_option("--delta-d", o->spec.delta_d, "Source inflations, comma separated")->delimiter(',')->capture_default_str();
+  o->delta_d_flag = cmd->add_option("--delta-d", o->spec.delta_d, "Source inflations, comma separated")
+                        ->delimiter(',')
+                        ->capture_default_str();
   cmd->add_option("--method", o->method, "linear | nonlinear | both")
       ->check(CLI::IsMember({"linear", "nonlinear", "both"}))
       ->capture_default_str();
   cmd->add_option("--depths", o->spec.depths, "Map depths h, d, comma separated")->delimiter(',');
-  cmd->add_option("--radius", o->spec.radius, "Source radius, d (0: the central particle)")->capture_default_str();
+  cmd->add_option("--source", o->source, "What perturbs the packing: inflation | point | dipole")
+      ->check(CLI::IsMember({"inflation", "point", "dipole"}))
+      ->capture_default_str();
+  o->force_flag = cmd->add_option("--force", o->spec.force, "Point or dipole forces F, k d, comma separated")
+                      ->delimiter(',')
+                      ->capture_default_str();
+  o->axis_flag = cmd->add_option("--axis", o->axis, "Direction of the point force or dipole: x | y | z")
+                     ->check(CLI::IsMember({"x", "y", "z"}))
+                     ->capture_default_str();
+  cmd->add_option("--radius", o->spec.radius, "Inflation: source radius, d (0: the central particle)")->capture_default_str();
   cmd->add_option("--pixel", o->spec.pixel, "Map pixel, d")->capture_default_str();
   cmd->add_option("--strip", o->spec.strip, "Central-cut strip width, d")->capture_default_str();
   cmd->add_option("--slab", o->spec.slab, "Slab thickness, d (0: a/2 for lattices, 1 otherwise)")->capture_default_str();

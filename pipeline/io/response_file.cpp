@@ -52,6 +52,9 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
     set_attr(g, "L", rp.packing.box.L);
     set_attr(g, "law", rp.spec.law);
     set_attr(g, "source", static_cast<i64>(result.centre));
+    set_attr(g, "source_kind", to_string(result.source_kind));
+    set_attr(g, "axis", axis_name(result.axis));
+    write_matrix(g, "origin", {result.origin.x, result.origin.y, result.origin.z}, 1, 3);
     set_attr(g, "radius", spec.radius);
     set_attr(g, "slab", result.slab);
     set_attr(g, "pixel", spec.pixel);
@@ -134,6 +137,19 @@ ResponseResult read_response_summary(const std::filesystem::path& path) {
     ResponseResult result;
     for (double s : read_matrix(g, "sources", 1, nullptr)) result.sources.push_back(static_cast<std::size_t>(s));
     result.centre = static_cast<std::size_t>(get_int(g, "source"));
+    // Files written before the source seam hold inflations.
+    if (has_attr(g, "source_kind")) {
+      try {
+        result.source_kind = parse_source_kind(get_string(g, "source_kind"));
+        result.axis = parse_axis(get_string(g, "axis"));
+      } catch (const std::invalid_argument& e) {
+        throw FileError(where(g) + ": " + e.what());
+      }
+    }
+    if (g.nameExists("origin")) {
+      const std::vector<double> o = read_matrix(g, "origin", 3, nullptr);
+      result.origin = {o[0], o[1], o[2]};
+    }
     result.slab = get_double(g, "slab");
     const std::size_t runs = static_cast<std::size_t>(get_int(g, "runs"));
     for (std::size_t r = 0; r < runs; ++r) {

@@ -39,8 +39,15 @@ StageKey packing_key(const PackingSpec& s) {
 
 StageKey response_key(const StageKey& packing, const ResponseSpec& s) {
   std::ostringstream t;
-  t << "response/3 [" << packing.text << "] delta_d=";
-  for (double d : s.delta_d) t << hex(d) << ",";
+  t << "response/3 [" << packing.text << "] source=" << to_string(s.source);
+  if (s.source == SourceKind::inflation) {
+    t << " delta_d=";
+    for (double d : s.delta_d) t << hex(d) << ",";
+  } else {
+    t << " force=";
+    for (double f : s.force) t << hex(f) << ",";
+    t << " axis=" << s.axis;
+  }
   t << " methods=";
   for (ResponseMethod m : s.methods) t << to_string(m) << ",";
   t << " radius=" << hex(s.radius) << " depths=";

@@ -14,9 +14,17 @@ std::string to_string(ResponseMethod m) { return m == ResponseMethod::linear ? "
 
 void ResponseSpec::validate(const Packing& p) const {
   auto bad = [](const std::string& what) { throw std::invalid_argument(what); };
-  if (delta_d.empty()) bad("delta_d: at least one value is needed");
-  for (double dd : delta_d)
-    if (!(dd >= 1e-6 && dd <= 5e-2)) bad("delta_d = " + format_number(dd) + " must lie in [1e-6, 5e-2]");
+  if (source == SourceKind::inflation) {
+    if (delta_d.empty()) bad("delta_d: at least one value is needed");
+    for (double dd : delta_d)
+      if (!(dd >= 1e-6 && dd <= 5e-2)) bad("delta_d = " + format_number(dd) + " must lie in [1e-6, 5e-2]");
+  } else {
+    if (force.empty()) bad("force: at least one value is needed");
+    for (double f : force)
+      if (!(f >= 5e-7 && f <= 2.5e-2)) bad("force = " + format_number(f) + " must lie in [5e-7, 2.5e-2] k d");
+    if (!(axis >= 0 && axis < 3)) bad("axis must be x, y or z");
+    if (radius != 0) bad("radius applies to source = inflation only (source = " + to_string(source) + ")");
+  }
   if (methods.empty()) bad("method: at least one of linear, nonlinear is needed");
   if (depths.empty()) bad("depths: at least one depth is needed");
   for (double h : depths)
@@ -48,21 +56,22 @@ std::vector<SymTensor> scaled(const std::vector<SymTensor>& t, double s) {
   return out;
 }
 
-void map_run(ResponseRun& run, const Packing& p, std::size_t source, const ResponseSpec& spec, double slab) {
-  const StressSample sample{p.box, p.positions, volume_weights(p.diameters), run.stress, p.position(source)};
-  const MapGrid grid{spec.pixel, slab, spec.gaussian_width};
+void map_run(ResponseRun& run, const Packing& p, const ResponseResult& result, const ResponseSpec& spec) {
+  const StressSample sample{p.box, p.positions, volume_weights(p.diameters), run.stress, result.origin};
+  const MapGrid grid{spec.pixel, result.slab, spec.gaussian_width};
+  const std::vector<SignedFace> faces = map_faces(result.source_kind, result.axis);
   for (double h : spec.depths) {
     DepthMaps d;
     d.depth = h;
     for (std::size_t f = 0; f < 6; ++f) d.faces[f] = face_map(sample, all_faces[f], h, grid);
-    d.mean = six_face_mean(sample, h, grid);
+    d.mean = pooled_face_map(sample, faces, h, grid);
     d.cut = central_cut(d.mean, spec.strip);
     rescale(d.cut, h, run.force);
     d.radial = azimuthal_mean(d.mean, spec.radial_bin);
     rescale(d.radial, h, run.force);
     run.depths.push_back(std::move(d));
   }
-  run.side = side_view(sample, grid);
+  run.side = pooled_side_view(sample, faces, grid);
 }
 
 }  // namespace
@@ -81,24 +90,28 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
   // One neighbour list and contact network for the source choice and every run.
   const ResponseState state = response_state(p, contact);
   // Rattlers are passed over as sources: they carry no load (docs/response.md).
-  out.centre = central_particle(p, state.network.rattler);
-  out.sources = source_particles(p, spec.radius, state.network.rattler);
+  const Source source = make_source(p, state, contact, spec.source_spec());
+  out.source_kind = source.kind;
+  out.axis = source.axis;
+  out.centre = source.centre;
+  out.sources = source.particles;
+  out.origin = source.origin;
   out.slab = slab_for(spec, rp);
-  const std::vector<double> rate = inflation_rate(p.size(), out.sources);
-  const double force_scale = inflation_force_scale(p, state.nlist, contact, out.centre);
+  const double scale = force_scale(p, state, contact, source);
+  const bool inflation = source.kind == SourceKind::inflation;
   for (ResponseMethod method : spec.methods) {
     if (method == ResponseMethod::linear) {
-      // One solve serves every delta_d: the response is linear in it.
-      const LinearResponse lr = linear_response(p, state, rate, contact, spec.cg);
+      // One solve serves every amplitude: the response is linear in it.
+      const LinearResponse lr = linear_response(p, state, source, contact, spec.cg);
       require_converged(lr.solve, spec.cg, "perturb linear (" + context + ")");
-      for (double dd : spec.delta_d) {
+      for (double a : spec.amplitudes()) {
         ResponseRun run;
         run.method = method;
-        run.delta_d = dd;
-        run.force = force_scale * dd;
+        run.delta_d = inflation ? a : 0.0;
+        run.force = scale * a;
         run.displacement = lr.displacement_rate;
-        for (double& x : run.displacement) x *= dd;
-        run.stress = scaled(lr.stress_rate, dd);
+        for (double& x : run.displacement) x *= a;
+        run.stress = scaled(lr.stress_rate, a);
         run.iterations = lr.solve.iterations;
         run.residual = lr.solve.rel_residual;
         run.seconds = lr.solve.seconds;
@@ -107,15 +120,15 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
         out.runs.push_back(std::move(run));
       }
     } else {
-      for (double dd : spec.delta_d) {
-        NonlinearResponse nl = nonlinear_response(p, state, rate, dd, contact, spec.fire);
+      for (double a : spec.amplitudes()) {
+        NonlinearResponse nl = nonlinear_response(p, state, source, a, contact, spec.fire);
         std::ostringstream where;
-        where << "perturb nonlinear (" << context << ", delta_d " << dd << ")";
+        where << "perturb nonlinear (" << context << ", " << (inflation ? "delta_d " : "force ") << a << ")";
         require_converged(nl.relax, spec.fire, where.str());
         ResponseRun run;
         run.method = method;
-        run.delta_d = dd;
-        run.force = force_scale * dd;
+        run.delta_d = inflation ? a : 0.0;
+        run.force = scale * a;
         run.displacement = std::move(nl.displacement);
         run.stress = std::move(nl.stress_change);
         run.iterations = nl.relax.iterations;
@@ -132,7 +145,7 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
 }
 
 void map_response(ResponseResult& result, const RelaxedPacking& rp, const ResponseSpec& spec) {
-  for (ResponseRun& run : result.runs) map_run(run, rp.packing, result.centre, spec, result.slab);
+  for (ResponseRun& run : result.runs) map_run(run, rp.packing, result, spec);
 }
 
 ResponseResult compute_response(const RelaxedPacking& rp, const ResponseSpec& spec, const std::string& context) {

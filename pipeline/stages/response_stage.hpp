@@ -1,13 +1,15 @@
 #pragma once
-// The perturb and stress stages: inflate the source, compute the response by the exact
-// linear solve and/or the paper's nonlinear re-relaxation, and map the stress change on the
-// face planes at each depth (PROTOCOL.md "Perturb", "Stress", "Profiles").
+// The perturb and stress stages: apply the source (an inflation, a point force or a force
+// dipole, kernels/response/source.hpp), compute the response by the exact linear solve and/or
+// the paper's nonlinear re-relaxation, and map the stress change on the face planes at each
+// depth (PROTOCOL.md "Perturb", "Stress", "Profiles").
 #include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
 
 #include "kernels/minimise/conjugate_gradient.hpp"
+#include "kernels/response/source.hpp"
 #include "kernels/stress/profiles.hpp"
 #include "kernels/stress/stress_maps.hpp"
 #include "stages/packing_stages.hpp"
@@ -18,9 +20,12 @@ enum class ResponseMethod { linear, nonlinear };
 std::string to_string(ResponseMethod m);
 
 struct ResponseSpec {
-  std::vector<double> delta_d{1e-4};           // source inflations, each in [1e-6, 5e-2]
+  SourceKind source = SourceKind::inflation;   // what perturbs the packing
+  std::vector<double> delta_d{1e-4};           // inflation: source inflations, each in [1e-6, 5e-2]
+  std::vector<double> force{1e-4};             // point, dipole: forces F, k d, each in [5e-7, 2.5e-2]
+  int axis = 2;                                // point, dipole: direction (0 x, 1 y, 2 z)
   std::vector<ResponseMethod> methods{ResponseMethod::linear};
-  double radius = 0;                           // 0: the single central particle
+  double radius = 0;                           // inflation: 0 the single central particle, else a region
   std::vector<double> depths{2.8284271247461903, 4.242640687119285, 7.0710678118654755};
   double pixel = 0.5;                          // map pixel, d
   double strip = 1.0;                          // central-cut strip width, d
@@ -32,6 +37,9 @@ struct ResponseSpec {
 
   // Throws std::invalid_argument naming the parameter; needs the packing for L.
   void validate(const Packing& p) const;
+  // The runs' amplitudes: delta_d for an inflation, force for the force sources.
+  const std::vector<double>& amplitudes() const { return source == SourceKind::inflation ? delta_d : force; }
+  SourceSpec source_spec() const { return {source, radius, axis}; }
 };
 
 // The slab thickness the spec asks for: slab if set, else a/2 (a = L/cells, one (001) layer)
@@ -41,15 +49,16 @@ double slab_for(const ResponseSpec& spec, const RelaxedPacking& rp);
 struct DepthMaps {
   double depth = 0;
   std::array<StressMap, 6> faces;   // +x, -x, +y, -y, +z, -z (all_faces order)
-  StressMap mean;                   // six-face mean
+  StressMap mean;                   // pooled map of the source's faces (six-face mean for an inflation)
   Profile1D cut;                    // central cut of the mean map, rescaled sigma h^2 / F
   Profile1D radial;                 // azimuthal mean of the mean map, rescaled
 };
 
 struct ResponseRun {
   ResponseMethod method = ResponseMethod::linear;
-  double delta_d = 0;
-  double force = 0;                      // F = k_n delta_d / 2 (inflation_force_scale; Hookean k delta_d / 2)
+  double delta_d = 0;                    // the inflation; 0 for the force sources
+  double force = 0;                      // F: k_n delta_d / 2 for an inflation (force_scale; Hookean
+                                         // k delta_d / 2), the force itself for the force sources
   std::vector<double> displacement;      // 3N, d
   std::vector<SymTensor> stress;         // N, per-particle stress change, k/d
   std::vector<DepthMaps> depths;
@@ -64,17 +73,21 @@ struct ResponseRun {
 };
 
 struct ResponseResult {
+  SourceKind source_kind = SourceKind::inflation;
+  int axis = 2;                       // point, dipole
   std::size_t centre = 0;             // the central source: nearest the box centre, not a rattler
-  std::vector<std::size_t> sources;   // all inflated particles (radius option), ascending
+  std::vector<std::size_t> sources;   // the source's particles (Source::particles)
+  Vec3 origin;                        // the maps' centre (Source::origin)
   double slab = 0;
-  std::vector<ResponseRun> runs;  // methods outer, delta_d inner
+  std::vector<ResponseRun> runs;  // methods outer, amplitudes inner
 };
 
-// The perturb stage: sources, then per method and delta_d the displacement and per-particle
-// stress change (runs without maps). Throws std::invalid_argument for bad parameters or an
+// The perturb stage: the source, then per method and amplitude the displacement and
+// per-particle stress change (runs without maps). Throws std::invalid_argument for bad parameters or an
 // unrelaxed packing, and ConvergenceError / SolverError naming `context` if a solve fails.
 ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spec, const std::string& context);
-// The stress stage: face maps, six-face means, side views and profiles of every run.
+// The stress stage: face maps, the pooled map of the source's equivalent faces (map_faces:
+// the six-face mean for an inflation), side views and profiles of every run.
 void map_response(ResponseResult& result, const RelaxedPacking& rp, const ResponseSpec& spec);
 // perturb_packing, then map_response.
 ResponseResult compute_response(const RelaxedPacking& rp, const ResponseSpec& spec, const std::string& context);

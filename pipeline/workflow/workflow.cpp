@@ -223,8 +223,32 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   const toml::table* perturb = r.section("perturb");
   w.respond = perturb != nullptr;
   if (perturb) {
-    r.only(*perturb, "perturb.", {"delta_d", "method", "radius", "cg_tol", "precondition", "f_tol"});
+    r.only(*perturb, "perturb.",
+           {"source", "delta_d", "force", "axis", "method", "radius", "cg_tol", "precondition", "f_tol"});
+    const std::string source = r.string(perturb, "perturb", "source", "inflation");
+    const std::string axis = r.string(perturb, "perturb", "axis", "z");
+    try {
+      rs.source = parse_source_kind(source);
+    } catch (const std::invalid_argument& e) {
+      r.fail(r.node(perturb, "source"), "perturb.source", e.what());
+    }
+    try {
+      rs.axis = parse_axis(axis);
+    } catch (const std::invalid_argument& e) {
+      r.fail(r.node(perturb, "axis"), "perturb.axis", e.what());
+    }
+    // Each kind of source has its own amplitude key: delta_d (and radius) for an inflation,
+    // force (and axis) for the force sources.
+    const bool inflation = rs.source == SourceKind::inflation;
+    for (const char* key : {"delta_d", "radius", "force", "axis"}) {
+      const bool inflation_key = std::string(key) == "delta_d" || std::string(key) == "radius";
+      if (r.node(perturb, key) && inflation_key != inflation)
+        r.fail(r.node(perturb, key), std::string("perturb.") + key,
+               std::string("applies to source = ") + (inflation_key ? "\"inflation\"" : "\"point\" or \"dipole\"") +
+                   ", not \"" + to_string(rs.source) + "\"");
+    }
     rs.delta_d = r.numbers(perturb, "perturb", "delta_d", {1e-4}, 1e-6, 5e-2, false);
+    rs.force = r.numbers(perturb, "perturb", "force", {1e-4}, 5e-7, 2.5e-2, false);
     const std::string method = r.string(perturb, "perturb", "method", "linear");
     if (method == "linear")
       rs.methods = {ResponseMethod::linear};

@@ -10,6 +10,7 @@ greenpack_add_test(test_kernels
   test_stress_maps.cpp
   test_profiles.cpp
   test_response.cpp
+  test_sources.cpp
   test_hessian.cpp
   test_generation.cpp
   LIBS greenpack_kernels)

@@ -11,18 +11,9 @@
 namespace gp {
 namespace {
 
-// A relaxed defected packing (n = 5, 10% vacancies): the state the response is taken at.
-template <class Law>
-const Packing& relaxed_defected() {
-  static const Packing p = [] {
-    const Packing lattice = make_fcc({5, 0.742});
-    Packing q = remove_sites(lattice, 50, 3, 0.742);
-    const FireResult r = minimise_fire(q, Law{1.0}, FireParams{});
-    EXPECT_TRUE(r.converged());
-    return q;
-  }();
-  return p;
-}
+using test::flatten;
+using test::rel_l2;
+using test::relaxed_defected;
 
 template <class Law>
 std::vector<double> forces_of(const Packing& p) {
@@ -31,21 +22,6 @@ std::vector<double> forces_of(const Packing& p) {
   std::vector<double> f(p.positions.size());
   compute_forces(p, nlist, Law{1.0}, f);
   return f;
-}
-
-double rel_l2(const std::vector<double>& a, const std::vector<double>& b) {
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    num += (a[i] - b[i]) * (a[i] - b[i]);
-    den += b[i] * b[i];
-  }
-  return std::sqrt(num / den);
-}
-
-std::vector<double> flatten(const std::vector<SymTensor>& t) {
-  std::vector<double> out;
-  for (const auto& s : t) out.insert(out.end(), s.begin(), s.end());
-  return out;
 }
 
 }  // namespace
@@ -161,8 +137,9 @@ TYPED_TEST(Stress, RateIsTheDerivativeOfTheStress) {
 
 TYPED_TEST(LinearResponseOf, SolvesTheEquilibriumEquation) {
   const Packing& p = relaxed_defected<TypeParam>();
-  const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
-  const gp::LinearResponse lr = linear_response(p, rate, TypeParam{1.0}, CgParams{});
+  const Source source = inflation_source(p, central_particle(p), source_particles(p, 0.0));
+  const std::vector<double>& rate = source.diameter_rate;
+  const gp::LinearResponse lr = linear_response(p, source, TypeParam{1.0}, CgParams{});
   ASSERT_TRUE(lr.solve.converged()) << lr.solve.describe(CgParams{});
   // The forces at x + delta u with inflated diameters vanish to O(delta^2).
   // delta_d where the contact network holds: at 1e-3 one weak contact of this packing opens.
@@ -179,13 +156,13 @@ TYPED_TEST(LinearResponseOf, SolvesTheEquilibriumEquation) {
 
 TYPED_TEST(LinearResponseOf, AgreesWithTheNonlinearRelaxationToOrderDeltaD) {
   const Packing& p = relaxed_defected<TypeParam>();
-  const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
-  const gp::LinearResponse lr = linear_response(p, rate, TypeParam{1.0}, CgParams{});
+  const Source source = inflation_source(p, central_particle(p), source_particles(p, 0.0));
+  const gp::LinearResponse lr = linear_response(p, source, TypeParam{1.0}, CgParams{});
   ASSERT_TRUE(lr.solve.converged());
   std::vector<double> errors;
   // delta_d where the contact network holds: at 1e-3 one weak contact of this packing opens.
   for (double dd : {1e-4, 1e-5}) {
-    const gp::NonlinearResponse nl = nonlinear_response(p, rate, dd, TypeParam{1.0}, FireParams{});
+    const gp::NonlinearResponse nl = nonlinear_response(p, source, dd, TypeParam{1.0}, FireParams{});
     ASSERT_TRUE(nl.relax.converged());
     EXPECT_EQ(nl.changes.broken, 0u);
     std::vector<double> linear = flatten(lr.stress_rate);
@@ -203,11 +180,11 @@ TYPED_TEST(LinearResponseOf, BitIdenticalForOneAndTwoThreads) {
   // 1900 particles: eight chunks for the fused CG reductions to split between threads.
   Packing p = remove_sites(make_fcc({8, 0.742}), 148, 5, 0.742);
   ASSERT_TRUE(minimise_fire(p, TypeParam{1.0}, FireParams{}).converged());
-  const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
+  const Source source = inflation_source(p, central_particle(p), source_particles(p, 0.0));
   for (bool precondition : {true, false}) {
     CgParams cg;
     cg.precondition = precondition;
-    auto solve = [&] { return linear_response(p, rate, TypeParam{1.0}, cg); };
+    auto solve = [&] { return linear_response(p, source, TypeParam{1.0}, cg); };
     const gp::LinearResponse one = test::with_threads(1, solve), two = test::with_threads(2, solve);
     ASSERT_TRUE(one.solve.converged());
     EXPECT_EQ(one.solve.iterations, two.solve.iterations);
@@ -220,8 +197,7 @@ TYPED_TEST(LinearResponseOf, BitIdenticalForOneAndTwoThreads) {
 TYPED_TEST(LinearResponseOf, PerfectCrystalRespectsCubicSymmetry) {
   const Packing p = make_fcc({6, 0.742});
   const std::size_t s = central_particle(p);
-  const auto rate = inflation_rate(p.size(), {s});
-  const gp::LinearResponse lr = linear_response(p, rate, TypeParam{1.0}, CgParams{});
+  const gp::LinearResponse lr = linear_response(p, inflation_source(p, s, {s}), TypeParam{1.0}, CgParams{});
   ASSERT_TRUE(lr.solve.converged());
   // The displacement field is odd under inversion through the source, and the stress is the
   // same at sites related by the cubic point group: compare each site with its image under
@@ -255,8 +231,8 @@ TEST(HookeanNonlinearResponse, PerfectCrystalContactChangesAsDocumented) {
   // (phi = 0.76, overlap 8e-3) nothing breaks even at 1e-2.
   auto broken = [](double phi, double dd) {
     const Packing p = make_fcc({5, phi});
-    const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
-    const NonlinearResponse nl = nonlinear_response(p, rate, dd, HookeanContact{1.0}, FireParams{});
+    const Source source = inflation_source(p, central_particle(p), source_particles(p, 0.0));
+    const NonlinearResponse nl = nonlinear_response(p, source, dd, HookeanContact{1.0}, FireParams{});
     EXPECT_TRUE(nl.relax.converged());
     EXPECT_GT(nl.max_displacement, 0.0);
     return nl.changes.broken;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <numbers>
@@ -292,6 +293,41 @@ TEST(StressMaps, UniformFieldStaysUniform) {
       if (!std::isnan(v)) {
         EXPECT_NEAR(v, 2.5, 1e-14);
       }
+  }
+}
+
+// An odd field, sigma_zz = z (relative to the source): the +z face at depth h reads h, the
+// -z face -h, and the pool of the two with the -z face's sign -1 (a point force's map_faces)
+// reads h again; with +1 (a dipole's) the two cancel. The six-face pool is the signed pool
+// of six_faces, to the bit.
+TEST(StressMaps, SignedPoolingFoldsAnOddField) {
+  const StressSample s = fcc_sample(6, [](const Vec3& r) { return SymTensor{0, 0, r.z, 0, 0, 0}; });
+  const double a = s.box.L / 6, h = 2 * a;
+  const MapGrid grid{0.5, a / 2, 0.0};
+  const SignedFace odd[2] = {{Face::pz, 1.0}, {Face::mz, -1.0}}, even[2] = {{Face::pz, 1.0}, {Face::mz, 1.0}};
+  const StressMap folded = pooled_face_map(s, odd, h, grid), cancelled = pooled_face_map(s, even, h, grid);
+  std::size_t filled = 0;
+  for (std::size_t k = 0; k < folded.value.size(); ++k) {
+    if (std::isnan(folded.value[k])) continue;
+    ++filled;
+    EXPECT_NEAR(folded.value[k], h, 1e-12) << k;
+    EXPECT_NEAR(cancelled.value[k], 0.0, 1e-12) << k;
+  }
+  EXPECT_GT(filled, folded.value.size() / 4);
+  const StressMap six = six_face_mean(s, h, grid), pooled = pooled_face_map(s, six_faces, h, grid);
+  EXPECT_EQ(std::memcmp(six.value.data(), pooled.value.data(), six.value.size() * sizeof(double)), 0);
+  // The side view: the -z face's depths are -z, so the odd pool reads the depth in every row
+  // but the rows that reach the layer at L/2, where the field z is not periodic (its sign
+  // there is the minimum image's round-off).
+  const StressMap side = pooled_side_view(s, odd, grid);
+  for (std::size_t j = 0; j < side.nv; ++j) {
+    if (std::abs(side.v_centre(j)) + side.pixel / 2 > s.box.L / 2 - a / 4) continue;
+    for (std::size_t i = 0; i < side.nu; ++i) {
+      const double v = side.value[j * side.nu + i];
+      if (!std::isnan(v)) {
+        EXPECT_NEAR(v, side.v_centre(j), side.pixel / 2 + 1e-12) << i << "," << j;
+      }
+    }
   }
 }
 

@@ -1,6 +1,9 @@
 #pragma once
 // Shared fixtures for kernel tests: small packings and an independent O(N^2) reference.
+#include <gtest/gtest.h>
 #include <tbb/global_control.h>
+
+#include <cmath>
 
 #include <stdexcept>
 #include <string>
@@ -8,6 +11,7 @@
 
 #include "kernels/generation/generation.hpp"
 #include "kernels/generation/lattice.hpp"
+#include "kernels/minimise/fire.hpp"
 #include "kernels/core/random.hpp"
 #include "law_truth.hpp"
 
@@ -18,6 +22,34 @@ inline Packing jittered_fcc(int cells, double phi, double amplitude, std::uint64
   Packing p = make_fcc({cells, phi});
   jitter_positions(p, amplitude / 2, seed);
   return p;
+}
+
+// A relaxed defected packing (n = 5, 10% vacancies): the state responses are taken at.
+template <class Law>
+const Packing& relaxed_defected() {
+  static const Packing p = [] {
+    Packing q = remove_sites(make_fcc({5, 0.742}), 50, 3, 0.742);
+    EXPECT_TRUE(minimise_fire(q, Law{1.0}, FireParams{}).converged());
+    return q;
+  }();
+  return p;
+}
+
+// |a - b| / |b| in the Euclidean norm.
+inline double rel_l2(const std::vector<double>& a, const std::vector<double>& b) {
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    num += (a[i] - b[i]) * (a[i] - b[i]);
+    den += b[i] * b[i];
+  }
+  return std::sqrt(num / den);
+}
+
+// Per-particle tensors as one vector, six components each.
+inline std::vector<double> flatten(const std::vector<SymTensor>& t) {
+  std::vector<double> out;
+  for (const auto& s : t) out.insert(out.end(), s.begin(), s.end());
+  return out;
 }
 
 // Energy by brute force over all pairs with the minimum image: the truth the kernels are

@@ -74,8 +74,8 @@ TEST(ResponseStage, SharedStateGivesTheBitsOfSeparateCalls) {
   ASSERT_EQ(r.runs.size(), 4u);
   const Packing& p = small_c().packing;
   const HookeanContact contact{small_c().spec.k};
-  const auto rate = inflation_rate(p.size(), r.sources);
-  const LinearResponse lr = linear_response(p, rate, contact, spec.cg);
+  const Source source = inflation_source(p, r.centre, r.sources);
+  const LinearResponse lr = linear_response(p, source, contact, spec.cg);
   for (std::size_t k = 0; k < 2; ++k) {
     const double dd = spec.delta_d[k];
     const ResponseRun& linear = r.runs[k];
@@ -83,7 +83,7 @@ TEST(ResponseStage, SharedStateGivesTheBitsOfSeparateCalls) {
       ASSERT_EQ(linear.displacement[c], lr.displacement_rate[c] * dd) << c;
     for (std::size_t i = 0; i < p.size(); ++i)
       for (int c = 0; c < 6; ++c) ASSERT_EQ(linear.stress[i][c], dd * lr.stress_rate[i][c]) << i;
-    const NonlinearResponse nl = nonlinear_response(p, rate, dd, contact, spec.fire);
+    const NonlinearResponse nl = nonlinear_response(p, source, dd, contact, spec.fire);
     const ResponseRun& nonlinear = r.runs[2 + k];
     EXPECT_EQ(nonlinear.displacement, nl.displacement);
     for (std::size_t i = 0; i < p.size(); ++i) ASSERT_EQ(nonlinear.stress[i], nl.stress_change[i]) << i;

@@ -97,6 +97,30 @@ TEST(Workflow, TheContactLawIsAPackingKey) {
   EXPECT_NE(error_for("phi = 0.742", "phi = 0.742\nlaw = 2").find("packing.law: must be a string"), std::string::npos);
 }
 
+TEST(Workflow, TheSourceIsAPerturbKey) {
+  const Workflow inflation = parse_workflow_text(valid, "w.toml");
+  EXPECT_EQ(inflation.response.source, SourceKind::inflation);
+  const std::string point = error_for("delta_d = [1e-4, 1e-3]", "source = \"point\"\nforce = [2e-4]\naxis = \"x\"");
+  EXPECT_EQ(point, "no error");
+  std::string text = valid;
+  text.replace(text.find("delta_d = [1e-4, 1e-3]"), 22, "source = \"dipole\"\nforce = [2e-4]\naxis = \"x\"");
+  const Workflow dipole = parse_workflow_text(text, "w.toml");
+  EXPECT_EQ(dipole.response.source, SourceKind::dipole);
+  EXPECT_EQ(dipole.response.force, std::vector<double>{2e-4});
+  EXPECT_EQ(dipole.response.axis, 0);
+  EXPECT_NE(error_for("delta_d = [1e-4, 1e-3]", "source = \"monopole\"").find("w.toml:10:10: perturb.source: source \"monopole\" must be one of"),
+            std::string::npos);
+  EXPECT_NE(error_for("delta_d = [1e-4, 1e-3]", "source = \"point\"\naxis = \"w\"").find("perturb.axis"),
+            std::string::npos);
+  // Each source takes its own amplitude: delta_d with a point force is refused, and force
+  // with an inflation.
+  EXPECT_NE(error_for("delta_d = [1e-4, 1e-3]", "source = \"point\"\ndelta_d = [1e-4]").find("perturb.delta_d: applies to"),
+            std::string::npos);
+  EXPECT_NE(error_for("delta_d = [1e-4, 1e-3]", "force = [1e-4]").find("perturb.force: applies to"), std::string::npos);
+  EXPECT_NE(error_for("delta_d = [1e-4, 1e-3]", "source = \"point\"\nforce = [1.0]").find("perturb.force"),
+            std::string::npos);
+}
+
 TEST(Workflow, OverridesReplaceValuesAndAreValidated) {
   const Workflow w = parse_workflow_text(valid, "w.toml", {"packing.cells=8", "ensemble.realisations=1",
                                                            "stress.depths=[2.5]", "relax.f_tol=1e-12"});
