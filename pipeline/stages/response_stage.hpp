@@ -21,8 +21,8 @@ std::string to_string(ResponseMethod m);
 
 struct ResponseSpec {
   SourceKind source = SourceKind::inflation;   // what perturbs the packing
-  std::vector<double> delta_d{1e-4};           // inflation: source inflations, each in [1e-6, 5e-2]
-  std::vector<double> force{1e-4};             // point, dipole: forces F, k d, each in [5e-7, 2.5e-2]
+  std::vector<double> delta_d{1e-4};           // inflation: source inflations, d
+  std::vector<double> force{1e-4};             // point, dipole: forces F, k d
   int axis = 2;                                // point, dipole: direction (0 x, 1 y, 2 z)
   std::vector<ResponseMethod> methods{ResponseMethod::linear};
   double radius = 0;                           // inflation: 0 the single central particle, else a region
@@ -34,9 +34,9 @@ struct ResponseSpec {
   double radial_bin = 0.5;                     // azimuthal-mean bin, d
   CgParams cg;                                 // linear solve
   FireParams fire;                             // nonlinear relaxation (its f_tol as the packing's)
+  // Ranges are the parameter table's (workflow/parameters.hpp), checked where the values are
+  // read (those relative to L against the packing's box); the kernels guard what they need.
 
-  // Throws std::invalid_argument naming the parameter; needs the packing for L.
-  void validate(const Packing& p) const;
   // The runs' amplitudes: delta_d for an inflation, force for the force sources.
   const std::vector<double>& amplitudes() const { return source == SourceKind::inflation ? delta_d : force; }
   SourceSpec source_spec() const { return {source, radius, axis}; }
@@ -83,8 +83,9 @@ struct ResponseResult {
 };
 
 // The perturb stage: the source, then per method and amplitude the displacement and
-// per-particle stress change (runs without maps). Throws std::invalid_argument for bad parameters or an
-// unrelaxed packing, and ConvergenceError / SolverError naming `context` if a solve fails.
+// per-particle stress change (runs without maps). Throws std::invalid_argument for an
+// unrelaxed packing or a source that cannot be placed, and ConvergenceError / SolverError
+// naming `context` if a solve fails.
 ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spec, const std::string& context);
 // The stress stage: face maps, the pooled map of the source's equivalent faces (map_faces:
 // the six-face mean for an inflation), side views and profiles of every run.

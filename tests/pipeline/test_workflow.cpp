@@ -75,9 +75,11 @@ TEST(Workflow, ErrorsNameFileLineAndKey) {
             std::string::npos);
   EXPECT_NE(error_for("delta_d = [1e-4, 1e-3]", "delta_d = [1e-4, -1]").find("perturb.delta_d[1]"), std::string::npos);
   EXPECT_NE(error_for("C2 = 54", "C2 = 864").find("packing.configs.C2"), std::string::npos);
-  EXPECT_NE(error_for("depths = [2.0, 3.0]", "depths = [2.0, 9.0]").find("exceeds L/2"), std::string::npos);
+  EXPECT_NE(error_for("depths = [2.0, 3.0]", "depths = [2.0, 9.0]").find("stress.depths[1]: = 9 must lie in (0, L/2 = "),
+            std::string::npos);
   EXPECT_NE(error_for("method = \"both\"", "method = \"fast\"").find("perturb.method"), std::string::npos);
-  EXPECT_NE(error_for("[\"maps\", \"profiles\"]", "[\"mpas\"]").find("unknown figure 'mpas'"), std::string::npos);
+  EXPECT_NE(error_for("[\"maps\", \"profiles\"]", "[\"mpas\"]").find("output.figures[0]: = \"mpas\" must be one of"),
+            std::string::npos);
   EXPECT_NE(error_for("name = \"t\"", "").find("name: missing"), std::string::npos);
   // Malformed TOML.
   EXPECT_EQ(error_for("[stress]", "[stress").rfind("w.toml:12:", 0), 0u) << error_for("[stress]", "[stress");
@@ -93,7 +95,7 @@ TEST(Workflow, TheContactLawIsAPackingKey) {
   EXPECT_EQ(parse_workflow_text(valid, "w.toml").packing.law, "hooke");
   EXPECT_EQ(parse_workflow_text(valid, "w.toml", {"packing.law=\"hertz\""}).packing.law, "hertz");
   EXPECT_EQ(error_for("phi = 0.742", "phi = 0.742\nlaw = \"hertzian\""),
-            "w.toml:5:7: packing.law: contact law \"hertzian\" must be one of \"hooke\", \"hertz\"");
+            "w.toml:5:7: packing.law: = \"hertzian\" must be one of \"hooke\", \"hertz\"");
   EXPECT_NE(error_for("phi = 0.742", "phi = 0.742\nlaw = 2").find("packing.law: must be a string"), std::string::npos);
 }
 
@@ -108,7 +110,7 @@ TEST(Workflow, TheSourceIsAPerturbKey) {
   EXPECT_EQ(dipole.response.source, SourceKind::dipole);
   EXPECT_EQ(dipole.response.force, std::vector<double>{2e-4});
   EXPECT_EQ(dipole.response.axis, 0);
-  EXPECT_NE(error_for("delta_d = [1e-4, 1e-3]", "source = \"monopole\"").find("w.toml:10:10: perturb.source: source \"monopole\" must be one of"),
+  EXPECT_NE(error_for("delta_d = [1e-4, 1e-3]", "source = \"monopole\"").find("w.toml:10:10: perturb.source: = \"monopole\" must be one of \"inflation\", \"point\", \"dipole\""),
             std::string::npos);
   EXPECT_NE(error_for("delta_d = [1e-4, 1e-3]", "source = \"point\"\naxis = \"w\"").find("perturb.axis"),
             std::string::npos);
