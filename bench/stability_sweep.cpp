@@ -1,4 +1,4 @@
-// Numerical stability of the relax and response stages over the parameter space (issue 8):
+// Numerical stability of the relax and response stages over the parameter space:
 // k over five orders of magnitude, phi - phi_fcc over three, delta_d from 1e-6 to 1e-2.
 // For each case: converged or not (with the message), NaNs, FIRE iterations, z, and the
 // rescaled central cut sigma h^2 / F at one depth compared with the k = 1, phi = 0.742
@@ -9,7 +9,7 @@
 //
 // Exit 0 unless a case other than the deliberate "unscaled f_tol at k = 1e3" row fails.
 //
-// The f_tol of PROTOCOL.md is absolute (1e-13 k d at k = 1); every case here uses
+// The f_tol of docs/protocol.md is absolute (1e-13 k d at k = 1); every case here uses
 // f_tol = 1e-13 k, except the rows marked "unscaled", which keep 1e-13 to show what happens.
 #include <cmath>
 #include <cstdio>
@@ -321,21 +321,20 @@ int main(int argc, char** argv) {
   if (!cfg.plot.empty() && plot_x.size() >= 2) {
     gp::render::LinePlot plot;
     plot.title = "Nonlinear against linear response, rescaled central cut at h = 3 sqrt2";
-    plot.x_label = "delta_d (d)";
-    plot.y_label = "relative L2 difference";
+    plot.x = {"δd", "d"};
+    plot.y = {"relative L2 difference", "", true};
     plot.log_x = plot.log_y = true;
-    plot.y_range = std::make_pair(1e-7, 1.0);  // leaves the upper right free for the legend
     gp::render::Series data;
     data.label = "nonlinear vs linear (cells 8, M 125)";
     data.x = plot_x;
     data.y = plot_y;
-    data.marker = gp::render::Marker::circle;
+    data.style.marker = gp::render::Marker::circle;
     plot.series.push_back(data);
     // Guide line: slope 1 through the delta_d = 1e-3 point.
     gp::render::Series guide;
     guide.label = "slope 1";
-    guide.dashed = true;
-    guide.colour = {200, 0, 0};
+    guide.style = {{200, 0, 0}, gp::render::Marker::none, false, gp::render::LineStyle::dashed};
+    guide.data = false;
     double anchor = NAN;
     for (std::size_t i = 0; i < plot_x.size(); ++i)
       if (plot_x[i] == 1e-3) anchor = plot_y[i];
@@ -343,8 +342,7 @@ int main(int argc, char** argv) {
       for (double x : plot_x) { guide.x.push_back(x); guide.y.push_back(anchor * x / 1e-3); }
       plot.series.push_back(guide);
     }
-    plot.text = {{"Software", "greenpack bench/stability_sweep"}};
-    gp::render::write_line_plot(cfg.plot, plot);
+    gp::render::write_line_plot_png(cfg.plot, plot, {{"Software", "greenpack bench/stability_sweep"}});
     std::printf("\nplot written to %s\n", cfg.plot.c_str());
   }
   std::printf("\ntotal %.1f s\n", seconds_since(t_start));

@@ -1,5 +1,5 @@
 #pragma once
-// Contact network statistics of a packing (PROTOCOL.md "Packings" 4).
+// Contact network statistics of a packing (docs/protocol.md "Packings" 4).
 //
 // Two particles are in contact when r_ij < d_ij (the law's contact distance; the test is
 // for_each_contact's, contact_loop.hpp). Rattlers are found iteratively: a particle

@@ -1,5 +1,5 @@
 #pragma once
-// The one-sided Hookean contact (PROTOCOL.md "Interaction"), a contact law of the seam in
+// The one-sided Hookean contact (docs/protocol.md "Interaction"), a contact law of the seam in
 // contact_law.hpp.
 //
 // Units: k in k (force per length), lengths in d, forces in k d, energies in k d^2.

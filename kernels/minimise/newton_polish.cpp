@@ -84,7 +84,8 @@ void NewtonParams::validate() const {
 }
 
 NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const ContactLaw& law, double f_tol,
-                           double max_force, const NewtonParams& params, std::span<const double> external) {
+                           double max_force, const NewtonParams& params, std::span<const double> external,
+                           const CancelFlag* cancel) {
   params.validate();
   NewtonResult out;
   out.max_force = max_force;
@@ -96,6 +97,11 @@ NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const ContactLaw& l
       out.stopped = "Newton step limit";
       break;
     }
+    if (cancel_requested(cancel)) {
+      out.cancelled = true;
+      out.stopped = "cancelled";
+      break;
+    }
     const ContactNetwork network = contact_network(p, nlist, law);
     const HessianOperator h(p, nlist, law, network.non_rattlers());
     with_law(law, [&](const auto& l) { remove_rattler_contacts(p, nlist, l, network, f); });
@@ -103,9 +109,15 @@ NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const ContactLaw& l
     // last step, and a looser solve costs fewer iterations while the quadratic term dominates.
     CgParams cg;
     cg.rel_tol = std::clamp(0.3 * f_tol / out.max_force, params.min_cg_tol, 0.1);
+    cg.cancel = cancel;
     std::fill(dx.begin(), dx.end(), 0.0);
     const CgResult solve = solve_cg(h, f, dx, cg);
     out.cg_iterations += solve.iterations;
+    if (solve.status == CgStatus::cancelled) {  // p is unchanged: the step was not taken
+      out.cancelled = true;
+      out.stopped = "cancelled";
+      break;
+    }
     if (solve.status == CgStatus::breakdown) {
       out.stopped = "CG broke down (the Hessian is not positive on the contacts)";
       break;

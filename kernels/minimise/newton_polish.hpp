@@ -16,6 +16,7 @@
 #include <string>
 
 #include "kernels/interaction/contact_law.hpp"
+#include "kernels/minimise/cancellation.hpp"
 #include "kernels/neighbours/neighbour_list.hpp"
 #include "kernels/core/packing.hpp"
 
@@ -36,6 +37,7 @@ struct NewtonResult {
   std::size_t rejected = 0;        // steps tried and undone (0 or 1)
   std::size_t cg_iterations = 0;   // over all steps, kept or not
   double max_force = 0;            // at the returned positions, k d
+  bool cancelled = false;          // `cancel` was set (p holds the steps kept before)
   std::string stopped;             // why it handed back, when it did not converge
 };
 
@@ -43,7 +45,9 @@ struct NewtonResult {
 // max|F| < f_tol, a step fails to decrease it enough, or max_steps. p keeps only the kept
 // steps; nlist stays valid for p (it is updated or rebuilt as the positions move).
 // `external`: constant forces (3N, k d) added to the contact forces, as in minimise_fire.
+// `cancel` (cancellation.hpp) is read before each step and by the CG solves.
 NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const ContactLaw& law, double f_tol,
-                           double max_force, const NewtonParams& params, std::span<const double> external = {});
+                           double max_force, const NewtonParams& params, std::span<const double> external = {},
+                           const CancelFlag* cancel = nullptr);
 
 }  // namespace gp

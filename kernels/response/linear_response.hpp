@@ -1,5 +1,5 @@
 #pragma once
-// Exact linear response (PROTOCOL.md "Perturb", beyond the paper): at the relaxed state solve
+// Exact linear response (docs/protocol.md "Perturb", beyond the paper): at the relaxed state solve
 // H u = g for the displacement per unit of the source's amplitude, with rattlers excluded and
 // translations projected out, then the first-order stress change. g is the first-order force
 // change at fixed positions, source_force(diameter_rate) + load (source.hpp). Being linear,

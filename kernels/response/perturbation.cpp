@@ -38,6 +38,46 @@ ContactChanges contact_changes(const Packing& before, const NeighbourList& befor
   });
 }
 
+namespace {
+
+// linear_contact_changes for one law. Every pair of the list counts, near misses included, so
+// the loop is over the rows with the one pair set-up (contact_loop.hpp), not over contacts.
+template <ContactEvaluator Law>
+ContactChanges linear_contact_changes_for(const Packing& p, const NeighbourList& nlist, std::span<const double> u,
+                                          std::span<const double> diameter_rate, const std::vector<bool>& active,
+                                          double delta_d) {
+  ContactChanges out;
+  const FastImage image(p.box.L);
+  const double* x = p.positions.data();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t j : nlist.neighbours(i)) {
+      if (j <= i || !active[i] || !active[j]) continue;
+      const PairSetup<double> s = pair_setup<Law>(image, x[3 * i], x[3 * i + 1], x[3 * i + 2], p.diameters[i],
+                                                  x[3 * j], x[3 * j + 1], x[3 * j + 2], p.diameters[j]);
+      const Vec3 rij{s.x, s.y, s.z};
+      const double r = std::sqrt(s.r2);
+      const double overlap = s.dij - r;
+      // d(overlap) = d d_ij - n . (u_j - u_i), per unit amplitude.
+      const double rate =
+          Law::contact_distance(diameter_rate[i], diameter_rate[j]) - dot(rij, load3(u, j) - load3(u, i)) / r;
+      const double after = overlap + delta_d * rate;
+      out.broken += overlap > 0 && !(after > 0);
+      out.made += !(overlap > 0) && after > 0;
+    }
+  return out;
+}
+
+}  // namespace
+
+ContactChanges linear_contact_changes(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                                      std::span<const double> u, std::span<const double> diameter_rate,
+                                      const std::vector<bool>& active, double delta_d) {
+  return with_law(law, [&](const auto& l) {
+    using Law = std::decay_t<decltype(l)>;
+    return linear_contact_changes_for<Law>(p, nlist, u, diameter_rate, active, delta_d);
+  });
+}
+
 NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState& state, const Source& source,
                                      double amplitude, const ContactLaw& law, const FireParams& fire) {
   if (!(amplitude > 0 && std::isfinite(amplitude))) throw std::invalid_argument("source amplitude must be positive");

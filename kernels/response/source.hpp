@@ -10,7 +10,7 @@
 // (linear_response.hpp), and the re-relaxation grows the diameters by a diameter_rate and adds
 // a load to the contact forces (perturbation.hpp). Kinds (docs/response.md, "Sources"):
 //   inflation  the central particle, or every particle within `radius` of it, grows by delta_d
-//              (PROTOCOL.md "Perturb").
+//              (docs/protocol.md "Perturb").
 //   point      a force F along the axis e on the central particle s, balanced by -F e/(N_nr - 1)
 //              on every other non-rattler, so that the periodic box stays in equilibrium: the
 //              Green's function proper.
@@ -71,7 +71,7 @@ std::vector<SignedFace> map_faces(SourceKind kind, int axis);
 // The force scale F per unit amplitude, which normalises the rescaled profiles: for an
 // inflation the first-order force change of a contact of the centre, k_n / 2, with k_n the
 // law's stiffness at the mean overlap of the centre's contacts (Hookean: k/2, so F = k delta_d / 2
-// as in PROTOCOL.md); 1 for the force sources (F is their amplitude). Throws
+// as in docs/protocol.md); 1 for the force sources (F is their amplitude). Throws
 // std::invalid_argument if an inflated centre has no contact.
 double force_scale(const Packing& p, const ResponseState& state, const ContactLaw& law, const Source& source);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Face maps and side views of a per-particle stress field about a source (PROTOCOL.md
+// Face maps and side views of a per-particle stress field about a source (docs/protocol.md
 // "Stress"; exact conventions in docs/maps.md).
 //
 // Units: lengths in d, stress in k/d, weights in d^3 (particle volumes). Every map is a
@@ -39,10 +39,12 @@ struct StressSample {
   Vec3 source;                    // source position x_s
 };
 
-// pi d_i^3 / 6 for each diameter: the volume weighting of PROTOCOL.md.
+// pi d_i^3 / 6 for each diameter: the volume weighting of docs/protocol.md.
 std::vector<double> volume_weights(const std::vector<double>& diameters);
 
 enum class Face { px, mx, py, my, pz, mz };  // +x, -x, +y, -y, +z, -z
+// The face's depth axis n: 0 x, 1 y, 2 z.
+constexpr std::size_t face_axis(Face f) { return static_cast<std::size_t>(f) / 2; }
 inline constexpr Face all_faces[6] = {Face::px, Face::mx, Face::py, Face::my, Face::pz, Face::mz};
 
 // A face and the sign its values enter a pooled map with: -1 folds the face onto the others
@@ -101,17 +103,36 @@ StressMap six_face_mean(const StressSample& sample, double depth, const MapGrid&
 StressMap pooled_face_map(const StressSample& sample, std::span<const SignedFace> faces, double depth,
                           const MapGrid& grid);
 
+// The horizontal axis of a side view: the face's u or v.
+enum class SideAxis { u, v };
+
+// The particles a map draws from, one by one, at their true in-plane positions rather than
+// binned: for per-particle renderings of the same slabs and for the true-position profiles
+// (profiles.hpp), so that maps, pictures and profiles see exactly the same particles.
+// `index` into the sample, (u, v) as above (d, minimum image), `offset` the periodic distance
+// of the centre from the map's plane (face slab: s r_n - h; side slab: the coordinate across
+// the slab), `weight` the sample's weight (d^3), `sigma` = sigma^{ee} (k/d).
+struct SlabParticle {
+  std::size_t index = 0;
+  double u = 0, v = 0, offset = 0, weight = 0, sigma = 0;
+};
+// The particles face_map bins for the same face, depth and slab, in index order.
+std::vector<SlabParticle> face_slab(const StressSample& sample, Face face, double depth, double slab);
+// The particles side_view bins for the same face, axis and slab, in index order, with
+// u = the horizontal coordinate and v = the depth s r_n.
+std::vector<SlabParticle> side_slab(const StressSample& sample, Face face, SideAxis horizontal, double slab);
+
 // Side view of one face: the slab |(other in-plane coordinate)| < slab/2 through the source,
 // horizontal coordinate = the face's u (SideAxis::u) or v (SideAxis::v), rows = depth s r_n
 // centred at 0, p, ..., K p (K as above; row 0 holds depths in [-p/2, p/2)). Value sigma^{ee}
 // with e the face direction (the depth axis). first_v = 0.
-enum class SideAxis { u, v };
 StressMap side_view(const StressSample& sample, Face face, SideAxis horizontal, const MapGrid& grid);
 
-// PROTOCOL's side view: the 12 orientations (6 faces x 2 horizontal axes) pooled as in
+// docs/protocol.md's side view: the 12 orientations (6 faces x 2 horizontal axes) pooled as in
 // six_face_mean.
 StressMap side_view(const StressSample& sample, const MapGrid& grid);
 // The side views of the given faces (both horizontal axes of each) pooled with their signs.
 StressMap pooled_side_view(const StressSample& sample, std::span<const SignedFace> faces, const MapGrid& grid);
+
 
 }  // namespace gp

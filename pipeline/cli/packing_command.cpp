@@ -7,7 +7,9 @@
 #include "cli/common_options.hpp"
 #include "cli/parameter_flags.hpp"
 #include "cli/report.hpp"
+#include "io/output_path.hpp"
 #include "io/packing_file.hpp"
+#include "run/interrupt.hpp"
 
 namespace gp::cli {
 namespace {
@@ -52,7 +54,9 @@ void run(const PackingOptions& o) {
   o.flags->apply(w, *accuracy_preset(w.accuracy), box);  // cells first: --remove's bound is N
   box.sites = w.packing.sites();
   o.flags->apply(w, *accuracy_preset(w.accuracy), box);
-  const PackingSpec& spec = w.packing;
+  if (!o.out.empty()) io::check_output_path(o.out, {});
+  PackingSpec spec = w.packing;
+  spec.fire.cancel = &interrupt_flag();
   const std::string context = "cells " + std::to_string(spec.cells) + ", remove " + std::to_string(spec.remove) +
                               ", seed " + std::to_string(spec.seed);
   const RelaxedPacking rp = make_relaxed_packing(spec, context);

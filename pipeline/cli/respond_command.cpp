@@ -9,9 +9,12 @@
 #include "cli/common_options.hpp"
 #include "cli/parameter_flags.hpp"
 #include "cli/report.hpp"
+#include "io/output_path.hpp"
 #include "io/packing_file.hpp"
 #include "io/response_file.hpp"
+#include "results/results_json.hpp"
 #include "run/ensemble.hpp"
+#include "run/interrupt.hpp"
 #include "workflow/derived_sizes.hpp"
 #include "workflow/tolerances.hpp"
 
@@ -21,31 +24,33 @@ namespace {
 struct RespondOptions {
   std::string packing;
   std::string out;
+  bool relax = false;  // relax the packing (to its f_tol, or a tighter --f-tol) before the response
   bool json = false;
   std::unique_ptr<ParameterFlags> flags;  // the response parameters (workflow/parameters.hpp)
 };
 
-nlohmann::json peaks_json(const Profile1D& cut) {
-  const CutFeatures f = cut_features(cut);
-  nlohmann::json j = {{"shape", f.shape}};
-  if (f.shape == "undetermined") {
-    j["error"] = f.note;
-    return j;
+// A depth of one run: its background, the headline cut's features and, per coarse-graining
+// width, the shape and widths (the sensitivity of the verdict to w).
+nlohmann::json depth_json(const DepthMaps& d, double force, Baseline baseline) {
+  nlohmann::json widths = nlohmann::json::array();
+  for (const WidthProfiles& wp : d.widths) {
+    const CutFeatures f = cut_features(d, wp.cut, force, baseline);
+    widths.push_back({{"width", wp.width},
+                      {"shape", f.shape.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.shape)},
+                      {"W", json_number(f.width)},
+                      {"delta_r_peak", json_number(f.delta_r_peak)}});
   }
-  nlohmann::json peaks = nlohmann::json::array();
-  for (std::size_t i = 0; i < f.peak_x.size(); ++i)
-    peaks.push_back({{"x", f.peak_x[i]}, {"height", f.peak_height[i]}, {"fwhm", f.peak_fwhm[i]}});
-  j["peaks"] = peaks;
-  j["W"] = f.width;
-  if (f.shape == "double") j["delta_r_peak"] = f.delta_r_peak;
-  return j;
+  return {{"depth", d.depth},
+          {"background", d.background},
+          {"central_cut", features_json(cut_features(d, d.cut, force, baseline))},
+          {"coarse_graining", widths}};
 }
 
-nlohmann::json summary_json(const ResponseResult& r, const std::string& law, const std::string& out) {
+nlohmann::json summary_json(const ResponseResult& r, const std::string& law, const std::string& out, Baseline baseline) {
   nlohmann::json runs = nlohmann::json::array();
   for (const ResponseRun& run : r.runs) {
     nlohmann::json depths = nlohmann::json::array();
-    for (const DepthMaps& d : run.depths) depths.push_back({{"depth", d.depth}, {"central_cut", peaks_json(d.cut)}});
+    for (const DepthMaps& d : run.depths) depths.push_back(depth_json(d, run.force, baseline));
     runs.push_back({{"method", to_string(run.method)},
                     {"delta_d", run.delta_d},
                     {"F", run.force},
@@ -55,6 +60,9 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& law, con
                     {"contacts_broken", run.contacts_broken},
                     {"contacts_made", run.contacts_made},
                     {"max_displacement", run.max_displacement},
+                    {"sum_rule", sum_rule_json(run.sum_rule)},
+                    {"linear_difference", json_number(run.linear_difference)},
+                    {"nonlinear_regime", outside_linear_regime(run)},
                     {"depths", depths}});
   }
   return {{"law", law},        {"source_kind", to_string(r.source_kind)}, {"axis", axis_name(r.axis)},
@@ -62,8 +70,21 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& law, con
           {"runs", runs},       {"out", out}};
 }
 
+// --relax: the packing is relaxed with FIRE to `target`'s f_tol unless it meets it already.
+void relax_first(RelaxedPacking& rp, const PackingSpec& target, const std::string& path) {
+  const double before = rp.relax.final.max_force;
+  if (before < target.fire.f_tol) return;
+  PackingSpec spec = target;
+  spec.fire.cancel = &interrupt_flag();
+  rp = relax_packing(std::move(rp.packing), spec, path + ", --relax");
+  std::cerr << "greenpack: relaxed " << path << " first (--relax): max|F| " << before << " -> "
+            << rp.relax.final.max_force << " in " << rp.relax.iterations << " FIRE steps\n";
+}
+
 void run(RespondOptions& o) {
-  const RelaxedPacking rp = io::read_packing_file(o.packing);
+  if (!o.out.empty()) io::check_output_path(o.out, {o.packing});
+  // Without --relax, a packing out of equilibrium at its own f_tol is refused (FileError, exit 2).
+  RelaxedPacking rp = io::read_packing_file(o.packing, {.require_equilibrium = !o.relax});
   // The response parameters by the rules of a workflow's (workflows/README.md): flags as given,
   // the others from the preset (--accuracy, default "default") or their defaults, ranges
   // relative to this packing's box, the re-relaxation tolerance by the one rule of `run`.
@@ -82,16 +103,21 @@ void run(RespondOptions& o) {
     if (o.flags->value(key))
       if (const std::string problem = source_key_problem(key, w.response.source); !problem.empty())
         o.flags->origin(key).fail(problem);
-  w.response.fire = rp.spec.fire;
-  w.response.fire.skin = std::get<double>(default_value(*find_parameter("relax.skin"), preset));
   ToleranceInputs tolerances{std::nullopt, o.flags->origin("perturb.f_tol"), {o.packing, "f_tol"}, "the packing's f_tol"};
   if (const auto f = o.flags->value("perturb.f_tol")) tolerances.rerelax = std::get<double>(*f);
+  // --relax relaxes the packing to a tighter --f-tol too, which then is the packing's f_tol.
+  if (o.relax && tolerances.rerelax) w.packing.fire.f_tol = std::min(w.packing.fire.f_tol, *tolerances.rerelax);
+  w.response.fire = w.packing.fire;
+  w.response.fire.skin = std::get<double>(default_value(*find_parameter("relax.skin"), preset));
   resolve_response_tolerances(w, preset, tolerances);
   check_response_sizes(w.response, {rp.packing.box.L}, [&](std::string_view key) { return o.flags->origin(key); });
-  const ResponseSpec& spec = w.response;
+  if (o.relax) relax_first(rp, w.packing, o.packing);
+  ResponseSpec& spec = w.response;
+  spec.fire.cancel = &interrupt_flag();
+  spec.cg.cancel = &interrupt_flag();
   const ResponseResult result = compute_response(rp, spec, o.packing);
   if (!o.out.empty()) io::write_response_file(o.out, result, spec, rp, o.packing);
-  const nlohmann::json j = summary_json(result, rp.spec.law, o.out);
+  const nlohmann::json j = summary_json(result, rp.spec.law, o.out, w.analysis.baseline);
   if (o.json) {
     std::cout << j.dump() << '\n';
     return;
@@ -113,6 +139,9 @@ void add_respond_command(CLI::App& app) {
   cmd->add_option("packing", o->packing, "Packing file (from `greenpack packing --out`)")->required();
   o->flags = std::make_unique<ParameterFlags>(*cmd, respond_command);
   cmd->add_option("--out", o->out, "Response file to write (HDF5; default: none)")->check(non_empty_path());
+  cmd->add_flag("--relax", o->relax,
+                "Relax the packing with FIRE to its f_tol (or a tighter --f-tol) first; without it a packing out of "
+                "equilibrium is refused");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
   cmd->callback([o] { run(*o); });
 }

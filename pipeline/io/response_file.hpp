@@ -3,12 +3,15 @@
 #include <filesystem>
 
 #include "stages/response_stage.hpp"
+#include "workflow/workflow.hpp"
 
 namespace gp::io {
 
-inline constexpr const char* response_format = "greenpack-response/1";
+inline constexpr const char* response_format = "greenpack-response/2";
 
-// Atomic write. `packing_path` is recorded for provenance.
+// Atomic write. `packing_path` is recorded for provenance; the parameter records of the
+// response stage (in /response) and of the packing it responds to (in /response/packing) let
+// the stage cache recompute the file's key (io/parameter_record.hpp).
 void write_response_file(const std::filesystem::path& path, const ResponseResult& result,
                          const ResponseSpec& spec, const RelaxedPacking& packing,
                          const std::string& packing_path);
@@ -16,7 +19,22 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
 // What the ensemble stage needs back from a cached response: sources, slab and, per run,
 // its figures, the six-face mean map, central cut and azimuthal mean of every depth and the
 // side view. Per-particle displacements and stresses and the single-face maps stay in the
-// file (left empty here). FileError naming what is missing.
-ResponseResult read_response_summary(const std::filesystem::path& path);
+// file (left empty here). With `parameters`, its packing and response are set from the
+// file's parameter records (a parameter the file lacks keeps its value there). FileError
+// naming what is missing or damaged.
+ResponseResult read_response_summary(const std::filesystem::path& path, Workflow* parameters = nullptr);
+
+// The per-particle stress change of one run (method, delta_d) of a response file, with the
+// central source and the slab: what a per-particle map needs, and no more of the file.
+struct ResponseParticles {
+  std::size_t source = 0;  // ResponseResult::centre
+  double slab = 0;
+  double force = 0;        // F of the run
+  std::vector<SymTensor> stress;
+};
+// FileError naming the file when it has no run of that method and delta_d (equal to 1e-12
+// relative) or the run is malformed.
+ResponseParticles read_response_particles(const std::filesystem::path& path, const std::string& method,
+                                          double delta_d);
 
 }  // namespace gp::io

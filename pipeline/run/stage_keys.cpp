@@ -44,7 +44,8 @@ StageKey packing_key(const PackingSpec& s) {
 StageKey response_key(const StageKey& packing, const ResponseSpec& s) {
   Workflow w;
   w.response = s;
-  std::string tag = "response/3 [";
+  // 4: true-position profiles, background, sum rule and linear-regime gate in the file.
+  std::string tag = "response/4 [";
   tag += packing.text;
   tag += ']';
   return finish(key_text(tag, Stage::response, w));

@@ -17,32 +17,27 @@ std::string gib(double bytes) {
 
 }  // namespace
 
-MapSizes map_sizes(double pixel, double radial_bin, double L) {
+MapSizes map_sizes(double pixel, double L) {
   const double K = std::floor(L / (2 * pixel) + 0.5);  // stress_maps.cpp: half_count
-  return {(2 * K + 1) * (2 * K + 1), (2 * K + 1) * (K + 1), std::floor((K + 0.5) * pixel / radial_bin)};
+  return {(2 * K + 1) * (2 * K + 1), (2 * K + 1) * (K + 1)};
 }
 
 void check_response_sizes(const ResponseSpec& spec, const std::vector<double>& box_sides,
                           const std::function<Origin(std::string_view key)>& origin_of) {
   if (box_sides.empty()) return;
   const double largest_L = *std::max_element(box_sides.begin(), box_sides.end());
-  const MapSizes largest = map_sizes(spec.pixel, spec.radial_bin, largest_L);
+  const MapSizes largest = map_sizes(spec.pixel, largest_L);
   if (largest.face_pixels > max_map_pixels)
     origin_of("stress.pixel")
         .fail("= " + format_number(spec.pixel) + " gives face maps of " + format_number(largest.face_pixels) +
               " pixels (L = " + format_number(largest_L) + "), above the limit of " + format_number(max_map_pixels) +
               " per map");
-  if (largest.radial_bins > max_profile_points)
-    origin_of("stress.radial_bin")
-        .fail("= " + format_number(spec.radial_bin) + " gives azimuthal profiles of " +
-              format_number(largest.radial_bins) + " bins (L = " + format_number(largest_L) +
-              "), above the limit of " + format_number(max_profile_points));
 
   const double runs = static_cast<double>(spec.methods.size() * spec.amplitudes().size());
   const double maps_per_run = 7.0 * static_cast<double>(spec.depths.size());
   double bytes = 0;
   for (double L : box_sides) {
-    const MapSizes m = map_sizes(spec.pixel, spec.radial_bin, L);
+    const MapSizes m = map_sizes(spec.pixel, L);
     bytes += runs * (maps_per_run * m.face_pixels + m.side_pixels) * 2 * sizeof(double);
   }
   if (bytes > map_memory_budget)

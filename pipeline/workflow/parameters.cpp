@@ -82,6 +82,8 @@ ParameterValue get_source(const Workflow& w) { return to_string(w.response.sourc
 void set_source(Workflow& w, const ParameterValue& v) { w.response.source = parse_source_kind(std::get<std::string>(v)); }
 ParameterValue get_axis(const Workflow& w) { return axis_name(w.response.axis); }
 void set_axis(Workflow& w, const ParameterValue& v) { w.response.axis = parse_axis(std::get<std::string>(v)); }
+ParameterValue get_baseline(const Workflow& w) { return to_string(w.analysis.baseline); }
+void set_baseline(Workflow& w, const ParameterValue& v) { w.analysis.baseline = *parse_baseline(std::get<std::string>(v)); }
 
 // ---- defaults and bounds -------------------------------------------------------------------
 
@@ -173,6 +175,12 @@ std::vector<ParameterSpec> make_table() {
       {.name = "ensemble.seed", .type = T::integer, .range = {at_least(0), {}},
        .doc = "workflow seed; realisation r of a configuration with M removed uses SplitMix64(seed, M, r)",
        GP_FIELD(&Workflow::seed)},
+      {.name = "ensemble.include_nonlinear", .type = T::boolean,
+       .doc = "let responses outside the linear regime into the ensemble's means and verdicts",
+       GP_FIELD(&Workflow::analysis, &AnalysisSettings::include_nonlinear)},
+      {.name = "ensemble.bootstrap", .type = T::integer, .range = {at_least(0), at_most(1000000)},
+       .doc = "bootstrap resamples of the realisations for the intervals (0: none); seeded by ensemble.seed",
+       GP_FIELD(&Workflow::analysis, &AnalysisSettings::bootstrap)},
 
       {.name = "relax.f_tol", .type = T::number, .range = {above(0), at_most(1)}, .unit = "k d",
        .doc = "FIRE tolerance on max_i |F_i|; at most 1e-3 F when a response is computed",
@@ -255,10 +263,20 @@ std::vector<ParameterSpec> make_table() {
        .doc = "Gaussian coarse-graining width (truncated at 5 widths); 0: plain binning",
        .stage = Stage::response, .flag = "--gaussian", .commands = respond_command, .attribute = "gaussian_width",
        GP_FIELD(&Workflow::response, &ResponseSpec::gaussian_width)},
-      {.name = "stress.radial_bin", .type = T::number, .range = {above(0), of_box(0.5)}, .unit = "d",
-       .doc = "azimuthal-mean bin",
-       .stage = Stage::response, .flag = "--radial-bin", .commands = respond_command, .attribute = "radial_bin",
-       GP_FIELD(&Workflow::response, &ResponseSpec::radial_bin)},
+      {.name = "stress.profile_width", .type = T::number, .range = {above(0), of_box(0.25)}, .unit = "d",
+       .doc = "Gaussian coarse-graining width of the true-position profiles (docs/analysis.md)",
+       .stage = Stage::response, .flag = "--profile-width", .commands = respond_command,
+       .attribute = "profile_width",
+       GP_FIELD(&Workflow::response, &ResponseSpec::profile_width)},
+      {.name = "stress.coarse_graining", .type = T::numbers, .range = {above(0), of_box(0.25)}, .unit = "d",
+       .doc = "coarse-graining widths every feature is also computed at, distinct (the spread)",
+       .stage = Stage::response, .flag = "--coarse-graining", .commands = respond_command,
+       .attribute = "coarse_graining",
+       GP_FIELD(&Workflow::response, &ResponseSpec::coarse_graining)},
+      {.name = "stress.baseline", .type = T::choice, .choices = baseline_names(),
+       .doc = "global: widths, dips and shapes above the finite-box background; none: from zero",
+       .flag = "--baseline", .commands = respond_command | run_command,
+       .get = get_baseline, .set = set_baseline},
 
       {.name = "output.figures", .type = T::choices, .choices = figure_list,
        .doc = "figures drawn after the run (default: none)",

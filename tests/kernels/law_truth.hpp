@@ -27,7 +27,7 @@ struct LawName {
   static std::string GetName(int) { return std::string(Law::name); }
 };
 
-// U(delta) for prefactor k, delta > 0 the overlap (PROTOCOL.md "Interaction"; Hertz:
+// U(delta) for prefactor k, delta > 0 the overlap (docs/protocol.md "Interaction"; Hertz:
 // f = k delta^(3/2)).
 template <class Law>
 struct Truth;

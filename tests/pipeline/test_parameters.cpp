@@ -50,6 +50,8 @@ const std::map<std::string, Other>& other_values() {
       {"packing.configs", {"{ C4 = 100, B = 3 }", std::vector<ConfigSpec>{{"B", 3}, {"C4", 100}}}},
       {"ensemble.realisations", {"3", std::int64_t{3}}},
       {"ensemble.seed", {"9", std::int64_t{9}}},
+      {"ensemble.include_nonlinear", {"true", true}},
+      {"ensemble.bootstrap", {"200", std::int64_t{200}}},
       {"relax.f_tol", {"1e-14", 1e-14}},
       {"relax.max_steps", {"5000", std::int64_t{5000}}},
       {"relax.skin", {"0.4", 0.4}},
@@ -68,7 +70,9 @@ const std::map<std::string, Other>& other_values() {
       {"stress.strip", {"2.0", 2.0}},
       {"stress.slab", {"0.8", 0.8}},
       {"stress.gaussian_width", {"0.3", 0.3}},
-      {"stress.radial_bin", {"0.7", 0.7}},
+      {"stress.profile_width", {"0.6", 0.6}},
+      {"stress.coarse_graining", {"[0.6, 0.9]", std::vector<double>{0.6, 0.9}}},
+      {"stress.baseline", {"\"none\"", std::string("none")}},
       {"output.figures", {"[\"maps\", \"table\"]", std::vector<std::string>{"maps", "table"}}},
   };
   return values;
@@ -283,7 +287,9 @@ TEST(Parameters, TolerancesMustBeFarBelowTheSourceForce) {
 }
 
 TEST(Parameters, TheBoxMustHoldTheMinimumImage) {
-  const std::string tiny = error_of({"packing.cells=1", "packing.configs={ C = 0 }", "stress.depths=[0.5]"});
+  // Coarse-graining widths that fit L/4 = 0.35 of this box, so that the minimum image decides.
+  const std::string tiny = error_of({"packing.cells=1", "packing.configs={ C = 0 }", "stress.depths=[0.5]",
+                                     "stress.profile_width=0.3", "stress.coarse_graining=[0.3]"});
   EXPECT_NE(tiny.find("packing.cells: = 1 gives configuration C a box of L = "), std::string::npos) << tiny;
 }
 
@@ -298,17 +304,12 @@ TEST(Parameters, DerivedSizesMatchTheKernelsAndAreBounded) {
   for (double pixel : {0.5, 0.37, 1.1, 0.05}) {
     const StressMap face = face_map(s, Face::pz, 1.0, {pixel, 1.0, 0.0});
     const StressMap side = side_view(s, {pixel, 1.0, 0.0});
-    for (double bin : {0.5, 0.3, 0.05}) {
-      const MapSizes predicted = map_sizes(pixel, bin, s.box.L);
-      EXPECT_EQ(static_cast<double>(face.nu * face.nv), predicted.face_pixels) << pixel;
-      EXPECT_EQ(static_cast<double>(side.nu * side.nv), predicted.side_pixels) << pixel;
-      EXPECT_EQ(static_cast<double>(azimuthal_mean(face, bin).x.size()), predicted.radial_bins) << pixel << " " << bin;
-    }
+    const MapSizes predicted = map_sizes(pixel, s.box.L);
+    EXPECT_EQ(static_cast<double>(face.nu * face.nv), predicted.face_pixels) << pixel;
+    EXPECT_EQ(static_cast<double>(side.nu * side.nv), predicted.side_pixels) << pixel;
   }
   const std::string fine = error_of({"stress.pixel=1e-4"});
   EXPECT_NE(fine.find("stress.pixel: = 0.0001 gives face maps of "), std::string::npos) << fine;
-  EXPECT_NE(error_of({"stress.radial_bin=1e-19"}).find("stress.radial_bin: = 1e-19 gives azimuthal profiles of"),
-            std::string::npos);
   // Memory: cells 16 (L = 22.1), pixel 0.01: per run 21 face maps of 4.9e6 pixels and a side
   // view, 16 B a pixel; 2 runs: 3.4 GB per realisation, so 2 fit in the 8 GiB budget, 3 do not.
   const std::vector<std::string> big = {"packing.cells=16", "packing.configs={ C2 = 1000 }", "stress.pixel=0.01",
