@@ -15,10 +15,10 @@ option(GREENPACK_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Same bits on every x86-64 machine (determinism is a product promise, docs/ARCHITECTURE.md):
-# a * b + c is never contracted into an FMA, so the instruction set changes the speed of the
+# a * b + c is never contracted into an FMA (-ffp-contract=off, an interface option of
+# greenpack_core, kernels/CMakeLists.txt), so the instruction set changes the speed of the
 # vector kernels (kernels/core/lanes.hpp), never their results. x86-64-v2 (SSE4.2) is the floor
 # (std::rint and std::floor in one instruction); GREENPACK_ISA picks wider vectors (docs/performance.md).
-add_compile_options(-ffp-contract=off)
 set(GREENPACK_ISA "auto" CACHE STRING
     "x86-64 level: x86-64-v2 (SSE4.2), x86-64-v3 (AVX2), x86-64-v4 (AVX-512), or auto (v3 where this machine runs it, else v2)")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
@@ -29,7 +29,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     set(GREENPACK_ISA_USED ${GREENPACK_ISA})
   endif()
   message(STATUS "greenpack: -march=${GREENPACK_ISA_USED}")
-  add_compile_options(-march=${GREENPACK_ISA_USED})
+  # A build-tree interface option of greenpack_core beside -ffp-contract=off (kernels/CMakeLists.txt):
+  # this build's targets get it, an installed package's users choose their own.
+  set(GREENPACK_ARCH_OPTIONS -march=${GREENPACK_ISA_USED})
 endif()
 
 find_package(TBB REQUIRED)
@@ -46,12 +48,26 @@ if(GREENPACK_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
 endif()
 
+include(GNUInstallDirs)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/pipeline/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/greenpack/version.hpp @ONLY)
 
 add_subdirectory(kernels)
 add_subdirectory(render)
 add_subdirectory(pipeline)
+
+# The package for C++ users: `cmake --install` puts the kernel layers' libraries and headers
+# under the prefix with a package config, so that find_package(greenpack) gives
+# greenpack::kernels (all layers) and greenpack::<layer> (docs/ARCHITECTURE.md, "Using the
+# kernels from another project"); the ctest install.downstream builds a small project against it.
+include(CMakePackageConfigHelpers)
+set(GREENPACK_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/greenpack)
+install(EXPORT greenpack-targets NAMESPACE greenpack:: FILE greenpackTargets.cmake DESTINATION ${GREENPACK_CMAKE_DIR})
+configure_package_config_file(cmake/greenpackConfig.cmake.in ${PROJECT_BINARY_DIR}/greenpackConfig.cmake
+                              INSTALL_DESTINATION ${GREENPACK_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/greenpackConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/greenpackConfig.cmake ${PROJECT_BINARY_DIR}/greenpackConfigVersion.cmake
+        DESTINATION ${GREENPACK_CMAKE_DIR})
 
 if(GREENPACK_BUILD_TESTS)
   enable_testing()

@@ -44,6 +44,8 @@ target_link_libraries(bench_scaling PRIVATE greenpack_kernels benchmark::benchma
 find_package(Threads REQUIRED)
 add_executable(machine_probe machine_probe.cpp)
 target_link_libraries(machine_probe PRIVATE Threads::Threads)
+# The kernels' floating-point and ISA options (kernels/CMakeLists.txt), whose ceilings it measures.
+target_compile_options(machine_probe PRIVATE -ffp-contract=off ${GREENPACK_ARCH_OPTIONS})
 
 # accuracy_study: wall time against error of the linear solve (CG tolerance, block Jacobi or
 # not), the FIRE re-relaxation (f_tol) and the neighbour-list skin for C2 and C12, against tight

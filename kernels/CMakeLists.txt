@@ -13,6 +13,14 @@
 #   minimise    FIRE 2.0, conjugate gradients, the Newton finish
 #   generation  lattices, defects, the packing protocols
 #   response    the source, the linear and nonlinear response
+#
+# A layer's public headers are its HEADERS file set (based at the staging folder), so that
+#  - each header is compiled on its own against the layer's usage requirements alone
+#    (VERIFY_INTERFACE_HEADER_SETS: the target greenpack_<layer>_verify_interface_header_sets,
+#    run by the ctest kernels.headers_self_contained), which catches a header that leans on
+#    an include of its includer or on a layer it does not link;
+#  - `cmake --install` puts it at <prefix>/include/kernels/<layer>/, and the exported target
+#    greenpack::<layer> (cmake/greenpackConfig.cmake.in) finds it there.
 set(GREENPACK_KERNEL_HEADERS ${PROJECT_BINARY_DIR}/kernel-headers)
 
 function(greenpack_kernel_layer layer)
@@ -20,14 +28,27 @@ function(greenpack_kernel_layer layer)
   set(stage ${GREENPACK_KERNEL_HEADERS}/${layer})
   file(MAKE_DIRECTORY ${stage}/kernels)
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${layer} ${stage}/kernels/${layer} SYMBOLIC)
+  file(GLOB headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${layer} ${layer}/*.hpp)
+  list(TRANSFORM headers PREPEND ${stage}/kernels/${layer}/)
   add_library(greenpack_${layer} STATIC ${ARG_SOURCES})
-  target_include_directories(greenpack_${layer} PUBLIC ${stage})
+  add_library(greenpack::${layer} ALIAS greenpack_${layer})
+  target_sources(greenpack_${layer} PUBLIC FILE_SET HEADERS BASE_DIRS ${stage} FILES ${headers})
   target_link_libraries(greenpack_${layer} PUBLIC ${ARG_LINKS})
+  set_target_properties(greenpack_${layer} PROPERTIES EXPORT_NAME ${layer} VERIFY_INTERFACE_HEADER_SETS ON)
+  install(TARGETS greenpack_${layer} EXPORT greenpack-targets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
 greenpack_kernel_layer(core
   SOURCES core/packing.cpp core/heap_reuse.cpp
   LINKS TBB::tbb Eigen3::Eigen)
+# The kernels' bits rest on a * b + c never being contracted into an FMA (kernels/core/lanes.hpp):
+# an interface option of the lowest layer, so every target that uses the kernels (the other
+# layers, the pipeline, the tests, an installed package's users) compiles with it, and so do
+# the inline and template kernels it instantiates.
+target_compile_options(greenpack_core PUBLIC -ffp-contract=off $<BUILD_INTERFACE:${GREENPACK_ARCH_OPTIONS}>)
+target_compile_features(greenpack_core PUBLIC cxx_std_20)
 greenpack_kernel_layer(neighbours
   SOURCES neighbours/neighbour_list.cpp
   LINKS greenpack_core)
@@ -47,6 +68,10 @@ greenpack_kernel_layer(response
   SOURCES response/response_state.cpp response/source.cpp response/perturbation.cpp response/linear_response.cpp
   LINKS greenpack_minimise greenpack_stress)
 
-# All layers at once, for the pipeline, the tests and the benchmarks.
+# All layers at once, for the pipeline, the tests, the benchmarks and installed users
+# (greenpack::kernels).
 add_library(greenpack_kernels INTERFACE)
+add_library(greenpack::kernels ALIAS greenpack_kernels)
 target_link_libraries(greenpack_kernels INTERFACE greenpack_generation greenpack_response)
+set_target_properties(greenpack_kernels PROPERTIES EXPORT_NAME kernels)
+install(TARGETS greenpack_kernels EXPORT greenpack-targets)

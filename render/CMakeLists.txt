@@ -49,6 +49,9 @@ add_library(greenpack_render STATIC
 # repo build; spelled relative to this file so a standalone build works too).
 target_include_directories(greenpack_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_features(greenpack_render PUBLIC cxx_std_20)
+# As the kernels' interface options (kernels/CMakeLists.txt): no FMA contraction, so the
+# renderer's pixels do not depend on the instruction set, and this build's ISA level.
+target_compile_options(greenpack_render PUBLIC -ffp-contract=off ${GREENPACK_ARCH_OPTIONS})
 target_link_libraries(greenpack_render
   PUBLIC Eigen3::Eigen PkgConfig::CAIRO
   PRIVATE PkgConfig::LIBPNG PkgConfig::PLPLOT)

@@ -27,7 +27,7 @@ function(greenpack_add_script_tests label timeout environment)
   endforeach()
 endfunction()
 
-foreach(part kernels pipeline analysis render hostile mpi docs)
+foreach(part kernels pipeline analysis render hostile mpi docs install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
