@@ -12,9 +12,10 @@
 //
 // Units: forces k d, displacements d. Deterministic for any thread count (every kernel used is).
 #include <cstddef>
+#include <span>
 #include <string>
 
-#include "kernels/interaction/hookean.hpp"
+#include "kernels/interaction/contact_law.hpp"
 #include "kernels/minimise/cancellation.hpp"
 #include "kernels/neighbours/neighbour_list.hpp"
 #include "kernels/core/packing.hpp"
@@ -42,9 +43,11 @@ struct NewtonResult {
 
 // Newton steps from p (whose max|F| is `max_force`, evaluated with `nlist`) until
 // max|F| < f_tol, a step fails to decrease it enough, or max_steps. p keeps only the kept
-// steps; nlist stays valid for p (it is updated or rebuilt as the positions move). `cancel`
-// (cancellation.hpp) is read before each step and by the CG solves.
-NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const HookeanContact& contact, double f_tol,
-                           double max_force, const NewtonParams& params, const CancelFlag* cancel = nullptr);
+// steps; nlist stays valid for p (it is updated or rebuilt as the positions move).
+// `external`: constant forces (3N, k d) added to the contact forces, as in minimise_fire.
+// `cancel` (cancellation.hpp) is read before each step and by the CG solves.
+NewtonResult polish_newton(Packing& p, NeighbourList& nlist, const ContactLaw& law, double f_tol,
+                           double max_force, const NewtonParams& params, std::span<const double> external = {},
+                           const CancelFlag* cancel = nullptr);
 
 }  // namespace gp

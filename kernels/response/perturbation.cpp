@@ -1,79 +1,29 @@
 #include "kernels/response/perturbation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 
 #include "kernels/core/parallel.hpp"
+#include "kernels/interaction/contact_loop.hpp"
 
 namespace gp {
-
-std::size_t central_particle(const Packing& p, const std::vector<bool>& excluded) {
-  if (p.size() == 0) throw std::invalid_argument("central_particle: empty packing");
-  const Vec3 centre{p.box.L / 2, p.box.L / 2, p.box.L / 2};
-  std::size_t best = 0;
-  double best_d2 = INFINITY;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!excluded.empty() && excluded[i]) continue;
-    const Vec3 d = p.box.separation(centre, p.position(i));
-    const double d2 = dot(d, d);
-    if (d2 < best_d2) {  // strict: the lowest index wins a tie
-      best = i;
-      best_d2 = d2;
-    }
-  }
-  if (best_d2 == INFINITY) throw std::invalid_argument("central_particle: every particle is excluded (all rattlers)");
-  return best;
-}
-
-std::vector<std::size_t> source_particles(const Packing& p, double radius, const std::vector<bool>& excluded) {
-  if (!(radius >= 0)) throw std::invalid_argument("source radius must be >= 0");
-  if (radius >= p.box.L / 2) throw std::invalid_argument("source radius must be below L/2");
-  const std::size_t c = central_particle(p, excluded);
-  if (radius == 0) return {c};
-  std::vector<std::size_t> out;
-  const Vec3 rc = p.position(c);
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (i == c || ((excluded.empty() || !excluded[i]) && norm(p.box.separation(rc, p.position(i))) < radius))
-      out.push_back(i);
-  return out;
-}
-
-std::vector<double> inflation_rate(std::size_t n, const std::vector<std::size_t>& sources) {
-  std::vector<double> rate(n, 0.0);
-  for (std::size_t s : sources) rate.at(s) = 1.0;
-  return rate;
-}
-
-std::vector<double> source_force(const Packing& p, const NeighbourList& nlist,
-                                 const HookeanContact& contact, std::span<const double> rate,
-                                 const std::vector<bool>& active) {
-  std::vector<double> g(3 * p.size(), 0.0);
-  for_each_particle(p.size(), [&](std::size_t i) {
-    if (!active[i]) return;
-    Vec3 gi;
-    for (std::uint32_t j : nlist.neighbours(i)) {
-      const double c = HookeanContact::contact_distance(rate[i], rate[j]);
-      if (c == 0 || !active[j]) continue;
-      const Vec3 rij = p.box.separation(p.position(i), p.position(j));
-      const double dij = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]);
-      const double r2 = dot(rij, rij);
-      if (r2 >= dij * dij) continue;
-      gi -= (contact.normal_stiffness() * c / std::sqrt(r2)) * rij;  // pushes i away from j
-    }
-    store3(g, i, gi);
-  });
-  return g;
-}
 
 namespace {
 
 // Pairs in contact in `a` (found through a's neighbour list) that are not in contact in `b`,
 // the same particles in another state.
+template <ContactEvaluator Law>
 std::size_t contacts_lost(const Packing& a, const NeighbourList& a_nlist, const Packing& b) {
+  const FastImage image_a(a.box.L), image_b(b.box.L);
   return reduce_particles(
       a.size(), std::size_t{0},
       [&](std::size_t i, std::size_t& lost) {
-        for (std::uint32_t j : a_nlist.neighbours(i)) lost += j > i && in_contact(a, i, j) && !in_contact(b, i, j);
+        Contact after;
+        for_each_contact<Law>(a, a_nlist, image_a, i, Partners::owned,
+                              [&](const Contact& c) { lost += !touching<Law>(b, image_b, i, c.j, after); });
       },
       [](std::size_t& x, std::size_t y) { x += y; });
 }
@@ -81,23 +31,35 @@ std::size_t contacts_lost(const Packing& a, const NeighbourList& a_nlist, const 
 }  // namespace
 
 ContactChanges contact_changes(const Packing& before, const NeighbourList& before_nlist, const Packing& after,
-                               const NeighbourList& after_nlist) {
-  return {contacts_lost(before, before_nlist, after), contacts_lost(after, after_nlist, before)};
+                               const NeighbourList& after_nlist, const ContactLaw& law) {
+  return with_law(law, [&](const auto& l) {
+    using Law = std::decay_t<decltype(l)>;
+    return ContactChanges{contacts_lost<Law>(before, before_nlist, after), contacts_lost<Law>(after, after_nlist, before)};
+  });
 }
 
-ContactChanges linear_contact_changes(const Packing& p, const NeighbourList& nlist, std::span<const double> u,
-                                      std::span<const double> diameter_rate, const std::vector<bool>& active,
-                                      double delta_d) {
+namespace {
+
+// linear_contact_changes for one law. Every pair of the list counts, near misses included, so
+// the loop is over the rows with the one pair set-up (contact_loop.hpp), not over contacts.
+template <ContactEvaluator Law>
+ContactChanges linear_contact_changes_for(const Packing& p, const NeighbourList& nlist, std::span<const double> u,
+                                          std::span<const double> diameter_rate, const std::vector<bool>& active,
+                                          double delta_d) {
   ContactChanges out;
+  const FastImage image(p.box.L);
+  const double* x = p.positions.data();
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::uint32_t j : nlist.neighbours(i)) {
       if (j <= i || !active[i] || !active[j]) continue;
-      const Vec3 rij = p.box.separation(p.position(i), p.position(j));
-      const double r = norm(rij);
-      const double overlap = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]) - r;
-      // d(overlap) = d d_ij - n . (u_j - u_i), per unit delta_d.
-      const double rate = HookeanContact::contact_distance(diameter_rate[i], diameter_rate[j]) -
-                          dot(rij, load3(u, j) - load3(u, i)) / r;
+      const PairSetup<double> s = pair_setup<Law>(image, x[3 * i], x[3 * i + 1], x[3 * i + 2], p.diameters[i],
+                                                  x[3 * j], x[3 * j + 1], x[3 * j + 2], p.diameters[j]);
+      const Vec3 rij{s.x, s.y, s.z};
+      const double r = std::sqrt(s.r2);
+      const double overlap = s.dij - r;
+      // d(overlap) = d d_ij - n . (u_j - u_i), per unit amplitude.
+      const double rate =
+          Law::contact_distance(diameter_rate[i], diameter_rate[j]) - dot(rij, load3(u, j) - load3(u, i)) / r;
       const double after = overlap + delta_d * rate;
       out.broken += overlap > 0 && !(after > 0);
       out.made += !(overlap > 0) && after > 0;
@@ -105,18 +67,34 @@ ContactChanges linear_contact_changes(const Packing& p, const NeighbourList& nli
   return out;
 }
 
-NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState& state, std::span<const double> rate,
-                                     double delta_d, const HookeanContact& contact, const FireParams& fire) {
-  if (!(delta_d > 0 && std::isfinite(delta_d))) throw std::invalid_argument("delta_d must be positive");
+}  // namespace
+
+ContactChanges linear_contact_changes(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                                      std::span<const double> u, std::span<const double> diameter_rate,
+                                      const std::vector<bool>& active, double delta_d) {
+  return with_law(law, [&](const auto& l) {
+    using Law = std::decay_t<decltype(l)>;
+    return linear_contact_changes_for<Law>(p, nlist, u, diameter_rate, active, delta_d);
+  });
+}
+
+NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState& state, const Source& source,
+                                     double amplitude, const ContactLaw& law, const FireParams& fire) {
+  if (!(amplitude > 0 && std::isfinite(amplitude))) throw std::invalid_argument("source amplitude must be positive");
   NonlinearResponse out;
   out.final = relaxed;
-  for (std::size_t i = 0; i < relaxed.size(); ++i) out.final.diameters[i] += delta_d * rate[i];
-  out.relax = minimise_fire(out.final, contact, fire);
+  for (std::size_t i = 0; i < relaxed.size(); ++i) out.final.diameters[i] += amplitude * source.diameter_rate[i];
+  std::vector<double> external;
+  if (source.has_load()) {
+    external.resize(source.load.size());
+    for (std::size_t c = 0; c < external.size(); ++c) external[c] = amplitude * source.load[c];
+  }
+  out.relax = minimise_fire(out.final, law, fire, external);
   const double volume = volume_per_particle(relaxed);
   NeighbourList after(contact_list_skin);  // contacts only, as the state's
   after.build(out.final);
-  const auto s0 = per_particle_stress(relaxed, state.nlist, contact, volume);
-  const auto s1 = per_particle_stress(out.final, after, contact, volume);
+  const auto s0 = per_particle_stress(relaxed, state.nlist, law, volume);
+  const auto s1 = per_particle_stress(out.final, after, law, volume);
   out.stress_change.resize(relaxed.size());
   out.displacement.resize(3 * relaxed.size());
   for (std::size_t i = 0; i < relaxed.size(); ++i) {
@@ -125,13 +103,13 @@ NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState
     store3(out.displacement, i, d);
     out.max_displacement = std::max(out.max_displacement, norm(d));
   }
-  out.changes = contact_changes(relaxed, state.nlist, out.final, after);
+  out.changes = contact_changes(relaxed, state.nlist, out.final, after, law);
   return out;
 }
 
-NonlinearResponse nonlinear_response(const Packing& relaxed, std::span<const double> rate, double delta_d,
-                                     const HookeanContact& contact, const FireParams& fire) {
-  return nonlinear_response(relaxed, response_state(relaxed), rate, delta_d, contact, fire);
+NonlinearResponse nonlinear_response(const Packing& relaxed, const Source& source, double amplitude,
+                                     const ContactLaw& law, const FireParams& fire) {
+  return nonlinear_response(relaxed, response_state(relaxed, law), source, amplitude, law, fire);
 }
 
 }  // namespace gp

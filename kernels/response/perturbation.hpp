@@ -1,32 +1,16 @@
 #pragma once
-// The perturbation of docs/protocol.md "Perturb": the source particles, their inflation, the
-// first-order force it creates, the nonlinear re-relaxation, and the contact changes.
+// The nonlinear response of docs/protocol.md "Perturb": the source applied at a finite
+// amplitude, the re-relaxation, and the contact changes. The source itself is source.hpp's.
 #include <cstddef>
 #include <span>
 #include <vector>
 
 #include "kernels/minimise/fire.hpp"
 #include "kernels/response/response_state.hpp"
+#include "kernels/response/source.hpp"
 #include "kernels/stress/stress.hpp"
 
 namespace gp {
-
-// The particle nearest the box centre (minimum image; ties: lowest index), skipping those
-// flagged in `excluded` (if given): the response passes the rattlers, since a particle without
-// load-bearing contacts transmits nothing at first order (docs/response.md).
-std::size_t central_particle(const Packing& p, const std::vector<bool>& excluded = {});
-// The central particle and, for radius > 0, every other non-excluded particle whose centre
-// lies within `radius` of it (minimum image). Ascending indices.
-std::vector<std::size_t> source_particles(const Packing& p, double radius, const std::vector<bool>& excluded = {});
-// d(d_i)/d(delta_d): 1 for sources, 0 otherwise.
-std::vector<double> inflation_rate(std::size_t n, const std::vector<std::size_t>& sources);
-
-// g = dF/d(delta_d) at fixed positions (3N): for every contact, the contact distance grows by
-// (rate_i + rate_j)/2 per unit delta_d, so the force on j grows by k (rate_i + rate_j)/2 n_ij.
-// Only contacts between active particles count.
-std::vector<double> source_force(const Packing& p, const NeighbourList& nlist,
-                                 const HookeanContact& contact, std::span<const double> rate,
-                                 const std::vector<bool>& active);
 
 struct ContactChanges {
   std::size_t broken = 0;  // in contact before, not after
@@ -35,21 +19,22 @@ struct ContactChanges {
 // Compares the contact sets of two states of the same particles, each with a neighbour list
 // built for it.
 ContactChanges contact_changes(const Packing& before, const NeighbourList& before_nlist, const Packing& after,
-                               const NeighbourList& after_nlist);
+                               const NeighbourList& after_nlist, const ContactLaw& law);
 
-// The contacts the linear response would break and make at delta_d: every pair of active
-// particles in the list (contacts and near misses within its skin) whose overlap d_ij - r_ij
-// changes sign when the positions move by delta_d u and the diameters by delta_d
-// diameter_rate, to first order in delta_d. Pairs with a rattler are left out: the linear
+// The contacts the linear response would break and make at amplitude delta_d: every pair of
+// active particles in the list (contacts and near misses within its skin) whose overlap
+// d_ij - r_ij (d_ij the law's contact distance) changes sign when the positions move by
+// delta_d u and the diameters by delta_d diameter_rate (u and diameter_rate per unit amplitude,
+// source.hpp), to first order in delta_d. Pairs with a rattler are left out: the linear
 // model holds rattlers still, while in the packing they rearrange freely. The list's skin
 // bounds the gaps it sees: contact_list_skin = 0.01 d covers every closing for relative
 // displacements below 0.01 d (delta_d <= 1e-2 moves neighbours by a few 1e-3 d at most).
-ContactChanges linear_contact_changes(const Packing& p, const NeighbourList& nlist, std::span<const double> u,
-                                      std::span<const double> diameter_rate, const std::vector<bool>& active,
-                                      double delta_d);
+ContactChanges linear_contact_changes(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
+                                      std::span<const double> u, std::span<const double> diameter_rate,
+                                      const std::vector<bool>& active, double delta_d);
 
 struct NonlinearResponse {
-  Packing final;                       // relaxed with the inflated diameters
+  Packing final;                       // relaxed with the source applied
   FireResult relax;
   std::vector<double> displacement;    // 3N, minimum image of final - initial
   std::vector<SymTensor> stress_change;// sigma(final) - sigma(initial), per particle
@@ -57,13 +42,16 @@ struct NonlinearResponse {
   double max_displacement = 0;         // d
 };
 
-// Inflates the sources by delta_d * rate and relaxes with FIRE from `relaxed` (same box), whose
-// neighbour list `state` holds (for the initial stress and contact set). Does not throw on
-// non-convergence: check relax.status (require_converged).
-NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState& state, std::span<const double> rate,
-                                     double delta_d, const HookeanContact& contact, const FireParams& fire);
-// The same, building the state with the FIRE skin.
-NonlinearResponse nonlinear_response(const Packing& relaxed, std::span<const double> rate, double delta_d,
-                                     const HookeanContact& contact, const FireParams& fire);
+// Applies the source at `amplitude` (the diameters grow by amplitude * diameter_rate, the
+// constant forces amplitude * load are added) and relaxes with FIRE from `relaxed` (same box),
+// whose neighbour list `state` holds (for the initial stress and contact set). The stress is
+// the contact stress of both states (stress.hpp); the external forces enter no particle's
+// stress (docs/response.md, "Sources"). Does not throw on non-convergence: check relax.status
+// (require_converged).
+NonlinearResponse nonlinear_response(const Packing& relaxed, const ResponseState& state, const Source& source,
+                                     double amplitude, const ContactLaw& law, const FireParams& fire);
+// The same, building the state.
+NonlinearResponse nonlinear_response(const Packing& relaxed, const Source& source, double amplitude,
+                                     const ContactLaw& law, const FireParams& fire);
 
 }  // namespace gp

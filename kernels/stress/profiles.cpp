@@ -71,35 +71,39 @@ std::ptrdiff_t half_points(double L) { return static_cast<std::ptrdiff_t>(std::f
 
 }  // namespace
 
-Profile1D coarse_grained_cut(const StressSample& sample, const ProfileSpec& spec) {
+Profile1D coarse_grained_cut(const StressSample& sample, const ProfileSpec& spec,
+                             std::span<const SignedFace> faces) {
   const double L = sample.box.L;
   require_spec(spec, L);
   const std::ptrdiff_t K = half_points(L);
   Smoother smooth(-K, static_cast<std::size_t>(2 * K + 1), spec.width);
   std::size_t count = 0;
-  for (Face face : all_faces)
-    for (const SlabParticle& q : face_slab(sample, face, spec.depth, spec.slab)) {
+  for (const SignedFace& f : faces)
+    for (const SlabParticle& q : face_slab(sample, f.face, spec.depth, spec.slab)) {
       if (!(std::abs(q.v) < spec.strip / 2)) continue;
       ++count;
       // u in [-L/2, L/2) and the grid in [-L/2, L/2]: image m is at least (|m| - 1) L away,
       // so with the reach 5 w <= 1.25 L images up to |m| = 2 can count.
-      for (int m = -2; m <= 2; ++m) smooth.add(q.u + m * L, q.weight, q.sigma);
+      for (int m = -2; m <= 2; ++m) smooth.add(q.u + m * L, q.weight, f.sign * q.sigma);
     }
   const double needed = min_strip_particles_per_width * L / spec.width;
   if (static_cast<double>(count) < needed)
     throw std::invalid_argument("strip " + format_number(spec.strip) + " holds " + std::to_string(count) +
-                                " particles at depth " + format_number(spec.depth) + " (six faces), fewer than " +
+                                " particles at depth " + format_number(spec.depth) + " (" +
+                                (faces.size() == 6 ? std::string("six") : std::to_string(faces.size())) +
+                                " faces), fewer than " +
                                 format_number(min_strip_particles_per_width) + " per coarse-graining width (" +
                                 format_number(std::ceil(needed)) + " for w = " + format_number(spec.width) + ")");
   return std::move(smooth).finish();
 }
 
-Profile1D coarse_grained_radial(const StressSample& sample, const ProfileSpec& spec) {
+Profile1D coarse_grained_radial(const StressSample& sample, const ProfileSpec& spec,
+                                std::span<const SignedFace> faces) {
   require_spec(spec, sample.box.L);
   Smoother smooth(0, static_cast<std::size_t>(half_points(sample.box.L) + 1), spec.width);
-  for (Face face : all_faces)
-    for (const SlabParticle& q : face_slab(sample, face, spec.depth, spec.slab))
-      smooth.add(std::hypot(q.u, q.v), q.weight, q.sigma);
+  for (const SignedFace& f : faces)
+    for (const SlabParticle& q : face_slab(sample, f.face, spec.depth, spec.slab))
+      smooth.add(std::hypot(q.u, q.v), q.weight, f.sign * q.sigma);
   return std::move(smooth).finish();
 }
 
@@ -112,13 +116,13 @@ std::array<double, 3> mean_normal_stress(const StressSample& sample) {
   return sum;
 }
 
-double slab_background(const StressSample& sample, double depth, double slab) {
+double slab_background(const StressSample& sample, double depth, double slab, std::span<const SignedFace> faces) {
   const std::array<double, 3> b = mean_normal_stress(sample);
   double sum_wb = 0, sum_w = 0;
-  for (std::size_t f = 0; f < 6; ++f) {
-    const std::size_t axis = f / 2;  // all_faces: +x, -x, +y, -y, +z, -z
-    for (const SlabParticle& q : face_slab(sample, all_faces[f], depth, slab)) {
-      sum_wb += q.weight * b[axis];
+  for (const SignedFace& f : faces) {
+    const double signed_b = f.sign * b[face_axis(f.face)];
+    for (const SlabParticle& q : face_slab(sample, f.face, depth, slab)) {
+      sum_wb += q.weight * signed_b;
       sum_w += q.weight;
     }
   }

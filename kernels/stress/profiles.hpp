@@ -9,8 +9,9 @@
 //
 // V_i the particle volume (the sample's weight), sigma_i its sigma^{ee} (e the face's depth
 // direction), x_i its own in-plane coordinate (never a pixel centre), G_w a Gaussian of
-// standard deviation w truncated at gaussian_reach * w. The six faces are pooled, as in
-// six_face_mean. The central cut takes the strip |v_i| < strip/2 and smooths along u only
+// standard deviation w truncated at gaussian_reach * w. The faces are pooled with their signs
+// (sigma_i times s_f), as in pooled_face_map: by default the six faces with +1, as in
+// six_face_mean; a force source passes its map_faces (kernels/response/source.hpp). The central cut takes the strip |v_i| < strip/2 and smooths along u only
 // (no weighting in v: the strip selects, as docs/protocol.md's "strip |y| < strip/2" reads); the
 // azimuthal profile smooths the in-plane radius r_i = sqrt(u_i^2 + v_i^2) of every slab
 // particle. Pixel maps (stress_maps.hpp) stay for pictures.
@@ -18,6 +19,7 @@
 // Units: x in d, value in k/d (k/d times h^2 / F = dimensionless after rescale), weight =
 // sum_i V_i G_w, in d^2 (volume per unit length). Serial, fixed particle order: deterministic.
 #include <array>
+#include <span>
 #include <vector>
 
 #include "kernels/stress/stress_maps.hpp"
@@ -52,18 +54,22 @@ struct ProfileSpec {
 // particle near +-L/2 counts on both ends. Throws std::invalid_argument naming the parameter
 // for a bad spec, and for a strip that holds fewer than min_strip_particles_per_width * L / w
 // particles ("strip ... holds n particles at depth h ...").
-Profile1D coarse_grained_cut(const StressSample& sample, const ProfileSpec& spec);
+Profile1D coarse_grained_cut(const StressSample& sample, const ProfileSpec& spec,
+                             std::span<const SignedFace> faces = six_faces);
 
 // sigma(r) on r = k profile_step, 0 <= r <= L/2, from the slab particles' in-plane radii
 // (minimum image; the strip is not used). Throws as coarse_grained_cut for a bad spec.
-Profile1D coarse_grained_radial(const StressSample& sample, const ProfileSpec& spec);
+Profile1D coarse_grained_radial(const StressSample& sample, const ProfileSpec& spec,
+                                std::span<const SignedFace> faces = six_faces);
 
 // The uniform finite-box background of the map at depth h (docs/analysis.md, "Background"):
 // on face e it is Delta W_ee / L^3, the change of the global stress, which mean_normal_stress
 // returns as the mean of the per-particle sigma_i (sum_i sigma_i V = W with V = L^3 / N). The
-// six faces pooled by their slab volumes: sum_f W_f b_f / sum_f W_f. k/d.
+// faces pooled by their slab volumes and signs: sum_f W_f s_f b_f / sum_f W_f (zero for a pool
+// whose signs cancel, as a point force's: a uniform field is even). k/d.
 std::array<double, 3> mean_normal_stress(const StressSample& sample);
-double slab_background(const StressSample& sample, double depth, double slab);
+double slab_background(const StressSample& sample, double depth, double slab,
+                       std::span<const SignedFace> faces = six_faces);
 
 // The rescaled profile of docs/protocol.md: value *= h^2 / F, h the depth (d), F the source force
 // (k d, F = k delta_d / 2 > 0). Weights are unchanged.

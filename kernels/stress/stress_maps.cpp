@@ -208,14 +208,17 @@ void for_side_slab(const StressSample& s, Face face, SideAxis horizontal, double
   }
 }
 
-void add_face(const StressSample& s, Face face, double depth, const MapGrid& grid, Accumulator& acc) {
+// The face's slab particles binned, values times `sign` (1.0 leaves their bits).
+void add_face(const StressSample& s, Face face, double depth, const MapGrid& grid, Accumulator& acc,
+              double sign = 1.0) {
   for_face_slab(s, face, depth, grid.slab,
-                [&](std::size_t, const FramePoint& q, double) { acc.add(q.u, q.v, q.weight, q.sigma); });
+                [&](std::size_t, const FramePoint& q, double) { acc.add(q.u, q.v, q.weight, sign * q.sigma); });
 }
 
-void add_side(const StressSample& s, Face face, SideAxis horizontal, const MapGrid& grid, Accumulator& acc) {
+void add_side(const StressSample& s, Face face, SideAxis horizontal, const MapGrid& grid, Accumulator& acc,
+              double sign = 1.0) {
   for_side_slab(s, face, horizontal, grid.slab, [&](std::size_t, const FramePoint& q, double along, double) {
-    acc.add(along, q.depth, q.weight, q.sigma);
+    acc.add(along, q.depth, q.weight, sign * q.sigma);
   });
 }
 
@@ -264,11 +267,16 @@ std::vector<SlabParticle> side_slab(const StressSample& sample, Face face, SideA
 }
 
 StressMap six_face_mean(const StressSample& sample, double depth, const MapGrid& grid) {
+  return pooled_face_map(sample, six_faces, depth, grid);
+}
+
+StressMap pooled_face_map(const StressSample& sample, std::span<const SignedFace> faces, double depth,
+                          const MapGrid& grid) {
   require_sample(sample);
   require_grid(grid, sample.box.L);
   require_depth(depth, sample.box.L);
   Accumulator acc = face_accumulator(sample, grid);
-  for (Face face : all_faces) add_face(sample, face, depth, grid, acc);
+  for (const SignedFace& f : faces) add_face(sample, f.face, depth, grid, acc, f.sign);
   return std::move(acc).finish();
 }
 
@@ -281,11 +289,15 @@ StressMap side_view(const StressSample& sample, Face face, SideAxis horizontal, 
 }
 
 StressMap side_view(const StressSample& sample, const MapGrid& grid) {
+  return pooled_side_view(sample, six_faces, grid);
+}
+
+StressMap pooled_side_view(const StressSample& sample, std::span<const SignedFace> faces, const MapGrid& grid) {
   require_sample(sample);
   require_grid(grid, sample.box.L);
   Accumulator acc = side_accumulator(sample, grid);
-  for (Face face : all_faces)
-    for (SideAxis horizontal : {SideAxis::u, SideAxis::v}) add_side(sample, face, horizontal, grid, acc);
+  for (const SignedFace& f : faces)
+    for (SideAxis horizontal : {SideAxis::u, SideAxis::v}) add_side(sample, f.face, horizontal, grid, acc, f.sign);
   return std::move(acc).finish();
 }
 

@@ -29,6 +29,7 @@ nlohmann::json packing_json(const RelaxedPacking& rp, const std::string& out) {
           {"removed", rp.spec.remove},
           {"seed", rp.spec.seed},
           {"k", rp.spec.k},
+          {"law", rp.spec.law},
           {"contacts", s.contacts},
           {"z", s.z},
           {"z_nr", s.z_nr},

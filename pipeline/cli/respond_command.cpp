@@ -46,7 +46,7 @@ nlohmann::json depth_json(const DepthMaps& d, double force, Baseline baseline) {
           {"coarse_graining", widths}};
 }
 
-nlohmann::json summary_json(const ResponseResult& r, const std::string& out, Baseline baseline) {
+nlohmann::json summary_json(const ResponseResult& r, const std::string& law, const std::string& out, Baseline baseline) {
   nlohmann::json runs = nlohmann::json::array();
   for (const ResponseRun& run : r.runs) {
     nlohmann::json depths = nlohmann::json::array();
@@ -65,7 +65,9 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& out, Bas
                     {"nonlinear_regime", outside_linear_regime(run)},
                     {"depths", depths}});
   }
-  return {{"source", r.centre}, {"sources", r.sources.size()}, {"slab", r.slab}, {"runs", runs}, {"out", out}};
+  return {{"law", law},        {"source_kind", to_string(r.source_kind)}, {"axis", axis_name(r.axis)},
+          {"source", r.centre}, {"sources", r.sources.size()},              {"slab", r.slab},
+          {"runs", runs},       {"out", out}};
 }
 
 void run(RespondOptions& o) {
@@ -79,7 +81,7 @@ void run(RespondOptions& o) {
   spec.cg.cancel = &interrupt_flag();
   const ResponseResult result = compute_response(rp, spec, o.packing);
   if (!o.out.empty()) io::write_response_file(o.out, result, spec, rp, o.packing);
-  const nlohmann::json j = summary_json(result, o.out, w.analysis.baseline);
+  const nlohmann::json j = summary_json(result, rp.spec.law, o.out, w.analysis.baseline);
   if (o.json) {
     std::cout << j.dump() << '\n';
     return;
@@ -111,6 +113,10 @@ Workflow respond_workflow(const ParameterFlags& flags, const RelaxedPacking& rp,
   box.L_of = "the packing's box";
   box.sites = rp.spec.sites();
   flags.apply(w, preset, box);
+  for (std::string_view key : source_keys)  // each kind of source has its own flags
+    if (flags.value(key))
+      if (const std::string problem = source_key_problem(key, w.response.source); !problem.empty())
+        flags.origin(key).fail(problem);
   ToleranceInputs tolerances{std::nullopt, flags.origin("perturb.f_tol"), {packing_path, "f_tol"}, "the packing's f_tol"};
   if (const auto f = flags.value("perturb.f_tol")) tolerances.rerelax = std::get<double>(*f);
   // relax relaxes the packing to a tighter --f-tol too, which then is the packing's f_tol.

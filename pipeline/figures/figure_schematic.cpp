@@ -55,7 +55,7 @@ Jobs plan(const FigureInput& in, const std::string& family, const std::string& s
                     s.positions = rp.packing.positions;
                     s.diameters = rp.packing.diameters;
                     // The source as the perturb stage picks it: nearest the centre, not a rattler.
-                    s.source = central_particle(rp.packing, response_state(rp.packing).network.rattler);
+                    s.source = central_particle(rp.packing, response_state(rp.packing, rp.spec.contact_law()).network.rattler);
                     s.depth = std::min(schematic_depth(*c), rp.packing.box.L / 2);
                     s.width = s.height = in.options.schematic_pixels;
                     const auto img = std::make_shared<render::SchematicImage>(render::render_schematic(s));

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 #include "io/file_errors.hpp"
@@ -12,13 +13,16 @@ namespace gp::io {
 double measure_residual(const RelaxedPacking& rp, const std::string& where) {
   const Packing& p = rp.packing;
   try {
+    const ContactLaw law = rp.spec.contact_law();
     NeighbourList nlist(rp.spec.fire.skin);
     nlist.build(p);
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::uint32_t j : nlist.neighbours(i)) {
         if (j <= i) continue;
         const double r = norm(p.box.separation(p.position(i), p.position(j)));
-        const double contact = HookeanContact::contact_distance(p.diameters[i], p.diameters[j]);
+        const double contact = with_law(law, [&](const auto& l) {
+          return std::decay_t<decltype(l)>::contact_distance(p.diameters[i], p.diameters[j]);
+        });
         if (r < coincident_fraction * contact) {
           std::ostringstream s;
           s << where << ": particles " << i << " and " << j << " are " << r << " d apart (coincident centres)";
@@ -26,7 +30,7 @@ double measure_residual(const RelaxedPacking& rp, const std::string& where) {
         }
       }
     std::vector<double> forces(p.positions.size());
-    return compute_forces(p, nlist, HookeanContact{rp.spec.k}, forces).max_force;
+    return compute_forces(p, nlist, law, forces).max_force;
   } catch (const std::invalid_argument& e) {
     throw FileError(where + ": " + e.what());
   }

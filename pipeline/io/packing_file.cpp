@@ -66,6 +66,11 @@ RelaxedPacking read_packing_file(const std::filesystem::path& path, const Packin
       throw FileError(where(g) + ": format '" + get_string(g, "format") + "' is not " + packing_format);
     RelaxedPacking rp;
     rp.spec = read_spec(g);
+    try {
+      rp.spec.contact_law();
+    } catch (const std::invalid_argument& e) {
+      throw FileError(where(g) + ": attribute 'law': " + e.what());
+    }
     rp.packing.box.L = get_double(g, "L");
     std::size_t rows = 0, drows = 0;
     rp.packing.positions = read_matrix(g, "positions", 3, &rows);

@@ -17,7 +17,7 @@ RelaxedPacking relax_packing(Packing packing, const PackingSpec& spec, const std
   validate(packing);
   RelaxedPacking out;
   out.spec = spec;
-  const HookeanContact contact{spec.k};
+  const ContactLaw contact = spec.contact_law();
   out.relax = minimise_fire(packing, contact, spec.fire);
   require_converged(out.relax, spec.fire, "relax (" + context + ")");
   NeighbourList nlist(spec.fire.skin);

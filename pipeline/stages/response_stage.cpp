@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,9 +22,11 @@ double slab_for(const ResponseSpec& spec, const RelaxedPacking& rp) { return sla
 
 namespace {
 
-// The plane sum rule of a run; a residual above sum_rule_tolerance is a broken invariant.
-PlaneSumRule checked_sum_rule(const PlaneForces& delta, const ResponseRun& run, double L, const std::string& where) {
-  const PlaneSumRule rule = plane_sum_rule(delta, run.stress, L, run.force);
+// The plane sum rule of a run (load: the source's load offsets at the run's amplitude); a
+// residual above sum_rule_tolerance is a broken invariant.
+PlaneSumRule checked_sum_rule(const PlaneForces& delta, const PlaneForces& load, const ResponseRun& run, double L,
+                              const std::string& where) {
+  const PlaneSumRule rule = plane_sum_rule(delta, run.stress, L, run.force, load);
   if (!(rule.max_relative_residual <= sum_rule_tolerance)) {
     std::ostringstream s;
     s << where << ": the plane sum rule is broken: Delta T differs from Delta W / L by "
@@ -41,31 +44,39 @@ std::vector<SymTensor> scaled(const std::vector<SymTensor>& t, double s) {
   return out;
 }
 
-WidthProfiles true_profiles(const StressSample& sample, const ResponseSpec& spec, double h, double slab,
-                            double width, double force) {
+PlaneForces scaled(PlaneForces t, double s) {
+  for (auto& axis : t.through)
+    for (double& v : axis) v *= s;
+  return t;
+}
+
+WidthProfiles true_profiles(const StressSample& sample, const ResponseSpec& spec, std::span<const SignedFace> faces,
+                            double h, double slab, double width, double force) {
   const ProfileSpec ps{h, slab, spec.strip, width};
-  WidthProfiles out{width, coarse_grained_cut(sample, ps), coarse_grained_radial(sample, ps)};
+  WidthProfiles out{width, coarse_grained_cut(sample, ps, faces), coarse_grained_radial(sample, ps, faces)};
   rescale(out.cut, h, force);
   rescale(out.radial, h, force);
   return out;
 }
 
-void map_run(ResponseRun& run, const Packing& p, std::size_t source, const ResponseSpec& spec, double slab) {
-  const StressSample sample{p.box, p.positions, volume_weights(p.diameters), run.stress, p.position(source)};
+void map_run(ResponseRun& run, const Packing& p, const ResponseResult& result, const ResponseSpec& spec) {
+  const StressSample sample{p.box, p.positions, volume_weights(p.diameters), run.stress, result.origin};
+  const double slab = result.slab;
   const MapGrid grid{spec.pixel, slab, spec.gaussian_width};
+  const std::vector<SignedFace> faces = map_faces(result.source_kind, result.axis);
   for (double h : spec.depths) {
     DepthMaps d;
     d.depth = h;
     for (std::size_t f = 0; f < 6; ++f) d.faces[f] = face_map(sample, all_faces[f], h, grid);
-    d.mean = six_face_mean(sample, h, grid);
-    WidthProfiles headline = true_profiles(sample, spec, h, slab, spec.profile_width, run.force);
+    d.mean = pooled_face_map(sample, faces, h, grid);
+    WidthProfiles headline = true_profiles(sample, spec, faces, h, slab, spec.profile_width, run.force);
     d.cut = std::move(headline.cut);
     d.radial = std::move(headline.radial);
-    for (double w : spec.coarse_graining) d.widths.push_back(true_profiles(sample, spec, h, slab, w, run.force));
-    d.background = slab_background(sample, h, slab);
+    for (double w : spec.coarse_graining) d.widths.push_back(true_profiles(sample, spec, faces, h, slab, w, run.force));
+    d.background = slab_background(sample, h, slab, faces);
     run.depths.push_back(std::move(d));
   }
-  run.side = side_view(sample, grid);
+  run.side = pooled_side_view(sample, faces, grid);
 }
 
 // sqrt(sum (a - b)^2 / sum b^2) over the points both profiles sample.
@@ -79,13 +90,13 @@ double relative_difference(const Profile1D& a, const Profile1D& b) {
   return norm2 > 0 ? std::sqrt(diff2 / norm2) : NAN;
 }
 
-// For each delta_d run by both methods, the worst depth's difference of the rescaled central
-// cuts, stored in both runs.
+// For each amplitude run by both methods (equal F: the force scale is one per source), the
+// worst depth's difference of the rescaled central cuts, stored in both runs.
 void compare_methods(ResponseResult& result) {
   for (ResponseRun& nl : result.runs) {
     if (nl.method != ResponseMethod::nonlinear) continue;
     for (ResponseRun& lin : result.runs) {
-      if (lin.method != ResponseMethod::linear || lin.delta_d != nl.delta_d) continue;
+      if (lin.method != ResponseMethod::linear || lin.force != nl.force) continue;
       double worst = 0;
       for (std::size_t k = 0; k < nl.depths.size(); ++k)
         worst = std::max(worst, relative_difference(nl.depths[k].cut, lin.depths[k].cut));
@@ -105,55 +116,63 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
     throw std::invalid_argument(s.str());
   }
   ResponseResult out;
+  const ContactLaw contact = rp.spec.contact_law();
   // One neighbour list and contact network for the source choice and every run.
-  const ResponseState state = response_state(p);
+  const ResponseState state = response_state(p, contact);
   // Rattlers are passed over as sources: they carry no load (docs/response.md).
-  out.centre = central_particle(p, state.network.rattler);
-  out.sources = source_particles(p, spec.radius, state.network.rattler);
+  const Source source = make_source(p, state, contact, spec.source_spec());
+  out.source_kind = source.kind;
+  out.axis = source.axis;
+  out.centre = source.centre;
+  out.sources = source.particles;
+  out.origin = source.origin;
   out.slab = slab_for(spec, rp);
-  const std::vector<double> rate = inflation_rate(p.size(), out.sources);
-  const HookeanContact contact{rp.spec.k};
+  const double scale = force_scale(p, state, contact, source);
+  const bool inflation = source.kind == SourceKind::inflation;
+  // The plane sum rule's planes, through the central particle's coordinates, and what a
+  // constant load adds to their forces at the relaxed positions (per unit amplitude; none for
+  // an inflation): the linear runs' offsets.
+  const Vec3 planes_through = p.position(source.centre);
   const std::vector<double> offsets = sum_rule_offsets(p.box.L);
+  const PlaneForces load_rate = plane_load_offsets(p, source.load, planes_through, offsets);
   for (ResponseMethod method : spec.methods) {
     if (method == ResponseMethod::linear) {
-      // One solve serves every delta_d: the response is linear in it.
-      const LinearResponse lr = linear_response(p, state, rate, contact, spec.cg);
+      // One solve serves every amplitude: the response is linear in it.
+      const LinearResponse lr = linear_response(p, state, source, contact, spec.cg);
       require_converged(lr.solve, spec.cg, "perturb linear (" + context + ")");
-      const PlaneForces t_rate = plane_force_rates(p, state.nlist, contact, lr.displacement_rate, rate,
-                                                   state.active(), p.position(out.centre), offsets);
-      for (double dd : spec.delta_d) {
+      const PlaneForces t_rate = plane_force_rates(p, state.nlist, contact, lr.displacement_rate,
+                                                   source.diameter_rate, state.active(), planes_through, offsets);
+      for (double a : spec.amplitudes()) {
         ResponseRun run;
         run.method = method;
-        run.delta_d = dd;
-        run.force = rp.spec.k * dd / 2;
+        run.delta_d = inflation ? a : 0.0;
+        run.force = scale * a;
         run.displacement = lr.displacement_rate;
-        for (double& x : run.displacement) x *= dd;
-        run.stress = scaled(lr.stress_rate, dd);
+        for (double& x : run.displacement) x *= a;
+        run.stress = scaled(lr.stress_rate, a);
         run.iterations = lr.solve.iterations;
         run.residual = lr.solve.rel_residual;
         run.seconds = lr.solve.seconds;
         for (std::size_t i = 0; i < p.size(); ++i)
           run.max_displacement = std::max(run.max_displacement, norm(load3(run.displacement, i)));
-        const ContactChanges predicted =
-            linear_contact_changes(p, state.nlist, lr.displacement_rate, rate, state.active(), dd);
+        const ContactChanges predicted = linear_contact_changes(p, state.nlist, contact, lr.displacement_rate,
+                                                                source.diameter_rate, state.active(), a);
         run.contacts_broken = predicted.broken;
         run.contacts_made = predicted.made;
-        PlaneForces t = t_rate;
-        for (auto& axis : t.through)
-          for (double& v : axis) v *= dd;
-        run.sum_rule = checked_sum_rule(t, run, p.box.L, "perturb linear (" + context + ")");
+        run.sum_rule = checked_sum_rule(scaled(t_rate, a), scaled(load_rate, a), run, p.box.L,
+                                        "perturb linear (" + context + ")");
         out.runs.push_back(std::move(run));
       }
     } else {
-      for (double dd : spec.delta_d) {
-        NonlinearResponse nl = nonlinear_response(p, state, rate, dd, contact, spec.fire);
+      for (double a : spec.amplitudes()) {
+        NonlinearResponse nl = nonlinear_response(p, state, source, a, contact, spec.fire);
         std::ostringstream where;
-        where << "perturb nonlinear (" << context << ", delta_d " << dd << ")";
+        where << "perturb nonlinear (" << context << ", " << (inflation ? "delta_d " : "force ") << a << ")";
         require_converged(nl.relax, spec.fire, where.str());
         ResponseRun run;
         run.method = method;
-        run.delta_d = dd;
-        run.force = rp.spec.k * dd / 2;
+        run.delta_d = inflation ? a : 0.0;
+        run.force = scale * a;
         run.displacement = std::move(nl.displacement);
         run.stress = std::move(nl.stress_change);
         run.iterations = nl.relax.iterations;
@@ -164,9 +183,10 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
         run.max_displacement = nl.max_displacement;
         NeighbourList after(contact_list_skin);
         after.build(nl.final);
-        const PlaneForces t =
-            plane_force_change(p, state.nlist, nl.final, after, contact, p.position(out.centre), offsets);
-        run.sum_rule = checked_sum_rule(t, run, p.box.L, where.str());
+        const PlaneForces t = plane_force_change(p, state.nlist, nl.final, after, contact, planes_through, offsets);
+        // The load's offsets at the final positions, whose planes T(final) was taken through.
+        const PlaneForces load = scaled(plane_load_offsets(nl.final, source.load, planes_through, offsets), a);
+        run.sum_rule = checked_sum_rule(t, load, run, p.box.L, where.str());
         out.runs.push_back(std::move(run));
       }
     }
@@ -175,7 +195,7 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
 }
 
 void map_response(ResponseResult& result, const RelaxedPacking& rp, const ResponseSpec& spec) {
-  for (ResponseRun& run : result.runs) map_run(run, rp.packing, result.centre, spec, result.slab);
+  for (ResponseRun& run : result.runs) map_run(run, rp.packing, result, spec);
   compare_methods(result);
 }
 

@@ -33,7 +33,7 @@ void check_response_sizes(const ResponseSpec& spec, const std::vector<double>& b
               " pixels (L = " + format_number(largest_L) + "), above the limit of " + format_number(max_map_pixels) +
               " per map");
 
-  const double runs = static_cast<double>(spec.methods.size() * spec.delta_d.size());
+  const double runs = static_cast<double>(spec.methods.size() * spec.amplitudes().size());
   const double maps_per_run = 7.0 * static_cast<double>(spec.depths.size());
   double bytes = 0;
   for (double L : box_sides) {
@@ -45,7 +45,7 @@ void check_response_sizes(const ResponseSpec& spec, const std::vector<double>& b
         .fail("= " + format_number(spec.pixel) + ": the maps the realisations keep until the ensemble take " +
               gib(bytes) + " (" + std::to_string(box_sides.size()) + " realisations x " + format_number(runs) +
               " runs x " + format_number(maps_per_run + 1) + " maps), above the budget of " + gib(map_memory_budget) +
-              "; use a larger pixel or fewer realisations, delta_d or depths");
+              "; use a larger pixel or fewer realisations, amplitudes or depths");
 }
 
 }  // namespace gp

@@ -77,6 +77,10 @@ void set_method(Workflow& w, const ParameterValue& v) {
     w.response.methods = {m == "linear" ? ResponseMethod::linear : ResponseMethod::nonlinear};
 }
 
+ParameterValue get_source(const Workflow& w) { return to_string(w.response.source); }
+void set_source(Workflow& w, const ParameterValue& v) { w.response.source = parse_source_kind(std::get<std::string>(v)); }
+ParameterValue get_axis(const Workflow& w) { return axis_name(w.response.axis); }
+void set_axis(Workflow& w, const ParameterValue& v) { w.response.axis = parse_axis(std::get<std::string>(v)); }
 ParameterValue get_baseline(const Workflow& w) { return to_string(w.analysis.baseline); }
 void set_baseline(Workflow& w, const ParameterValue& v) { w.analysis.baseline = *parse_baseline(std::get<std::string>(v)); }
 
@@ -144,9 +148,13 @@ std::vector<ParameterSpec> make_table() {
        .stage = Stage::packing, .flag = "--phi", .commands = packing_command, .attribute = "phi",
        GP_FIELD(&Workflow::packing, &PackingSpec::phi)},
       {.name = "packing.k", .type = T::number, .range = {above(0), at_most(1e12)}, .unit = "force / d",
-       .doc = "spring stiffness (tolerances do not scale with it: set relax.f_tol = 1e-13 k)",
+       .doc = "stiffness prefactor of the contact law (tolerances do not scale with it: set relax.f_tol = 1e-13 k)",
        .stage = Stage::packing, .flag = "--k", .commands = packing_command, .attribute = "k",
        GP_FIELD(&Workflow::packing, &PackingSpec::k)},
+      {.name = "packing.law", .type = T::choice, .choices = contact_law_names(),
+       .doc = "contact law: `hooke` f = k delta, `hertz` f = k delta^(3/2) (docs/response.md)",
+       .stage = Stage::packing, .flag = "--law", .commands = packing_command, .attribute = "law",
+       GP_FIELD(&Workflow::packing, &PackingSpec::law)},
       {.name = "packing.configs", .type = T::word_table, .fallback = required(),
        .range = {at_least(0), below_sites()},
        .doc = "configurations: name = sites removed M (FCC = 0); run in ascending M",
@@ -193,16 +201,28 @@ std::vector<ParameterSpec> make_table() {
        .attribute = "newton_below",
        GP_FIELD(&Workflow::packing, &PackingSpec::fire, &FireParams::newton, &NewtonParams::start_below)},
 
+      {.name = "perturb.source", .type = T::choice, .choices = {"inflation", "point", "dipole"},
+       .doc = "what perturbs the packing: an inflation, a balanced point force or a force dipole (docs/response.md)",
+       .stage = Stage::response, .flag = "--source", .commands = respond_command, .attribute = "source_kind",
+       .get = get_source, .set = set_source},
       {.name = "perturb.delta_d", .type = T::numbers, .range = {at_least(1e-6), at_most(5e-2)}, .unit = "d",
-       .doc = "source inflations, distinct",
+       .doc = "inflation source: inflations, distinct",
        .stage = Stage::response, .flag = "--delta-d", .commands = respond_command, .attribute = "delta_d",
        GP_FIELD(&Workflow::response, &ResponseSpec::delta_d)},
+      {.name = "perturb.force", .type = T::numbers, .range = {at_least(5e-7), at_most(2.5e-2)}, .unit = "k d",
+       .doc = "point and dipole sources: forces F, distinct",
+       .stage = Stage::response, .flag = "--force", .commands = respond_command, .attribute = "force",
+       GP_FIELD(&Workflow::response, &ResponseSpec::force)},
+      {.name = "perturb.axis", .type = T::choice, .choices = {"x", "y", "z"},
+       .doc = "point and dipole sources: the direction of the force",
+       .stage = Stage::response, .flag = "--axis", .commands = respond_command, .attribute = "axis",
+       .get = get_axis, .set = set_axis},
       {.name = "perturb.method", .type = T::choice, .choices = {"linear", "nonlinear", "both"},
        .doc = "exact linear solve, the paper's FIRE re-relaxation, or both",
        .stage = Stage::response, .flag = "--method", .commands = respond_command, .attribute = "method",
        .get = get_method, .set = set_method},
       {.name = "perturb.radius", .type = T::number, .range = {at_least(0), of_box(0.5, true)}, .unit = "d",
-       .doc = "0: the central particle; else also every particle within this distance of it",
+       .doc = "inflation source: 0 the central particle; else also every particle within this distance of it",
        .stage = Stage::response, .flag = "--radius", .commands = respond_command, .attribute = "radius",
        GP_FIELD(&Workflow::response, &ResponseSpec::radius)},
       {.name = "perturb.cg_tol", .type = T::number, .fallback = preset<&AccuracyPreset::cg_tol>(),
@@ -628,6 +648,14 @@ std::string parameter_table_markdown() {
       << " | " << p.unit << " | " << flag << " | " << escaped(p.doc) << " |\n";
   }
   return s.str();
+}
+
+std::string source_key_problem(std::string_view key, SourceKind source) {
+  const bool for_inflation = key == "perturb.delta_d" || key == "perturb.radius";
+  const bool for_forces = key == "perturb.force" || key == "perturb.axis";
+  if ((source == SourceKind::inflation && !for_forces) || (source != SourceKind::inflation && !for_inflation)) return "";
+  return std::string("applies to perturb.source = ") + (for_inflation ? "\"inflation\"" : "\"point\" or \"dipole\"") +
+         ", not \"" + to_string(source) + "\"";
 }
 
 }  // namespace gp

@@ -148,6 +148,12 @@ std::string display_text(const ParameterValue& value);
 // parameter record of the stage's files and the text of its cache key.
 std::vector<std::pair<std::string_view, ParameterValue>> stage_record(Stage stage, const Workflow& w);
 
+// Each kind of source has its own keys: perturb.delta_d and perturb.radius apply to an
+// inflation, perturb.force and perturb.axis to the force sources. Empty if `key` applies to
+// `source` (or is none of these), else what is wrong, for a key that was given.
+std::string source_key_problem(std::string_view key, SourceKind source);
+inline constexpr std::string_view source_keys[4] = {"perturb.delta_d", "perturb.radius", "perturb.force", "perturb.axis"};
+
 // The Markdown table of every workflow key (workflows/README.md).
 std::string parameter_table_markdown();
 

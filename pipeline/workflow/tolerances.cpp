@@ -23,12 +23,16 @@ void resolve_response_tolerances(Workflow& w, const AccuracyPreset& preset, cons
                            format_number(packing_tol));
   }
 
-  const double dd = *std::min_element(w.response.delta_d.begin(), w.response.delta_d.end());
-  const double force = w.packing.k * dd / 2;
+  // An inflation's F is k delta_d / 2; a force source's is its force.
+  const std::vector<double>& amplitudes = w.response.amplitudes();
+  const double a = *std::min_element(amplitudes.begin(), amplitudes.end());
+  const bool inflation = w.response.source == SourceKind::inflation;
+  const double force = inflation ? w.packing.k * a / 2 : a;
   const double bound = tolerance_to_force * force;
-  const std::string why = " = " + format_number(bound) + " (F = k delta_d / 2 = " + format_number(force) +
-                          " for k = " + format_number(w.packing.k) + " and the smallest delta_d = " +
-                          format_number(dd) +
+  const std::string source = inflation ? "F = k delta_d / 2 = " + format_number(force) + " for k = " +
+                                             format_number(w.packing.k) + " and the smallest delta_d = " + format_number(a)
+                                       : "F = the smallest perturb.force = " + format_number(force);
+  const std::string why = " = " + format_number(bound) + " (" + source +
                           "): the residual forces would swamp the response; tolerances are absolute forces, "
                           "scale them with k";
   if (packing_tol > bound)

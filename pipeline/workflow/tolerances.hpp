@@ -8,10 +8,11 @@
 // re-relaxation starts from the packing, so its tolerance may not be tighter than the
 // packing's (the stage would refuse the packing as not relaxed).
 //
-// Bound: the response to an inflation delta_d is driven by the source force F = k delta_d / 2.
+// Bound: the response to an inflation delta_d is driven by the source force F = k delta_d / 2,
+// a force source's by its force F (perturb.force).
 // A relaxation stopped at max|F| < f_tol leaves residual forces up to f_tol, so every tolerance
 // that shapes the response, the packing's f_tol and (nonlinear) perturb.f_tol, must be at most
-// tolerance_to_force * F for the smallest delta_d. The tolerances are absolute forces: with
+// tolerance_to_force * F for the smallest amplitude. The tolerances are absolute forces: with
 // packing.k != 1 they must be scaled with k (docs/protocol.md's 1e-13 becomes 1e-13 k).
 #include <optional>
 #include <string>
@@ -32,7 +33,7 @@ struct ToleranceInputs {
 
 // Sets w.response.fire.f_tol by the rule from w.packing.fire.f_tol (the packing's), w.accuracy's
 // preset and w.response.methods, then checks both tolerances against the source force of
-// w.packing.k and the smallest of w.response.delta_d. Throws WorkflowError naming the key, the
+// w.packing.k and the smallest of w.response.amplitudes(). Throws WorkflowError naming the key, the
 // values and the bound.
 void resolve_response_tolerances(Workflow& w, const AccuracyPreset& preset, const ToleranceInputs& in);
 

@@ -236,6 +236,12 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
     else if (p.fallback.kind != ParameterDefault::Kind::rule)
       p.set(w, default_value(p, preset));
   }
+  // Each kind of source has its own keys; one given for another kind is a mistake.
+  if (w.respond)
+    for (std::string_view key : source_keys)
+      if (given.count(key))
+        if (const std::string problem = source_key_problem(key, w.response.source); !problem.empty())
+          r.origin_of(*find_parameter(key)).fail(problem);
   std::stable_sort(w.configs.begin(), w.configs.end(),
                    [](const ConfigSpec& a, const ConfigSpec& b) { return a.removed < b.removed; });
   w.analysis.seed = w.seed;  // the bootstrap's stream follows the workflow seed
@@ -266,7 +272,8 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   check_all(box);
 
   // The minimum image needs L > 2 d_max (the largest diameter after the inflation).
-  const double d_max = 1 + (w.respond ? *std::max_element(w.response.delta_d.begin(), w.response.delta_d.end()) : 0);
+  const bool inflates = w.respond && w.response.source == SourceKind::inflation;
+  const double d_max = 1 + (inflates ? *std::max_element(w.response.delta_d.begin(), w.response.delta_d.end()) : 0);
   if (!(*box.L > 2 * d_max))
     r.origin_of(*find_parameter("packing.cells"))
         .fail("= " + std::to_string(w.packing.cells) + " gives configuration " + smallest.name + " a box of L = " +

@@ -28,13 +28,13 @@ struct LinearSumRule {
 };
 
 LinearSumRule linear_sum_rule(const Packing& p, std::size_t source) {
-  const ResponseState state = response_state(p);
-  const auto rate = inflation_rate(p.size(), {source});
-  const LinearResponse lr = linear_response(p, state, rate, contact, tight());
+  const ResponseState state = response_state(p, contact);
+  const Source inflation = inflation_source(p, source, {source});
+  const LinearResponse lr = linear_response(p, state, inflation, contact, tight());
   EXPECT_TRUE(lr.solve.converged());
   LinearSumRule out;
-  out.rate = plane_force_rates(p, state.nlist, contact, lr.displacement_rate, rate, state.active(), p.position(source),
-                               sum_rule_offsets(p.box.L));
+  out.rate = plane_force_rates(p, state.nlist, contact, lr.displacement_rate, inflation.diameter_rate, state.active(),
+                               p.position(source), sum_rule_offsets(p.box.L));
   const PlaneSumRule rule = plane_sum_rule(out.rate, lr.stress_rate, p.box.L, out.force_rate);
   out.w_rate = rule.delta_W_over_L;
   EXPECT_LT(rule.max_relative_residual, 1e-9);
@@ -64,12 +64,12 @@ TEST(PlaneSumRule, PerfectCrystalCarriesTwoRootTwoFOverNThroughEveryPlane) {
 // put that layer's bonds on both sides: 50 F off).
 TEST(PlaneSumRule, PlaneThroughALayerOfSitesCountsEachSiteOnOneSide) {
   const Packing p = make_fcc({6, 0.742});
-  const ResponseState state = response_state(p);
+  const ResponseState state = response_state(p, contact);
   const std::size_t source = central_particle(p);
   const double dd = 1e-3;
   FireParams fire;
   fire.f_tol = 1e-12;
-  const NonlinearResponse nl = nonlinear_response(p, state, inflation_rate(p.size(), {source}), dd, contact, fire);
+  const NonlinearResponse nl = nonlinear_response(p, state, inflation_source(p, source, {source}), dd, contact, fire);
   ASSERT_TRUE(nl.relax.converged());
   NeighbourList after(contact_list_skin);
   after.build(nl.final);
@@ -85,7 +85,7 @@ TEST(PlaneSumRule, DefectedPackingSatisfiesItForBothMethods) {
   Packing p = remove_sites(make_fcc({5, 0.742}), 60, 4, 0.742);
   FireParams fire;
   ASSERT_TRUE(minimise_fire(p, contact, fire).converged());
-  const ResponseState state = response_state(p);
+  const ResponseState state = response_state(p, contact);
   const std::size_t source = central_particle(p, state.network.rattler);
   const LinearSumRule lin = linear_sum_rule(p, source);
   const double crystal = 2 * std::numbers::sqrt2 * 0.5 / 5;
@@ -94,8 +94,7 @@ TEST(PlaneSumRule, DefectedPackingSatisfiesItForBothMethods) {
   EXPECT_GT(spread, 1e-3 * crystal);  // not the crystal's number: the check is not trivially met
 
   const double dd = 1e-4;
-  const auto rate = inflation_rate(p.size(), {source});
-  const NonlinearResponse nl = nonlinear_response(p, state, rate, dd, contact, fire);
+  const NonlinearResponse nl = nonlinear_response(p, state, inflation_source(p, source, {source}), dd, contact, fire);
   ASSERT_TRUE(nl.relax.converged());
   NeighbourList after(contact_list_skin);
   after.build(nl.final);
@@ -136,8 +135,7 @@ TEST(PlaneSumRule, CrystalLayerMeansAwayFromTheSourceSitAtTheBackground) {
   const int n = 6;
   const Packing p = make_fcc({n, 0.742});
   const std::size_t source = central_particle(p);
-  const auto rate = inflation_rate(p.size(), {source});
-  const LinearResponse lr = linear_response(p, rate, contact, tight());
+  const LinearResponse lr = linear_response(p, inflation_source(p, source, {source}), contact, tight());
   ASSERT_TRUE(lr.solve.converged());
   const double a = p.box.L / n;
   const StressSample sample{p.box, p.positions, volume_weights(p.diameters), lr.stress_rate, p.position(source)};
@@ -172,21 +170,120 @@ TEST(PlaneSumRule, LinearContactChangesCountGapsThatCloseAndOverlapsThatOpen) {
   const std::vector<double> u = {2, 0, 0, 0, 0, 0, 3, 0, 0};
   const std::vector<double> no_growth(3, 0.0);
   const std::vector<bool> all(3, true);
-  const ContactChanges at_1e3 = linear_contact_changes(p, nlist, u, no_growth, all, 1e-3);
+  const ContactChanges at_1e3 = linear_contact_changes(p, nlist, contact, u, no_growth, all, 1e-3);
   EXPECT_EQ(at_1e3.made, 1u);
   EXPECT_EQ(at_1e3.broken, 1u);
-  const ContactChanges at_1e4 = linear_contact_changes(p, nlist, u, no_growth, all, 1e-4);
+  const ContactChanges at_1e4 = linear_contact_changes(p, nlist, contact, u, no_growth, all, 1e-4);
   EXPECT_EQ(at_1e4.made, 0u);
   EXPECT_EQ(at_1e4.broken, 0u);
   // Growing particle 1's diameter by 8 per unit delta_d (its contact distances by 4) keeps the
   // second contact: 4e-3 more contact distance against 3e-3 more separation.
-  const ContactChanges grown = linear_contact_changes(p, nlist, u, std::vector<double>{0, 8, 0}, all, 1e-3);
+  const ContactChanges grown = linear_contact_changes(p, nlist, contact, u, std::vector<double>{0, 8, 0}, all, 1e-3);
   EXPECT_EQ(grown.broken, 0u);
   EXPECT_EQ(grown.made, 1u);
   // A rattler's pairs are not the linear model's to predict: it is held still there.
-  const ContactChanges rattler = linear_contact_changes(p, nlist, u, no_growth, {true, false, true}, 1e-3);
+  const ContactChanges rattler = linear_contact_changes(p, nlist, contact, u, no_growth, {true, false, true}, 1e-3);
   EXPECT_EQ(rattler.made + rattler.broken, 0u);
 }
 
 }  // namespace
+
+// The force sources (kernels/response/source.hpp) through the plane sum rule, once per law.
+// Under a load the planes differ by the load between them; the expected offsets are checked
+// against numbers derived here from the source's own particles, and the rule with them holds
+// to the solver's tolerance while the rule without them fails by about F/4 (a point force).
+template <class Law>
+class PlaneSumRuleUnderLoad : public ::testing::Test {};
+TYPED_TEST_SUITE(PlaneSumRuleUnderLoad, test::AllLaws, test::LawName);
+
+namespace {
+
+struct LoadedResponse {
+  Source source;
+  PlaneForces rate;    // dT / dF
+  PlaneForces offset;  // plane_load_offsets per unit F
+  LinearResponse lr;
+};
+
+template <class Law>
+LoadedResponse loaded_response(const Packing& p, SourceKind kind, int axis) {
+  const Law law{1.0};
+  const ResponseState state = response_state(p, law);
+  LoadedResponse out{make_source(p, state, law, SourceSpec{kind, 0.0, axis}), {}, {}, {}};
+  out.lr = linear_response(p, state, out.source, law, tight());
+  EXPECT_TRUE(out.lr.solve.converged());
+  const Vec3 planes = p.position(out.source.centre);
+  const std::vector<double> offsets = sum_rule_offsets(p.box.L);
+  out.rate = plane_force_rates(p, state.nlist, law, out.lr.displacement_rate, out.source.diameter_rate,
+                               state.active(), planes, offsets);
+  out.offset = plane_load_offsets(p, out.source.load, planes, offsets);
+  return out;
+}
+
+}  // namespace
+
+TYPED_TEST(PlaneSumRuleUnderLoad, PointForceFollowsTheSawtoothOfItsBalancingLoad) {
+  const Packing& p = test::relaxed_defected<TypeParam>();
+  for (int axis : {0, 2}) {
+    const LoadedResponse r = loaded_response<TypeParam>(p, SourceKind::point, axis);
+    // Along the axis the balancing load -F/(N_nr - 1) spreads evenly: F (1/2 - o/L) at the
+    // planes o = L/4, L/2, 3L/4, to the packing's layering (a plane's slab holds a quarter of
+    // the particles, give or take a layer's share). Across the axis no load: no offset.
+    const double expected[3] = {0.25, 0.0, -0.25};
+    for (std::size_t e = 0; e < 3; ++e)
+      for (std::size_t k = 0; k < 3; ++k) {
+        if (static_cast<int>(e) == axis) {
+          EXPECT_NEAR(r.offset.through[e][k], expected[k], 0.06) << "axis " << axis << " plane " << k;
+        } else {
+          EXPECT_EQ(r.offset.through[e][k], 0.0);
+        }
+      }
+    const PlaneSumRule with = plane_sum_rule(r.rate, r.lr.stress_rate, p.box.L, 1.0, r.offset);
+    EXPECT_LT(with.max_relative_residual, 1e-8) << "axis " << axis;
+    const PlaneSumRule without = plane_sum_rule(r.rate, r.lr.stress_rate, p.box.L, 1.0);
+    EXPECT_GT(without.max_relative_residual, 0.15) << "axis " << axis;
+  }
+}
+
+TYPED_TEST(PlaneSumRuleUnderLoad, PointForceReRelaxationMatchesToo) {
+  const Packing& p = test::relaxed_defected<TypeParam>();
+  const TypeParam law{1.0};
+  const ResponseState state = response_state(p, law);
+  const Source source = make_source(p, state, law, SourceSpec{SourceKind::point, 0.0, 2});
+  const double F = 1e-3;
+  const NonlinearResponse nl = nonlinear_response(p, state, source, F, law, FireParams{});
+  ASSERT_TRUE(nl.relax.converged());
+  NeighbourList after(contact_list_skin);
+  after.build(nl.final);
+  const Vec3 planes = p.position(source.centre);
+  const std::vector<double> offsets = sum_rule_offsets(p.box.L);
+  const PlaneForces t = plane_force_change(p, state.nlist, nl.final, after, law, planes, offsets);
+  // The offsets of the final state, whose particles' sides T(final) was taken with; those of
+  // the initial positions differ by the load's moment over the displacement, F^2 u / L.
+  auto load_at = [&](const Packing& q) {
+    PlaneForces load = plane_load_offsets(q, source.load, planes, offsets);
+    for (auto& axis : load.through)
+      for (double& v : axis) v *= F;
+    return load;
+  };
+  // FIRE stops at max|F_i| < 1e-13: the net force between two planes is below N 1e-13.
+  EXPECT_LT(plane_sum_rule(t, nl.stress_change, p.box.L, F, load_at(nl.final)).max_relative_residual, 1e-6);
+  EXPECT_GT(plane_sum_rule(t, nl.stress_change, p.box.L, F, load_at(p)).max_relative_residual, 1e-5);
+  EXPECT_GT(plane_sum_rule(t, nl.stress_change, p.box.L, F).max_relative_residual, 0.15);
+}
+
+TYPED_TEST(PlaneSumRuleUnderLoad, DipoleShiftsEveryPlaneByItsMomentOverL) {
+  const Packing& p = test::relaxed_defected<TypeParam>();
+  const LoadedResponse r = loaded_response<TypeParam>(p, SourceKind::dipole, 2);
+  // -F n on s, +F n on its partner q, both within a bond of the source plane: no load between
+  // the planes, and the offset is the moment F n_e r_e / L, r = r_q - r_s.
+  const std::size_t s = r.source.particles.at(0), q = r.source.particles.at(1);
+  const Vec3 rsq = p.box.separation(p.position(s), p.position(q));
+  const Vec3 n = (1.0 / norm(rsq)) * rsq;
+  for (std::size_t e = 0; e < 3; ++e)
+    for (double v : r.offset.through[e]) EXPECT_NEAR(v, n[e] * rsq[e] / p.box.L, 1e-14);
+  EXPECT_LT(plane_sum_rule(r.rate, r.lr.stress_rate, p.box.L, 1.0, r.offset).max_relative_residual, 1e-8);
+  EXPECT_GT(plane_sum_rule(r.rate, r.lr.stress_rate, p.box.L, 1.0).max_relative_residual, 1e-2);
+}
+
 }  // namespace gp

@@ -116,10 +116,10 @@ TEST(Cancellation, FireStopsWithinAStepAndReturnsTheStateReachedSoFar) {
 TEST(Cancellation, ConjugateGradientsAndNewtonStopToo) {
   CancelFlag cancel{true};
   const Packing& p = relaxed();
-  const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
+  const Source source = inflation_source(p, central_particle(p), source_particles(p, 0.0));
   CgParams cg;
   cg.cancel = &cancel;
-  const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, cg);
+  const LinearResponse lr = linear_response(p, source, HookeanContact{1.0}, cg);
   EXPECT_EQ(lr.solve.status, CgStatus::cancelled);
   EXPECT_EQ(lr.solve.iterations, 0u);
   EXPECT_THROW(require_converged(lr.solve, cg, "perturb (test)"), Cancelled);
@@ -132,7 +132,7 @@ TEST(Cancellation, ConjugateGradientsAndNewtonStopToo) {
   nlist.build(q);
   std::vector<double> f(q.positions.size());
   const double max_force = compute_forces_only(q, nlist, HookeanContact{1.0}, f);
-  const NewtonResult nr = polish_newton(q, nlist, HookeanContact{1.0}, 1e-13, max_force, NewtonParams{}, &cancel);
+  const NewtonResult nr = polish_newton(q, nlist, HookeanContact{1.0}, 1e-13, max_force, NewtonParams{}, {}, &cancel);
   EXPECT_TRUE(nr.cancelled);
   EXPECT_FALSE(nr.converged);
   EXPECT_EQ(nr.steps, 0u);
@@ -140,10 +140,10 @@ TEST(Cancellation, ConjugateGradientsAndNewtonStopToo) {
 
 TEST(RoundOff, ACgToleranceBelowPrecisionIsReportedAsSuchNotAsANonRigidNetwork) {
   const Packing& p = relaxed();
-  const auto rate = inflation_rate(p.size(), source_particles(p, 0.0));
+  const Source source = inflation_source(p, central_particle(p), source_particles(p, 0.0));
   CgParams cg;
   cg.rel_tol = 1e-300;
-  const LinearResponse lr = linear_response(p, rate, HookeanContact{1.0}, cg);
+  const LinearResponse lr = linear_response(p, source, HookeanContact{1.0}, cg);
   ASSERT_FALSE(lr.solve.converged());
   const std::string text = lr.solve.describe(cg);
   EXPECT_NE(text.find("double precision"), std::string::npos) << text;

@@ -1,6 +1,9 @@
 #pragma once
 // Shared fixtures for kernel tests: small packings and an independent O(N^2) reference.
+#include <gtest/gtest.h>
 #include <tbb/global_control.h>
+
+#include <cmath>
 
 #include <stdexcept>
 #include <string>
@@ -8,7 +11,9 @@
 
 #include "kernels/generation/generation.hpp"
 #include "kernels/generation/lattice.hpp"
+#include "kernels/minimise/fire.hpp"
 #include "kernels/core/random.hpp"
+#include "law_truth.hpp"
 
 namespace gp::test {
 
@@ -19,9 +24,38 @@ inline Packing jittered_fcc(int cells, double phi, double amplitude, std::uint64
   return p;
 }
 
+// A relaxed defected packing (n = 5, 10% vacancies): the state responses are taken at.
+template <class Law>
+const Packing& relaxed_defected() {
+  static const Packing p = [] {
+    Packing q = remove_sites(make_fcc({5, 0.742}), 50, 3, 0.742);
+    EXPECT_TRUE(minimise_fire(q, Law{1.0}, FireParams{}).converged());
+    return q;
+  }();
+  return p;
+}
+
+// |a - b| / |b| in the Euclidean norm.
+inline double rel_l2(const std::vector<double>& a, const std::vector<double>& b) {
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    num += (a[i] - b[i]) * (a[i] - b[i]);
+    den += b[i] * b[i];
+  }
+  return std::sqrt(num / den);
+}
+
+// Per-particle tensors as one vector, six components each.
+inline std::vector<double> flatten(const std::vector<SymTensor>& t) {
+  std::vector<double> out;
+  for (const auto& s : t) out.insert(out.end(), s.begin(), s.end());
+  return out;
+}
+
 // Energy by brute force over all pairs with the minimum image: the truth the kernels are
-// compared with. Written without the neighbour list or the HookeanContact struct.
-inline double brute_force_energy(const Packing& p, double k) {
+// compared with. Written without the neighbour list or the law's struct (law_truth.hpp).
+template <class Law>
+double brute_force_energy(const Packing& p, double k) {
   double u = 0;
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i)
@@ -34,7 +68,7 @@ inline double brute_force_energy(const Packing& p, double k) {
       }
       const double dij = 0.5 * (p.diameters[i] + p.diameters[j]);
       const double r = std::sqrt(r2);
-      if (r < dij) u += 0.5 * k * (dij - r) * (dij - r);
+      if (r < dij) u += Truth<Law>::energy(k, dij - r);
     }
   return u;
 }

@@ -46,6 +46,7 @@ const std::map<std::string, Other>& other_values() {
       {"packing.cells", {"7", std::int64_t{7}}},
       {"packing.phi", {"0.75", 0.75}},
       {"packing.k", {"2", 2.0}},
+      {"packing.law", {"\"hertz\"", std::string("hertz")}},
       {"packing.configs", {"{ C4 = 100, B = 3 }", std::vector<ConfigSpec>{{"B", 3}, {"C4", 100}}}},
       {"ensemble.realisations", {"3", std::int64_t{3}}},
       {"ensemble.seed", {"9", std::int64_t{9}}},
@@ -56,6 +57,9 @@ const std::map<std::string, Other>& other_values() {
       {"relax.skin", {"0.4", 0.4}},
       {"relax.newton_below", {"1e-7", 1e-7}},
       {"perturb.delta_d", {"[2e-4, 3e-3]", std::vector<double>{2e-4, 3e-3}}},
+      {"perturb.source", {"\"point\"", std::string("point")}},
+      {"perturb.force", {"[2e-4, 3e-3]", std::vector<double>{2e-4, 3e-3}}},
+      {"perturb.axis", {"\"x\"", std::string("x")}},
       {"perturb.method", {"\"linear\"", std::string("linear")}},
       {"perturb.radius", {"1.5", 1.5}},
       {"perturb.cg_tol", {"1e-7", 1e-7}},
@@ -113,7 +117,10 @@ TEST(Parameters, EveryWorkflowKeyIsReadIntoItsField) {
     if (!p.workflow_key) continue;
     const auto other = other_values().find(std::string(p.name));
     ASSERT_NE(other, other_values().end()) << p.name << ": give this test a value for the new key";
-    const Workflow w = parse_workflow_text(base, "w.toml", {std::string(p.name) + "=" + other->second.toml});
+    std::vector<std::string> overrides{std::string(p.name) + "=" + other->second.toml};
+    // The force sources' keys apply to a force source only (source_key_problem).
+    if (!source_key_problem(p.name, SourceKind::inflation).empty()) overrides.push_back("perturb.source=\"point\"");
+    const Workflow w = parse_workflow_text(base, "w.toml", overrides);
     EXPECT_EQ(p.get(w), other->second.value) << p.name;
     EXPECT_NE(p.get(w), p.get(plain)) << p.name << ": the test value is the default";
   }
