@@ -50,7 +50,7 @@ ParticleTable particle_table(const RelaxedPacking& rp, const ResponseRun* run,
   const std::size_t n = p.size();
   NeighbourList nlist(rp.spec.fire.skin);
   nlist.build(p);
-  const ContactNetwork net = contact_network(p, nlist);
+  const ContactNetwork net = contact_network(p, nlist, rp.spec.contact_law());
   std::vector<double> contacts(net.degree.begin(), net.degree.end());
   std::vector<double> rattler(net.rattler.begin(), net.rattler.end());
 
