@@ -64,9 +64,13 @@ TEST(PackingFile, TheContactLawIsStoredAndOlderFilesAreHookean) {
   // A file from before the law attribute: read as Hookean.
   {
     H5::H5File file(path.string(), H5F_ACC_RDWR);
-    file.openGroup("packing").removeAttr("law");
+    H5::Group g = file.openGroup("packing");
+    g.removeAttr("law");
+    if (g.attrExists("law_unit")) g.removeAttr("law_unit");  // its unit sibling (docs/FORMAT.md)
   }
-  EXPECT_EQ(io::read_packing_file(path).spec.law, "hooke");
+  // (The Hertzian positions are not a Hookean equilibrium, so the reader's equilibrium check
+  // would refuse it; the law is what this reads.)
+  EXPECT_EQ(io::read_packing_file(path, {.require_equilibrium = false}).spec.law, "hooke");
   // An unknown law is an error naming the file and the attribute.
   {
     H5::H5File file(path.string(), H5F_ACC_RDWR);

@@ -41,7 +41,7 @@ def test_respond_has_the_cli_bits(response_files):
         assert len(r.runs) == f["response"].attrs["runs"] == 2
         for i, run in enumerate(r.runs):
             g = f[f"response/run_{i}"]
-            assert run.method == g.attrs["method"].decode()  # fixed-length ASCII attribute: bytes in h5py
+            assert run.method == g.attrs["method"]  # a UTF-8 attribute: str in h5py
             np.testing.assert_array_equal(run.displacement, g["displacement"][()])
             np.testing.assert_array_equal(run.stress, g["stress"][()])
             assert (run.contacts_broken, run.contacts_made) == (g.attrs["contacts_broken"], g.attrs["contacts_made"])

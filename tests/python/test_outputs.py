@@ -80,8 +80,7 @@ def test_profiles_csv_numbers_are_exactly_those_of_results_h5(run_dir):
             c = configs[name]
             for i in range(c.attrs["responses"]):
                 r = c[f"response_{i}"]
-                method = r.attrs["method"]
-                method = method.decode() if isinstance(method, bytes) else method
+                method = r.attrs["method"]  # a UTF-8 attribute: str in h5py
                 for k in range(r.attrs["depths"]):
                     d = r[f"depth_{k}"]
                     for kind in ("cut", "radial"):

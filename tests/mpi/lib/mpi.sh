@@ -44,12 +44,13 @@ comparable_summary() {
 }
 
 # results.h5 as text, doubles to 17 digits (so equal text is equal bits), without the file's
-# name and the timings: the stage_seconds group and the *_seconds(_error) attributes.
+# name, the timings (the stage_seconds group and the *_seconds(_error) attributes) and the
+# cache folder's absolute path (cache_dir).
 comparable_results() {
   h5dump -m '%.17g' "$1" | awk '
     NR == 1 { next }
     skip { depth += gsub(/\{/, "{"); depth -= gsub(/\}/, "}"); if (depth <= 0) skip = 0; next }
-    /^ *(ATTRIBUTE "[a-z_]*seconds(_error)?"|GROUP "stage_seconds") \{$/ { skip = 1; depth = 1; next }
+    /^ *(ATTRIBUTE "([a-z_]*seconds(_error)?|cache_dir)"|GROUP "stage_seconds") \{$/ { skip = 1; depth = 1; next }
     { print }'
 }
 
