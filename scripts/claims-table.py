@@ -389,23 +389,32 @@ def claims(paper, lr, phis, sizes):
                  "least-squares R^2 of each shape above the background",
                  "confirmed in shape (R^2 >= 0.8), with A != F" if (b["r_squared"] or 0) >= 0.8 else "unresolved: R^2 below 0.8", cmd))
 
-    # robustness over phi
+    # robustness over phi: FCC (phi is its compression) and C2 (whose lattice is compressed to
+    # phi N / N', so the decades are counted on that)
     if phis:
-        parts, same = [], True
-        base = shapes_by_depth(c2, 1e-4)
-        for phi, dirs in sorted(phis.items()):
-            for path in dirs:
-                s = load(path)
-                cc = config(s, "C2")
-                if cc is None:
-                    continue
-                sh = shapes_by_depth(cc, 1e-4)
-                parts.append(f"phi {phi}: " + ", ".join(f"{h_label(h)} {v}" for h, v in sh))
+        phi_fcc = math.sqrt(2) * math.pi / 6
+        for name in ("FCC", "C2"):
+            base_c = config(paper, name)
+            if base_c is None:
+                continue
+            base = shapes_by_depth(base_c, 1e-4)
+            runs = [(0.742, base_c)] + [(float(phi), c) for phi, dirs in sorted(phis.items())
+                                        for c in (config(load(path), name) for path in dirs) if c is not None]
+            if len(runs) < 2:
+                continue
+            parts, same, compressions = [], True, []
+            for phi, c in runs:
+                sh = shapes_by_depth(c, 1e-4)
+                compressions.append(phi * 16384 / (16384 - c["removed"]) - phi_fcc)  # n = 16
+                parts.append(f"phi {phi:g}: " + ", ".join(f"{h_label(h)} {v}" for h, v in sh))
                 same = same and [v for _, v in sh] == [v for _, v in base]
-        rows.append(("Robustness: qualitatively the same C2 response for phi - phi_fcc over 3 decades",
-                     "phi 0.742: " + ", ".join(f"{h_label(h)} {v}" for h, v in base) + "; " + "; ".join(parts),
-                     "mean-cut shape per depth", "confirmed" if same else "contradicted at the phi where the shapes differ",
-                     "`greenpack run workflows/robustness-phi.toml --set packing.phi=PHI`"))
+            decades = math.log10(max(compressions) / min(compressions))
+            rows.append((f"Robustness: qualitatively the same {name} response for phi - phi_fcc over 3 decades",
+                         f"lattice compression {min(compressions):.1e} to {max(compressions):.1e} ({decades:.1f} decades); " + "; ".join(parts),
+                         "mean-cut shape per depth (linear, delta_d = 1e-4)",
+                         ("confirmed" if decades >= 2.95 else f"confirmed over the {decades:.1f} decades run") if same
+                         else "contradicted at the phi where the shapes differ",
+                         "`greenpack run workflows/robustness-phi.toml --set packing.phi=PHI`"))
 
     print("### Claims\n")
     print("| claim (the paper) | ours | test | verdict | regenerate |")
@@ -471,7 +480,7 @@ def phi_table(paper, phis):
     print("|---|---|---|---|---|---|---|---|---|---|")
     phi_fcc = math.sqrt(2) * math.pi / 6
     runs = [(0.742, paper)] + [(float(p), load(d)) for p, ds in sorted(phis.items()) for d in ds]
-    for name in ("C2", "C12"):
+    for name in ("FCC", "C2", "C12"):
         for phi, s in runs:
             c = config(s, name)
             if c is None:

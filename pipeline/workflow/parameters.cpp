@@ -108,7 +108,7 @@ Bound below_sites() { return {1, true, Scale::sites}; }
 
 // A built-in setting (no key, no flag) of the field at Path, its type that of the field.
 template <auto... Path>
-void add_built_in(std::vector<ParameterSpec>& t, std::string_view name, Stage stage) {
+void add_built_in(std::vector<ParameterSpec>& t, std::string_view name, Stage stage, std::string_view unit = {}) {
   using Field = std::remove_cvref_t<decltype(follow<Path...>(std::declval<Workflow&>()))>;
   ParameterSpec p;
   p.name = name;
@@ -116,6 +116,7 @@ void add_built_in(std::vector<ParameterSpec>& t, std::string_view name, Stage st
   p.doc = "built in";
   p.stage = stage;
   p.workflow_key = false;
+  p.unit = unit;
   p.attribute = name.substr(name.find('.') + 1);
   p.get = get_field<Path...>;
   p.set = set_field<Path...>;
@@ -124,8 +125,8 @@ void add_built_in(std::vector<ParameterSpec>& t, std::string_view name, Stage st
 
 // The relaxation's FIRE setting at Path (within FireParams), which the re-relaxation shares.
 template <auto... Path>
-void add_fire_setting(std::vector<ParameterSpec>& t, std::string_view name) {
-  add_built_in<&Workflow::packing, &PackingSpec::fire, Path...>(t, name, Stage::packing);
+void add_fire_setting(std::vector<ParameterSpec>& t, std::string_view name, std::string_view unit = {}) {
+  add_built_in<&Workflow::packing, &PackingSpec::fire, Path...>(t, name, Stage::packing, unit);
 }
 
 std::vector<ParameterSpec> make_table() {
@@ -286,9 +287,9 @@ std::vector<ParameterSpec> make_table() {
   // for a cached result. Named like the keys of their section; the attribute is the key.
   using F = FireParams;
   using N = NewtonParams;
-  add_fire_setting<&F::dt_start>(t, "relax.dt_start");
-  add_fire_setting<&F::dt_max>(t, "relax.dt_max");
-  add_fire_setting<&F::dt_min>(t, "relax.dt_min");
+  add_fire_setting<&F::dt_start>(t, "relax.dt_start", "sqrt(m / k)");
+  add_fire_setting<&F::dt_max>(t, "relax.dt_max", "sqrt(m / k)");
+  add_fire_setting<&F::dt_min>(t, "relax.dt_min", "sqrt(m / k)");
   add_fire_setting<&F::n_delay>(t, "relax.n_delay");
   add_fire_setting<&F::f_inc>(t, "relax.f_inc");
   add_fire_setting<&F::f_dec>(t, "relax.f_dec");

@@ -41,6 +41,19 @@ LinearSumRule linear_sum_rule(const Packing& p, std::size_t source) {
   return out;
 }
 
+// The re-relaxation's plane sum rule: the bond forces of the final state (a list built on its
+// own positions) against those of the initial one, through the planes at the source's offsets.
+PlaneSumRule nonlinear_sum_rule(const Packing& p, const ResponseState& state, std::size_t source, double dd,
+                                const FireParams& fire) {
+  const NonlinearResponse nl = nonlinear_response(p, state, inflation_source(p, source, {source}), dd, contact, fire);
+  EXPECT_TRUE(nl.relax.converged());
+  NeighbourList after(contact_list_skin);
+  after.build(nl.final);
+  const PlaneForces t =
+      plane_force_change(p, state.nlist, nl.final, after, contact, p.position(source), sum_rule_offsets(p.box.L));
+  return plane_sum_rule(t, nl.stress_change, p.box.L, dd / 2);
+}
+
 // Perfect FCC, n cells: every bond of the source adds k/2 per unit delta_d along it, and an
 // affine strain moves no site of a Bravais lattice, so dW_ee/d(delta_d) is the direct term
 // sum over the 12 source bonds of (k/2) r (n^e)^2 = 2 k r with r = a / sqrt 2: Delta T =
@@ -69,13 +82,7 @@ TEST(PlaneSumRule, PlaneThroughALayerOfSitesCountsEachSiteOnOneSide) {
   const double dd = 1e-3;
   FireParams fire;
   fire.f_tol = 1e-12;
-  const NonlinearResponse nl = nonlinear_response(p, state, inflation_source(p, source, {source}), dd, contact, fire);
-  ASSERT_TRUE(nl.relax.converged());
-  NeighbourList after(contact_list_skin);
-  after.build(nl.final);
-  const PlaneForces t =
-      plane_force_change(p, state.nlist, nl.final, after, contact, p.position(source), sum_rule_offsets(p.box.L));
-  EXPECT_LT(plane_sum_rule(t, nl.stress_change, p.box.L, dd / 2).max_relative_residual, 1e-6);
+  EXPECT_LT(nonlinear_sum_rule(p, state, source, dd, fire).max_relative_residual, 1e-6);
 }
 
 // A relaxed defected packing: Delta T differs between axes and from the crystal's value, but
@@ -94,13 +101,7 @@ TEST(PlaneSumRule, DefectedPackingSatisfiesItForBothMethods) {
   EXPECT_GT(spread, 1e-3 * crystal);  // not the crystal's number: the check is not trivially met
 
   const double dd = 1e-4;
-  const NonlinearResponse nl = nonlinear_response(p, state, inflation_source(p, source, {source}), dd, contact, fire);
-  ASSERT_TRUE(nl.relax.converged());
-  NeighbourList after(contact_list_skin);
-  after.build(nl.final);
-  const PlaneForces t =
-      plane_force_change(p, state.nlist, nl.final, after, contact, p.position(source), sum_rule_offsets(p.box.L));
-  const PlaneSumRule rule = plane_sum_rule(t, nl.stress_change, p.box.L, dd / 2);
+  const PlaneSumRule rule = nonlinear_sum_rule(p, state, source, dd, fire);
   // FIRE stops at max|F| < 1e-13: the net force between two planes is below N 1e-13.
   EXPECT_LT(rule.max_relative_residual, 1e-6);
   for (std::size_t e = 0; e < 3; ++e) EXPECT_NEAR(rule.delta_T[e] / dd, lin.w_rate[e], 1e-2 * crystal);
