@@ -22,7 +22,7 @@ done
 victim=$(rank_pid 1)
 [[ -n $victim ]] || { kill "$job"; fail "rank 1 of the job not found (finished too soon?)"; }
 kill -9 "$victim"
-for ((i = 0; i < 600 && $(kill -0 "$job" 2>/dev/null && echo 1); ++i)); do sleep 0.1; done
+for ((i = 0; i < 600; ++i)); do kill -0 "$job" 2>/dev/null || break; sleep 0.1; done
 if kill -0 "$job" 2>/dev/null; then
   kill "$job"
   fail "the job still runs 60 s after rank 1 was killed"
@@ -41,4 +41,11 @@ cached=$(grep -o "^  relax:.*" resumed.err)
 [[ $cached =~ cached\ ([0-9]+) ]] && (( BASH_REMATCH[1] >= stored )) ||
   fail "the rerun did not resume from the $stored stored packings: '$cached'"
 [[ $cached =~ computed ]] || fail "rank 1 was killed after every packing was stored: '$cached'"
+# A rank killed while writing leaves its temporary, which a multi-rank job does not sweep (a pid
+# of another node cannot be checked, docs/scaling.md): only the victim's may be left, and the
+# next single-process run on the cache removes it.
+left=$(find cache -name '*.tmp*' ! -name "*.tmp.$victim.*" | head -5)
+[[ -z $left ]] || fail "temporaries of live or finished ranks left in the cache: $left"
+gp swept run w.toml --out out --cache cache
+expect_status swept 0
 no_temporaries cache
