@@ -453,16 +453,21 @@ def cut_error_at(paper_dir, name, r, d):
 
 
 def size_table(paper, sizes):
-    print("### Finite size (linear, delta_d = 1e-4)\n")
+    # C2 at the delta_d of Figs. 2-4, C12 at that of Figs. 6-7 (at 1e-4 most C12 realisations
+    # change contacts to first order and are left out of the mean; at 1e-3 every one does, and
+    # all are kept, as in the Fig. 6 and 7 rows)
+    print("### Finite size (linear response; C2 at delta_d = 1e-4, C12 at 1e-3)\n")
     print("| config | n | realisations | h | shape (realisations) | W [95 %] | Delta r [95 %] | background b h^2 / F [95 %] |")
     print("|---|---|---|---|---|---|---|---|")
     runs = [(16, paper)] + [(n, load(p)) for n, ps in sorted(sizes.items()) for p in ps]
-    for name, m16 in (("C2", 200), ("C12", 6000)):
+    for name, m16, dd in (("C2", 200, 1e-4), ("C12", 6000, 1e-3)):
         for n, s in runs:
             for c in s["configs"]:
                 if c["removed"] * 4096 != m16 * n ** 3:
                     continue
-                r = response(c, "linear", 1e-4)
+                r = response(c, "linear", dd)
+                if r is None:
+                    continue
                 for d in r["depths"]:
                     cnt, k = shape_counts(d)
                     scale = d["depth"] ** 2 / r["F"]
