@@ -335,7 +335,9 @@ def claims(paper, lr, phis, sizes):
         zs, vs, es, names = [], [], [], []
         for name in WEAK:
             c = config(paper, name)
-            rr = response(c, "linear", 1e-2) if c else None
+            # The linear response's c' and omega do not depend on delta_d; at the paper's 1e-2
+            # C2 and C8 leave the linear regime (no verdict), at 1e-4 every realisation is in it.
+            rr = response(c, "linear", 1e-4) if c else None
             if not rr or not rr["cw_global"].get("well_determined"):
                 continue
             ivl = (rr.get("intervals") or {}).get(par) or {}
@@ -356,7 +358,7 @@ def claims(paper, lr, phis, sizes):
         verdict = ("confirmed" if ok and p < 0.05 else "contradicted" if (not ok and p < 0.05) else
                    "unresolved: no significant trend" + (f"; ~{need} realisations per configuration would resolve a slope this size" if need else ""))
         rows.append((f"Fig. 5b: {label} {want} with disorder (C2..C8, global fit)", num,
-                     f"weighted slope against z {b:.3g} +- {se:.2g}, t = {t:.2f}, p = {p:.2g} (t, dof {dof})", verdict, cmd))
+                     f"global fit over the double-peaked depths, linear response at delta_d = 1e-4 (c', omega independent of delta_d); weighted slope against z {b:.3g} +- {se:.2g}, t = {t:.2f}, p = {p:.2g} (t, dof {dof})", verdict, cmd))
 
     # Fig. 6 single peak for C11, C12
     parts, verdicts = [], []

@@ -92,8 +92,8 @@ struct ResponseSummary {             // one (config, method, delta_d)
   double linear_difference = NAN;    // worst over the realisations used (both methods ran)
   std::vector<DepthSummary> depths;
   MeanMap side;                      // side view, sigma
-  std::optional<analysis::CwFit> cw_global;          // equal footing (docs/analysis.md)
-  bool cw_global_well_determined = false;            // and every depth double, linear regime
+  std::optional<analysis::CwFit> cw_global;          // equal footing, double-peaked depths (>= 3)
+  bool cw_global_well_determined = false;            // and in the linear regime
   std::optional<analysis::CwFit> cw_global_previous; // the earlier weighting, for comparison
   std::optional<analysis::PowerLawFit> width_power;  // W(h) = A h^p (double-peaked depths)
   std::optional<analysis::PowerLawFit> separation_power;  // Delta r(h)

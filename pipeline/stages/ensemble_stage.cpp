@@ -128,18 +128,38 @@ analysis::CwFitOptions cw_options(double width) {
   return o;
 }
 
-std::optional<analysis::CwFit> global_cw_fit(const std::vector<DepthData>& depths, double width, bool subtract,
-                                             double force, std::size_t realisations) {
+// Fewer depths leave the two shared parameters and one amplitude per depth without a test.
+constexpr std::size_t min_cw_global_depths = 3;
+
+// The depths whose cut is double-peaked.
+std::vector<bool> double_peaked(const FeatureSet& fs) {
+  std::vector<bool> out;
+  for (const CutFeatures& f : fs.depths) out.push_back(f.shape == "double");
+  return out;
+}
+
+// The global fit over the depths marked in `use`: the CW form describes a double peak, so a
+// depth whose cut is single-peaked (near a finite source) would only bend c' and omega.
+std::optional<analysis::CwFit> global_cw_fit(const std::vector<DepthData>& depths, const std::vector<bool>& use,
+                                             double width, bool subtract, double force, std::size_t realisations) {
   bool errors = true;
-  for (const DepthData& d : depths) errors = errors && usable_errors(d.cut, realisations);
   std::vector<analysis::DepthProfile> data;
-  for (const DepthData& d : depths) data.push_back({d.h, fit_data(d, width, subtract ? d.background : 0, force, errors)});
+  for (std::size_t k = 0; k < depths.size(); ++k)
+    if (use[k]) errors = errors && usable_errors(depths[k].cut, realisations);
+  for (std::size_t k = 0; k < depths.size(); ++k)
+    if (use[k]) {
+      const DepthData& d = depths[k];
+      data.push_back({d.h, fit_data(d, width, subtract ? d.background : 0, force, errors)});
+    }
+  if (data.size() < min_cw_global_depths) return std::nullopt;
   return optional_fit([&] { return analysis::fit_convection_wave_global(data, force, cw_options(width)); });
 }
 
-// All features of one analysis choice.
+// All features of one analysis choice. The global CW fit takes the depths `cw_depths` marks
+// (the bootstrap passes the full ensemble's choice, so every resample fits the same depths);
+// empty: the depths whose cut is double-peaked under this choice.
 FeatureSet analyse(const std::vector<DepthData>& depths, double width, Baseline baseline, double force,
-                   std::size_t realisations) {
+                   std::size_t realisations, std::vector<bool> cw_depths = {}) {
   FeatureSet fs;
   fs.width = width;
   fs.baseline = to_string(baseline);
@@ -155,7 +175,8 @@ FeatureSet analyse(const std::vector<DepthData>& depths, double width, Baseline 
     }
     fs.depths.push_back(std::move(f));
   }
-  fs.cw_global = global_cw_fit(depths, width, subtract, force, realisations);
+  if (cw_depths.empty()) cw_depths = double_peaked(fs);
+  fs.cw_global = global_cw_fit(depths, cw_depths, width, subtract, force, realisations);
   fs.width_power = optional_fit([&] { return analysis::fit_power_law(widths); });
   fs.separation_power = optional_fit([&] { return analysis::fit_power_law(separations); });
   return fs;
@@ -214,13 +235,14 @@ std::vector<double> bootstrap_features(const FeatureSet& fs, const std::vector<D
   return v;
 }
 
-void bootstrap(ResponseSummary& s, const RunInputs& in, const AnalysisSettings& a, double width) {
+void bootstrap(ResponseSummary& s, const RunInputs& in, const AnalysisSettings& a, double width,
+               const std::vector<bool>& cw_depths) {
   if (a.bootstrap == 0) return;
   const std::size_t n = in.size();
   const std::size_t k = s.depths.size() * depth_interval_names.size() + response_interval_names.size();
   const auto intervals = analysis::bootstrap_intervals(n, a.bootstrap, a.seed, k, [&](const std::vector<std::size_t>& pick) {
     const std::vector<DepthData> depths = depth_data(in, pick, -1);
-    return bootstrap_features(analyse(depths, width, a.baseline, s.force, n), depths, s.force);
+    return bootstrap_features(analyse(depths, width, a.baseline, s.force, n, cw_depths), depths, s.force);
   });
   std::size_t j = 0;
   for (DepthSummary& d : s.depths)
@@ -315,10 +337,8 @@ ResponseSummary summarise_run(const std::vector<const Realisation*>& ok, std::si
   s.cw_global = fs.cw_global;
   s.width_power = fs.width_power;
   s.separation_power = fs.separation_power;
-  bool all_double = true;
   analysis::Profile widths, separations;
   for (const DepthSummary& d : s.depths) {
-    all_double = all_double && d.features.shape == "double";
     if (d.features.shape == "double" && std::isfinite(d.features.width)) {
       widths.x.push_back(d.depth);
       widths.value.push_back(d.features.width);
@@ -328,8 +348,7 @@ ResponseSummary summarise_run(const std::vector<const Realisation*>& ok, std::si
   }
   s.width_line = optional_fit([&] { return analysis::fit_line(widths); });
   s.separation_line = optional_fit([&] { return analysis::fit_line(separations); });
-  s.cw_global_well_determined =
-      s.cw_global && analysis::well_determined(*s.cw_global) && all_double && !s.nonlinear_regime;
+  s.cw_global_well_determined = s.cw_global && analysis::well_determined(*s.cw_global) && !s.nonlinear_regime;
   if (s.cw_global && s.cw_global->converged)
     for (DepthSummary& d : s.depths) {
       d.cw_peak_x = s.cw_global->c_prime * d.depth;
@@ -350,7 +369,7 @@ ResponseSummary summarise_run(const std::vector<const Realisation*>& ok, std::si
     for (Baseline b : {Baseline::global, Baseline::none})
       s.sensitivity.push_back(analyse(data, w.response.coarse_graining[wi], b, s.force, used.size()));
   }
-  bootstrap(s, in, a, width);
+  bootstrap(s, in, a, width, double_peaked(fs));
 
   std::vector<const StressMap*> sides;
   for (const ResponseRun* rr : in) sides.push_back(&rr->side);

@@ -68,12 +68,13 @@ RealisationPtr realisation(std::size_t index, const Field& field, double backgro
   return u;
 }
 
-ResponseSummary summarise_field(const Field& field, double background, Baseline baseline = Baseline::global) {
+ResponseSummary summarise_field(const Field& field, double background, Baseline baseline = Baseline::global,
+                                const std::vector<double>& at = depths) {
   Workflow w;
   w.name = "synthetic";
   w.configs = {{"S", 0}};
   w.realisations = 3;
-  w.response.depths = depths;
+  w.response.depths = at;
   w.response.slab = 1.0;
   w.response.profile_width = 0.75;
   w.response.coarse_graining = {0.75};
@@ -117,6 +118,28 @@ TEST(SyntheticFields, ConvectionWaveAboveABackgroundIsRecovered) {
   ASSERT_TRUE(s.separation_power);
   EXPECT_NEAR(s.separation_power->exponent, 1.0, 0.03);
   EXPECT_EQ(s.separation_power->dof, 1u);
+}
+
+// Near a finite source the cut is one lobe (the paper's Fig. 2 at 2 sqrt2), deeper the CW's
+// double peak: the global fit takes the double-peaked depths only, and gives back their c' and
+// omega as a well-determined fit (with the single lobe in it, it would be neither).
+TEST(SyntheticFields, GlobalFitLeavesTheSingleLobeNearTheSourceOut) {
+  const double s2 = std::numbers::sqrt2;
+  const std::vector<double> at{2 * s2, 3 * s2, 4 * s2, 5 * s2};
+  const auto field = [](double h, double u) {
+    if (h < 3.5) return 2 * cw(h, 0.0) * std::exp(-0.5 * u * u / (0.4 * h * 0.4 * h));
+    return cw(h, u);
+  };
+  const ResponseSummary s = summarise_field(field, cw_background, Baseline::global, at);
+  ASSERT_EQ(s.depths.size(), 4u);
+  EXPECT_EQ(s.depths[0].features.shape, "single");
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(s.depths[k].features.shape, "double");
+  ASSERT_TRUE(s.cw_global && s.cw_global->converged) << (s.cw_global ? s.cw_global->status : "no fit");
+  EXPECT_TRUE(s.cw_global_well_determined);
+  EXPECT_EQ(s.cw_global->depth_amplitudes.size(), 3u);
+  EXPECT_NEAR(s.cw_global->c_prime, c_true, 0.03 * c_true);
+  EXPECT_NEAR(s.cw_global->omega, omega_true, 0.15 * omega_true);
+  EXPECT_TRUE(s.intervals.at("c_prime").lo <= c_true * 1.03 && s.intervals.at("c_prime").hi >= c_true * 0.97);
 }
 
 TEST(SyntheticFields, MeasuredFromZeroTheBackgroundWidensTheDeepPeaks) {
