@@ -28,6 +28,7 @@ add_library(greenpack_pipeline STATIC
   io/stale_temporaries.cpp
   figures/figures.cpp
   figures/figure_common.cpp
+  figures/figure_feature_errors.cpp
   figures/figure_fits.cpp
   figures/figure_manifest.cpp
   figures/figure_map_pages.cpp

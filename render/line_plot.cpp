@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <map>
 
 #include "render/render_error.hpp"
 #include "render/text_metrics.hpp"
@@ -30,6 +32,9 @@ void validate(const LinePlot& plot) {
     for (std::size_t i = 0; i < s.x.size(); ++i)
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (!s.y_error.empty() && !std::isfinite(s.y_error[i])))
         throw RenderError("line plot '" + plot.title + "': series \"" + s.label + "\" has a non-finite value");
+    if (!(s.marker_step >= 0 && std::isfinite(s.marker_step) && std::isfinite(s.marker_phase)))
+      throw RenderError("line plot '" + plot.title + "': series \"" + s.label +
+                        "\" needs a finite marker_step >= 0 and a finite marker_phase");
   }
   for (const auto& r : {plot.x_range, plot.y_range})
     if (r && !(std::isfinite(r->first) && std::isfinite(r->second) && r->first < r->second))
@@ -50,14 +55,30 @@ struct Extent {
   double span() const { return hi - lo; }
 };
 
+// Every point's y, and the error bars where they are drawn.
 Extent y_extent(const Series& s) {
   Extent e;
-  for (std::size_t i = 0; i < s.y.size(); ++i) {
-    const double err = s.y_error.empty() ? 0.0 : std::abs(s.y_error[i]);
-    e.add(s.y[i] - err);
-    e.add(s.y[i] + err);
-  }
+  for (double y : s.y) e.add(y);
+  if (!s.y_error.empty())
+    for (std::size_t i : marker_points(s)) {
+      e.add(s.y[i] - std::abs(s.y_error[i]));
+      e.add(s.y[i] + std::abs(s.y_error[i]));
+    }
   return e;
+}
+
+// " (off scale, up to 12.3)": where a series left off scale goes beyond the axes' window.
+std::string off_scale_note(const Extent& e, std::pair<double, double> window, bool log_axis) {
+  const auto value = [&](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", log_axis ? std::pow(10.0, v) : v);
+    return std::string(buf);
+  };
+  const bool above = e.hi > window.second, below = e.lo < window.first;
+  if (above && below) return " (off scale, " + value(e.lo) + " to " + value(e.hi) + ")";
+  if (above) return " (off scale, up to " + value(e.hi) + ")";
+  if (below) return " (off scale, down to " + value(e.lo) + ")";
+  return " (off scale)";
 }
 
 std::pair<double, double> padded(Extent e) {
@@ -103,16 +124,16 @@ bool covers_data(const LinePlot& plot, const Frame& f, const RectMm& r, double m
   const double y1 = f.y0 + (f.box.bottom() - r.y) * f.y_per_mm();
   const double mx = 0.5 * marker_mm * f.x_per_mm(), my = 0.5 * marker_mm * f.y_per_mm();
   for (const Series& s : plot.series) {
-    for (std::size_t i = 0; i < s.x.size(); ++i) {
+    const double grow = s.style.marker == Marker::none ? 0.0 : 1.0;
+    for (std::size_t i : marker_points(s)) {
       const double e = s.y_error.empty() ? 0.0 : std::abs(s.y_error[i]);
-      const double grow = s.style.marker == Marker::none ? 0.0 : 1.0;
       if (segment_meets(s.x[i], s.y[i] - e, s.x[i], s.y[i] + e, x0 - grow * mx, y0 - grow * my, x1 + grow * mx,
                         y1 + grow * my))
         return true;
-      if (s.style.line != LineStyle::none && i + 1 < s.x.size() &&
-          segment_meets(s.x[i], s.y[i], s.x[i + 1], s.y[i + 1], x0, y0, x1, y1))
-        return true;
     }
+    if (s.style.line != LineStyle::none)
+      for (std::size_t i = 0; i + 1 < s.x.size(); ++i)
+        if (segment_meets(s.x[i], s.y[i], s.x[i + 1], s.y[i + 1], x0, y0, x1, y1)) return true;
   }
   return false;
 }
@@ -245,18 +266,44 @@ double highest_under(const LinePlot& plot, const Frame& f, double x0_mm, double 
   const double xa = f.x0 + (x0_mm - margin - f.box.x) * f.x_per_mm();
   const double xb = f.x0 + (x1_mm + margin - f.box.x) * f.x_per_mm();
   double top = -kInf;
-  for (const Series& s : plot.series)
-    for (std::size_t i = 0; i < s.x.size(); ++i) {
+  for (const Series& s : plot.series) {
+    for (std::size_t i : marker_points(s)) {
       const double e = s.y_error.empty() ? 0.0 : std::abs(s.y_error[i]);
       if (s.x[i] >= xa && s.x[i] <= xb) top = std::max(top, s.y[i] + e);
-      if (s.style.line != LineStyle::none && i + 1 < s.x.size() &&
-          std::max(s.x[i], s.x[i + 1]) >= xa && std::min(s.x[i], s.x[i + 1]) <= xb)
-        top = std::max(top, std::max(s.y[i], s.y[i + 1]));
     }
+    if (s.style.line != LineStyle::none)
+      for (std::size_t i = 0; i + 1 < s.x.size(); ++i)
+        if (std::max(s.x[i], s.x[i + 1]) >= xa && std::min(s.x[i], s.x[i + 1]) <= xb)
+          top = std::max(top, std::max(s.y[i], s.y[i + 1]));
+  }
   return std::min(top, f.y1);
 }
 
 }  // namespace
+
+std::vector<std::size_t> marker_points(const Series& s) {
+  std::vector<std::size_t> out;
+  if (!(s.marker_step > 0)) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) out.push_back(i);
+    return out;
+  }
+  // Per k whose x lies within the series' x range, the point nearest to it (the first of
+  // equals); a target beyond the ends would put a second marker on the end point.
+  const auto [lo, hi] = std::minmax_element(s.x.begin(), s.x.end());
+  std::map<long long, std::pair<double, std::size_t>> nearest;
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    const double u = (s.x[i] - s.marker_phase) / s.marker_step;
+    const long long k = std::llround(u);
+    const double target = s.marker_phase + static_cast<double>(k) * s.marker_step;
+    if (target < *lo - 1e-9 * s.marker_step || target > *hi + 1e-9 * s.marker_step) continue;
+    const double distance = std::abs(u - static_cast<double>(k));
+    const auto [it, added] = nearest.try_emplace(k, distance, i);
+    if (!added && distance < it->second.first) it->second = {distance, i};
+  }
+  for (const auto& [k, best] : nearest) out.push_back(best.second);
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 std::vector<LegendEntry> legend_entries(const LinePlot& plot) {
   if (!plot.legend.empty()) return plot.legend;
@@ -300,17 +347,20 @@ LinePlotLayout layout_line_plot(const LinePlot& original, const RectMm& panel, c
                   : !plot.x_categories.empty() ? std::pair{-0.5, plot.x_categories.size() - 0.5}
                                                : padded(xe);
 
-  // y: the data series; one that alone stretches the range more than 3 times is left off scale.
+  // y: the data series (reference curves among them); one that alone stretches the range more
+  // than 3 times is left off scale: a data series when there are three or more (two could not
+  // say which is the odd one), a reference curve whenever another series sets the range.
   std::vector<std::size_t> data;
   for (std::size_t i = 0; i < plot.series.size(); ++i)
     if (is_data(plot.series[i], plot)) data.push_back(i);
   std::vector<std::size_t> off_scale;
   Extent ye;
   for (std::size_t i : data) ye.add(y_extent(plot.series[i]));
-  if (!plot.y_range && data.size() >= 3) {
+  if (!plot.y_range && data.size() >= 2) {
     double best = 1.0;
     std::size_t outlier = 0;
     for (std::size_t i : data) {
+      if (data.size() < 3 && !plot.series[i].reference) continue;
       Extent rest;
       for (std::size_t j : data)
         if (j != i) rest.add(y_extent(plot.series[j]));
@@ -324,14 +374,17 @@ LinePlotLayout layout_line_plot(const LinePlot& original, const RectMm& panel, c
       ye = Extent{};
       for (std::size_t j : data)
         if (j != outlier) ye.add(y_extent(plot.series[j]));
-      const std::string& label = plot.series[outlier].label;
-      for (LegendEntry& e : entries)
-        if (!label.empty() && e.label == label) e.label += " (off scale)";
     }
   }
   if (plot.y_from_zero && !ye.empty()) ye.lo = std::min(ye.lo, 0.0);
   auto yw = plot.y_range ? *plot.y_range : padded(ye);
   if (!plot.y_range && plot.y_from_zero && ye.lo == 0.0) yw.first = 0.0;
+  for (std::size_t i : off_scale) {
+    const std::string& label = plot.series[i].label;
+    const std::string note = off_scale_note(y_extent(plot.series[i]), yw, plot.log_y);
+    for (LegendEntry& e : entries)
+      if (!label.empty() && e.label == label) e.label += note;
+  }
 
   const auto finish = [&](Attempt a) {
     a.layout.off_scale = off_scale;
@@ -382,11 +435,12 @@ void set_line_style(const SeriesStyle& s) {
 void draw_series(const Frame& f, const Series& s, double marker_mm) {
   const std::size_t n = s.x.size();
   std::vector<PLFLT> x(s.x.begin(), s.x.end()), y(s.y.begin(), s.y.end());
+  const std::vector<std::size_t> marked = marker_points(s);
   if (!s.y_error.empty()) {
     // A zero error (one realisation) has no bar: plerry would still draw its caps, a dash
     // through the marker.
     std::vector<PLFLT> bx, lo, hi;
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i : marked)
       if (s.y_error[i] != 0) {
         bx.push_back(s.x[i]);
         lo.push_back(s.y[i] - std::abs(s.y_error[i]));
@@ -404,7 +458,7 @@ void draw_series(const Frame& f, const Series& s, double marker_mm) {
     plstyl(0, nullptr, nullptr);
   }
   if (s.style.marker != Marker::none)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i : marked)
       if (s.x[i] >= f.x0 && s.x[i] <= f.x1 && s.y[i] >= f.y0 && s.y[i] <= f.y1)
         draw_marker(f, s.style.marker, s.style.open, s.style.colour, s.x[i], s.y[i], marker_mm);
 }
@@ -454,10 +508,13 @@ void draw_line_plot(const Page& page, const LinePlot& original, const LinePlotLa
   const LinePlot plot = in_plotted_units(original);
   const AxisScale scale{plot.log_x, plot.log_y};
   draw_frame(page, L.frame, L.x_ticks, L.y_ticks, true, true, L.fonts.tick_pt, scale);
-  // Open (hollow) markers last, so that a filled marker under one still shows through it.
+  // Open (hollow) markers after filled ones, so that a filled marker under one still shows
+  // through it; lines without markers last, so that no marker hides them.
   for (bool open : {false, true})
     for (const Series& s : plot.series)
-      if (s.style.open == open) draw_series(L.frame, s, L.fonts.marker_mm);
+      if (s.style.marker != Marker::none && s.style.open == open) draw_series(L.frame, s, L.fonts.marker_mm);
+  for (const Series& s : plot.series)
+    if (s.style.marker == Marker::none) draw_series(L.frame, s, L.fonts.marker_mm);
   // The box again on top of the data, and the titles.
   draw_frame(page, L.frame, L.x_ticks, L.y_ticks, false, false, L.fonts.tick_pt, scale);
   set_colour(kBlack);

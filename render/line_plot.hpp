@@ -1,9 +1,13 @@
 #pragma once
 // Line plots (the paper's Figs. 3, 4, 5, 7) as a layout step and a drawing step. The layout is
 // plain data, so the legibility rules are tested on it rather than on pixels:
-//  - the axis ranges come from the data series (not the model curves, which are clipped to
-//    them), padded by 5 %; a single data series reaching more than 3 times beyond the span of
-//    all the others is left off scale (clipped) and its legend entry says so;
+//  - the axis ranges come from the data series and the reference curves (not the fitted model
+//    curves, which are clipped to them), padded by 5 %; a single series reaching more than 3
+//    times beyond the span of all the others (a data series among three or more, or a
+//    reference curve) is left off scale (clipped) and its legend entry says how far it goes;
+//  - dense series (hundreds of points per curve) carry their markers and error bars at one
+//    point per marker_step of x, so that they do not merge into a band that hides the others;
+//    series without markers (lines) are drawn over those with markers;
 //  - the legend never covers data: it goes inside the axes at the first corner or edge whose
 //    box holds no plotted point, error bar or line segment, else into headroom added above the
 //    data (at most a third of the range), else below the axes;
@@ -36,7 +40,19 @@ struct Series {
   std::vector<double> y_error;  // empty, or one symmetric half-length per point
   SeriesStyle style;
   bool data = true;  // data set the axis ranges; a model curve (fit, theory) does not
+  // A data series that is a reference curve (a theory the measurements are compared with, e.g.
+  // Boussinesq at the source's force): it sets the y range like data, but it may be the one
+  // series left off scale even beside a single data series, so that it never squeezes the
+  // measurements into a corner of the axes.
+  bool reference = false;
+  // Markers and error bars only at the points nearest to x = marker_phase + k marker_step
+  // (integer k, one point each; x units), when marker_step > 0; the line, if any, still joins
+  // every point. 0: a marker at every point.
+  double marker_step = 0, marker_phase = 0;
 };
+
+// The indices, ascending, of the points of s that carry a marker and an error bar.
+std::vector<std::size_t> marker_points(const Series& s);
 
 struct LegendEntry {
   std::string label;

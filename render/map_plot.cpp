@@ -16,6 +16,7 @@ constexpr double kPanelGap = 4.0;      // mm between panels of a row (room for t
 constexpr double kRowGap = 1.5;        // mm between rows (beyond their labels)
 constexpr double kBarHeight = 2.6;     // mm, the colour bar
 constexpr double kKeyWidth = 2.6;      // mm, the no-data square
+constexpr double kNoteLine = 1.25;     // a panel note's line, in text heights at the tick size
 
 void validate(const MapPanel& p) {
   (void)p.x.text();
@@ -162,9 +163,10 @@ MapFigureLayout layout_map_figure(const MapFigure& fig, double page_width_mm, co
     y += label_h + 1.0;
   }
   for (const auto& row : fig.rows) {
-    bool titled = false;
-    for (const MapPanel& p : row) titled |= !p.title.empty();
+    bool titled = false, noted = false;
+    for (const MapPanel& p : row) titled |= !p.title.empty(), noted |= !p.note.empty();
     y += titled ? label_h + 1.2 : 0.6 * tick_h;
+    if (noted) y += kNoteLine * tick_h;
     const double w = (usable - kPanelGap * static_cast<double>(row.size() - 1)) / static_cast<double>(row.size());
     std::vector<Frame> frames;
     std::vector<Ticks> xt, yt;
@@ -220,7 +222,13 @@ void draw_map_figure(const Page& page, const MapFigure& fig, const MapFigureLayo
       draw_content(p, fig.scale);
       for (const auto& [mx, my] : p.marks) draw_marker(f, Marker::plus, false, kBlack, mx, my, 1.6);
       draw_frame(page, f, L.x_ticks[r][k], L.y_ticks[r][k], true, k == 0, L.fonts.tick_pt);
-      if (!p.title.empty()) draw_top_title(p.title, 0.5 * text_height_mm(L.fonts.label_pt) + 0.6, L.fonts.label_pt);
+      // The row's titles share one line, above the notes when the row has any.
+      bool noted = false;
+      for (const MapPanel& q : fig.rows[r]) noted |= !q.note.empty();
+      const double note_h = noted ? kNoteLine * text_height_mm(L.fonts.tick_pt) : 0.0;
+      if (!p.note.empty()) draw_top_title(p.note, 0.5 * text_height_mm(L.fonts.tick_pt) + 0.5, L.fonts.tick_pt);
+      if (!p.title.empty())
+        draw_top_title(p.title, note_h + 0.5 * text_height_mm(L.fonts.label_pt) + 0.6, L.fonts.label_pt);
       if (k == 0) draw_y_title(p.y.text(), L.y_title_left_mm, L.fonts.label_pt);
     }
     // One x title centred under the row (its panels share the height of the first).

@@ -19,7 +19,8 @@ namespace gp::figures::detail {
 
 using Paths = std::vector<std::filesystem::path>;
 
-class ParticleData;  // figure_particles.hpp
+class ParticleData;       // figure_particles.hpp
+class FeatureErrorCache;  // figure_feature_errors.hpp
 
 // Everything a figure is drawn from.
 struct FigureInput {
@@ -27,6 +28,7 @@ struct FigureInput {
   std::filesystem::path run_dir;  // resolves the results' relative file paths
   const FigureOptions& options;
   ParticleData& particles;  // per-particle data read from the run's files, cached
+  FeatureErrorCache& feature_errors;  // Fig. 4's error bars from the run's files, cached
 };
 
 // A figure page with its content laid out, before drawing: what the tests inspect (the line

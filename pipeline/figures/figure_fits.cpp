@@ -6,10 +6,8 @@
 #include <numbers>
 
 #include "analysis/convection_wave.hpp"
-#include "analysis/ensemble.hpp"
 #include "figures/figure_common.hpp"
-#include "io/response_file.hpp"
-#include "stages/ensemble_stage.hpp"
+#include "figures/figure_feature_errors.hpp"
 
 namespace gp::figures::detail {
 namespace {
@@ -24,38 +22,6 @@ std::string fmt(const char* f, double a, double b) {
 
 // ---- Fig. 4 --------------------------------------------------------------------------------
 
-// Standard errors of W and Delta r_peak at each depth over the realisations whose own cut is
-// double-peaked there (their response files), NaN where fewer than two are: the bars of Fig. 4.
-struct FeatureErrors {
-  std::vector<double> width, separation;
-};
-FeatureErrors feature_errors(const FigureInput& in, const ConfigSummary& c, const ResponseSummary& r) {
-  std::vector<std::vector<double>> w(r.depths.size()), s(r.depths.size());
-  for (const std::string& file : c.response_files) {
-    const ResponseResult rr = io::read_response_summary(in.run_dir / file);
-    for (const ResponseRun& run : rr.runs) {
-      if (to_string(run.method) != r.method || run.delta_d != r.delta_d) continue;
-      for (std::size_t k = 0; k < r.depths.size() && k < run.depths.size(); ++k) {
-        // Above the same baseline as the mean cut's features (0 exactly means baseline "none").
-        const Baseline baseline = r.depths[k].features.baseline == 0 ? Baseline::none : Baseline::global;
-        const CutFeatures f = cut_features(run.depths[k], run.depths[k].cut, run.force, baseline);
-        if (f.shape != "double") continue;
-        w[k].push_back(f.width);
-        s[k].push_back(f.delta_r_peak);
-      }
-    }
-  }
-  FeatureErrors e;
-  const auto se = [](const std::vector<double>& v) {
-    return v.size() >= 2 ? analysis::ensemble_mean(v).error : NAN;
-  };
-  for (std::size_t k = 0; k < r.depths.size(); ++k) {
-    e.width.push_back(se(w[k]));
-    e.separation.push_back(se(s[k]));
-  }
-  return e;
-}
-
 bool has_double_peak(const ResponseSummary& r) {
   for (const DepthSummary& d : r.depths)
     if (d.features.shape == "double" && std::isfinite(d.features.width)) return true;
@@ -63,7 +29,7 @@ bool has_double_peak(const ResponseSummary& r) {
 }
 
 render::LinePlot peaks_plot(const FigureInput& in, const ConfigSummary& c, const ResponseSummary& r, std::string title) {
-  const FeatureErrors errors = feature_errors(in, c, r);
+  const FeatureErrors& errors = in.feature_errors.get(c, r);
   const render::Rgb wc = series_colour(1), sc = series_colour(2);
   render::Series w{"W", {}, {}, {}, {wc, render::Marker::circle, false, render::LineStyle::none}};
   render::Series s{"Δr#dpeak#u", {}, {}, {}, {sc, render::Marker::circle, true, render::LineStyle::none}};
@@ -137,12 +103,17 @@ render::LinePlot cw_profiles_plot(const std::vector<Entry>& entries, const Entry
   plot.title = std::move(title);
   plot.x = {"x", "d"};
   plot.y = {"σ h² / F", "", true};
+  // One marker per 2 d on each curve (a cut holds a sample every ~0.05 d), the configurations'
+  // markers staggered along x so that they do not stack where the curves meet.
+  constexpr double kMarkerStep = 2.0;  // d
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const bool is_fit = fit && entries[i].config == fit->config;
     render::Series s = profile_series(entries[i].depth->cut, entries[i].config->name,
                                       {series_colour(i), series_marker(i), series_open(i), render::LineStyle::solid,
                                        is_fit ? 1.8 : 0.8});
     s.y_error.clear();  // seven overlapping bands would hide the curves; the fits carry the errors
+    s.marker_step = kMarkerStep;
+    s.marker_phase = kMarkerStep * static_cast<double>(i) / static_cast<double>(entries.size());
     if (!s.x.empty()) plot.series.push_back(std::move(s));
   }
   if (fit) {
@@ -153,6 +124,7 @@ render::LinePlot cw_profiles_plot(const std::vector<Entry>& entries, const Entry
                                       {render::kBlack, render::Marker::plus, false, render::LineStyle::none});
     s.y_error.clear();
     s.data = false;
+    s.marker_step = 0.5;  // d: the (+) trace the fitted curve
     // With per-depth amplitudes the fit's own amplitude is NaN: this depth's is the one drawn.
     double a = f.amplitude;
     if (!std::isfinite(a) && f.depth_amplitudes.size() == 1) a = f.depth_amplitudes.front();

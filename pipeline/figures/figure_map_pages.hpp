@@ -25,6 +25,12 @@ render::MapPanel face_panel(const FigureInput& in, const ConfigSummary& c, const
 render::MapPanel side_panel(const FigureInput& in, const ConfigSummary& c, const ResponseSummary& r, MapStyle style,
                             std::string title);
 
+// Fig. 6's middle panel when the results have no C11 (no configuration of the plain protocol
+// reaches its z, docs/reproduction.md): the most disordered configuration of the crystalline
+// branch, the lowest mean z among the labels C1-C10; nullptr when that is C8 (the first panel)
+// or there is none.
+const ConfigSummary* c11_stand_in(const EnsembleResults& results);
+
 // Rows of at most three panels.
 std::vector<std::vector<render::MapPanel>> in_rows(std::vector<render::MapPanel> panels);
 

@@ -1,6 +1,7 @@
 // Figs. 2 and 6 and the maps and side families: face maps and side views, one colour scale per
 // page (figure_map_pages.hpp).
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "figures/figure_map_pages.hpp"
@@ -41,16 +42,27 @@ BuiltPage depth_page(const FigureInput& in, const ConfigSummary& c, const Respon
 }
 
 // One page of several configurations at one (method, delta_d, depth), rows of three (Fig. 6).
+// Each panel is titled with its configuration's name (and, with `with_z`, its mean z) and
+// carries the entry's note under it.
 struct AtDepth {
   const ConfigSummary* config;
   const ResponseSummary* response;
   const DepthSummary* depth;
+  std::string note;
 };
-BuiltPage configs_page(const FigureInput& in, const std::vector<AtDepth>& entries, MapStyle style, std::string title) {
+std::string name_and_z(const ConfigSummary& c) {
+  char z[32];
+  std::snprintf(z, sizeof z, "%.2f", c.z.mean);
+  return c.name + ", z = " + z;
+}
+BuiltPage configs_page(const FigureInput& in, const std::vector<AtDepth>& entries, MapStyle style, std::string title,
+                       bool with_z = false) {
   std::vector<render::MapPanel> panels;
   std::string names;
   for (const AtDepth& e : entries) {
-    panels.push_back(face_panel(in, *e.config, *e.response, *e.depth, style, e.config->name));
+    panels.push_back(face_panel(in, *e.config, *e.response, *e.depth, style,
+                                with_z ? name_and_z(*e.config) : e.config->name));
+    panels.back().note = e.note;
     append_item(names, e.config->name, ",");
   }
   render::MapFigure fig = map_figure(in, in_rows(std::move(panels)), std::move(title));
@@ -73,6 +85,18 @@ Jobs both_styles(const FigureInput& in, const std::string& stem, const std::func
 
 }  // namespace
 
+const ConfigSummary* c11_stand_in(const EnsembleResults& results) {
+  const ConfigSummary* best = nullptr;
+  for (const ConfigSummary& c : results.configs) {
+    int k = 0;
+    char rest = 0;
+    if (std::sscanf(c.name.c_str(), "C%d%c", &k, &rest) != 1 || k <= 0 || k >= 11 || c.z.n == 0) continue;
+    if (!best || c.z.mean < best->z.mean) best = &c;
+  }
+  // C8 is the first panel: a stand-in must be more disordered than it.
+  return best && best->name != "C8" ? best : nullptr;
+}
+
 Jobs plan_fig2(const FigureInput& in) {
   const ConfigSummary* c = find_config(in.results, "C2");
   if (!c) throw NothingToDraw("figure 'fig2': the results hold no configuration C2");
@@ -87,15 +111,18 @@ Jobs plan_fig2(const FigureInput& in) {
 
 Jobs plan_fig6(const FigureInput& in) {
   std::vector<AtDepth> entries;
-  for (const char* name : {"C8", "C11", "C12"}) {
-    const ConfigSummary* c = find_config(in.results, name);
+  const auto add = [&](const ConfigSummary* c, std::string note) {
     const ResponseSummary* r = c ? find_response(*c, 1e-3) : nullptr;
     const DepthSummary* d = r ? find_depth(*r, 3 * kSqrt2) : nullptr;
-    if (d && has_map(*d)) entries.push_back({c, r, d});
-  }
+    if (d && has_map(*d)) entries.push_back({c, r, d, std::move(note)});
+  };
+  add(find_config(in.results, "C8"), "");
+  if (const ConfigSummary* c11 = find_config(in.results, "C11")) add(c11, "");
+  else if (const ConfigSummary* stand_in = c11_stand_in(in.results)) add(stand_in, "in C11's place");
+  add(find_config(in.results, "C12"), "");
   if (entries.empty())
-    throw NothingToDraw("figure 'fig6': none of C8, C11, C12 has a map at h = 3√2, delta_d = 1e-3");
-  return both_styles(in, "fig6", [&in, entries](MapStyle style) { return configs_page(in, entries, style, ""); });
+    throw NothingToDraw("figure 'fig6': none of C8, C11 (or its stand-in), C12 has a map at h = 3√2, delta_d = 1e-3");
+  return both_styles(in, "fig6", [&in, entries](MapStyle style) { return configs_page(in, entries, style, "", true); });
 }
 
 Jobs plan_maps(const FigureInput& in) {
@@ -119,7 +146,7 @@ Jobs plan_maps(const FigureInput& in) {
     for (const ConfigSummary& c : in.results.configs)
       for (const ResponseSummary& r : c.responses)
         if (r.method == k.method && r.delta_d == k.delta_d)
-          if (const DepthSummary* d = find_depth(r, k.depth); d && has_map(*d)) entries.push_back({&c, &r, d});
+          if (const DepthSummary* d = find_depth(r, k.depth); d && has_map(*d)) entries.push_back({&c, &r, d, ""});
     if (entries.size() < 2) continue;
     const std::string stem = "maps_" + k.method + "_dd" + number_token(k.delta_d) + "_h" + number_token(k.depth);
     const std::string title = k.method + ", δd = " + delta_label(k.delta_d) + ", " + depth_label(k.depth);

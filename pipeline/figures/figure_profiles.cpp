@@ -14,6 +14,10 @@ constexpr double kSqrt2 = std::numbers::sqrt2;
 const render::AxisLabel kX{"x", "d"};
 const render::AxisLabel kRescaled{"σ h² / F", "", true};
 constexpr render::Rgb kGrey{150, 150, 150};
+// A cut holds a sample every ~0.05 d: one marker per d (the lattice's spacing in a (001)
+// layer is 0.7 d) keeps the profile's shape readable; a marker per sample would be a solid
+// band, ~450 overlapping markers per curve, that hides the other delta_d.
+constexpr double kMarkerStep = 1.0;  // d
 
 // Depth k of a cut plot: its colour (black is kept for single-depth plots) and marker.
 render::SeriesStyle depth_style(std::size_t k) {
@@ -22,7 +26,8 @@ render::SeriesStyle depth_style(std::size_t k) {
   return {series_colour(k + 1), markers[k % 5], false, render::LineStyle::none};
 }
 
-// Fig. 3's encoding of delta_d: open markers, filled markers, a grey line (then dashed, dotted).
+// Fig. 3's encoding of delta_d: open markers, filled markers, a grey line (then dashed, dotted),
+// the line drawn over the markers (render/line_plot.hpp) and wide enough to show across them.
 render::SeriesStyle delta_style(std::size_t j, render::SeriesStyle depth) {
   switch (j) {
     case 0: depth.open = true; return depth;
@@ -30,9 +35,13 @@ render::SeriesStyle delta_style(std::size_t j, render::SeriesStyle depth) {
     default:
       return {kGrey, render::Marker::none, false, j == 2 ? render::LineStyle::solid
                                                   : j == 3 ? render::LineStyle::dashed
-                                                           : render::LineStyle::dotted, 1.0};
+                                                           : render::LineStyle::dotted, 1.3};
   }
 }
+
+// The open markers sit on x = k d, the filled ones half a step beside them: in the linear
+// regime the delta_d collapse onto one curve, and markers at the same x would hide each other.
+double delta_phase(std::size_t j) { return j == 1 ? 0.5 * kMarkerStep : 0.0; }
 
 // The cuts of one configuration and method for every (delta_d, depth) given, with the legend
 // factorised: one entry per depth (colour, marker) and one per delta_d (fill or line).
@@ -48,6 +57,8 @@ render::LinePlot cuts_plot(const std::vector<const ResponseSummary*>& responses,
       if (!d || !has_cut(*d)) continue;
       render::Series s = profile_series(d->cut, "", delta_style(j, depth_style(k)));
       if (s.style.marker == render::Marker::none) s.y_error.clear();  // a line: its band would hide the markers
+      s.marker_step = kMarkerStep;
+      s.marker_phase = delta_phase(j);
       plot.series.push_back(std::move(s));
     }
   for (std::size_t k = 0; k < depths.size(); ++k) plot.legend.push_back({depth_label(depths[k]), depth_style(k)});
@@ -74,15 +85,20 @@ render::LinePlot model_plot(const ConfigSummary& c, const ResponseSummary& r, co
   plot.y = kRescaled;
   render::Series data = profile_series(d.cut, c.name + ", mean of " + std::to_string(r.realisations),
                                        {render::kBlack, render::Marker::circle, false, render::LineStyle::none});
+  data.marker_step = kMarkerStep;
   const std::vector<double> x = dense(data.x.front(), data.x.back());
   plot.series.push_back(std::move(data));
   // Boussinesq at F dashed, fitted dotted in the same colour; the centre of dilatation solid.
+  // Boussinesq at F is the paper's comparison, a reference that the axes show in full unless
+  // it alone would stretch them more than 3 times (then its legend entry says how far it
+  // goes); the fitted curves follow the data and are clipped to the axes.
   for (const ModelCurve& m : isotropic_models(x, d, r.force)) {
     render::Series s;
     s.label = m.label;
     s.x = x;
     s.y = m.rescaled;
-    s.data = false;
+    s.data = m.model == Model::boussinesq_at_force;
+    s.reference = s.data;
     const bool dilatation = m.model == Model::dilatation_fitted;
     const bool fitted = m.model != Model::boussinesq_at_force;
     s.style = {series_colour(dilatation ? 2 : 1), render::Marker::none, false,

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "figures/figure_common.hpp"
+#include "figures/figure_feature_errors.hpp"
 #include "figures/figure_manifest.hpp"
 #include "figures/figure_particles.hpp"
 #include "io/hdf5_file.hpp"
@@ -57,7 +58,8 @@ RenderReport render_figures(const std::vector<std::string>& names, const Ensembl
   }
   const bool only_one = names.size() == 1;
   detail::ParticleData particles(run_dir);
-  const detail::FigureInput in{results, run_dir, options, particles};
+  detail::FeatureErrorCache feature_errors(run_dir);
+  const detail::FigureInput in{results, run_dir, options, particles, feature_errors};
   RenderReport report;
 
   detail::Jobs jobs;

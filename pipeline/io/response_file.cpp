@@ -107,14 +107,44 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
 
 namespace {
 
-// The /response group of a response file, its format checked.
-H5::Group response_group(const H5::H5File& file) {
+// The /response group of a response file, its format checked; `without_maps`: a reader that
+// reads no map also takes greenpack-response/2 (response_file.hpp).
+H5::Group response_group(const H5::H5File& file, bool without_maps = false) {
   const H5::Group g = file.openGroup("response");
   const std::string format = get_string(g, "format");
-  if (format != response_format)  // the stage cache computes such a file again
+  if (format != response_format && !(without_maps && format == "greenpack-response/2"))
+    // the stage cache computes such a file again
     throw FileError(where(g) + ": format is '" + format + "' (another greenpack version), this one reads '" +
                     std::string(response_format) + "'");
   return g;
+}
+
+// A run's method, delta_d and F.
+ResponseRun read_run_head(const H5::Group& rg) {
+  ResponseRun run;
+  run.method = get_string(rg, "method") == "linear" ? ResponseMethod::linear : ResponseMethod::nonlinear;
+  run.delta_d = get_double(rg, "delta_d");
+  run.force = get_double(rg, "F");
+  return run;
+}
+
+// A run's depth groups in order, each with its depth, headline cut and background; `more`
+// reads the rest of a depth group (the summary's maps and widths).
+template <class More>
+std::vector<DepthMaps> read_depths(const H5::Group& rg, More more) {
+  std::vector<DepthMaps> out;
+  for (std::size_t k = 0;; ++k) {
+    const std::string dn = "depth_" + std::to_string(k);
+    if (!rg.nameExists(dn)) break;
+    const H5::Group dg = rg.openGroup(dn);
+    DepthMaps d;
+    d.depth = get_double(dg, "depth");
+    d.cut = read_realisation_profile(dg, "cut");
+    d.background = get_double(dg, "background");
+    more(dg, d);
+    out.push_back(std::move(d));
+  }
+  return out;
 }
 
 }  // namespace
@@ -152,10 +182,7 @@ ResponseResult read_response_summary(const std::filesystem::path& path, Workflow
     const std::size_t runs = static_cast<std::size_t>(get_int(g, "runs"));
     for (std::size_t r = 0; r < runs; ++r) {
       const H5::Group rg = child(g, "run_" + std::to_string(r));
-      ResponseRun run;
-      run.method = get_string(rg, "method") == "linear" ? ResponseMethod::linear : ResponseMethod::nonlinear;
-      run.delta_d = get_double(rg, "delta_d");
-      run.force = get_double(rg, "F");
+      ResponseRun run = read_run_head(rg);
       run.iterations = static_cast<std::size_t>(get_int(rg, "iterations"));
       run.residual = get_double(rg, "residual");
       run.seconds = get_double(rg, "seconds");
@@ -165,24 +192,35 @@ ResponseResult read_response_summary(const std::filesystem::path& path, Workflow
       run.linear_difference = get_double(rg, "linear_difference");
       run.sum_rule = read_sum_rule(child(rg, "sum_rule"));
       run.side = read_map(rg, "side_view");
-      for (std::size_t k = 0;; ++k) {
-        const std::string dn = "depth_" + std::to_string(k);
-        if (!rg.nameExists(dn)) break;
-        const H5::Group dg = rg.openGroup(dn);
-        DepthMaps d;
-        d.depth = get_double(dg, "depth");
+      run.depths = read_depths(rg, [](const H5::Group& dg, DepthMaps& d) {
         d.mean = read_map(dg, "mean");
-        d.cut = read_realisation_profile(dg, "cut");
         d.radial = read_realisation_profile(dg, "radial");
-        d.background = get_double(dg, "background");
         const std::size_t widths = static_cast<std::size_t>(get_int(dg, "widths"));
         for (std::size_t w = 0; w < widths; ++w) {
           const H5::Group wg = child(dg, "width_" + std::to_string(w));
           d.widths.push_back({get_double(wg, "width"), read_realisation_profile(wg, "cut"),
                               read_realisation_profile(wg, "radial")});
         }
-        run.depths.push_back(std::move(d));
-      }
+      });
+      result.runs.push_back(std::move(run));
+    }
+    return result;
+  } catch (const H5::Exception& e) {
+    throw FileError(path.string() + ": malformed response file: " + hdf5_error_text(e));
+  }
+}
+
+ResponseResult read_response_cuts(const std::filesystem::path& path) {
+  H5::H5File file = open_for_reading(path);
+  if (!has_group(file, "response")) throw FileError(path.string() + ": no /response group (not a response file)");
+  try {
+    const H5::Group g = response_group(file, true);
+    ResponseResult result;
+    const std::size_t runs = static_cast<std::size_t>(get_int(g, "runs"));
+    for (std::size_t r = 0; r < runs; ++r) {
+      const H5::Group rg = child(g, "run_" + std::to_string(r));
+      ResponseRun run = read_run_head(rg);
+      run.depths = read_depths(rg, [](const H5::Group&, DepthMaps&) {});  // no maps
       result.runs.push_back(std::move(run));
     }
     return result;
@@ -196,7 +234,7 @@ ResponseParticles read_response_particles(const std::filesystem::path& path, con
   H5::H5File file = open_for_reading(path);
   if (!file.nameExists("response")) throw FileError(path.string() + ": no /response group (not a response file)");
   try {
-    const H5::Group g = response_group(file);
+    const H5::Group g = response_group(file, true);
     ResponseParticles out;
     out.source = static_cast<std::size_t>(get_int(g, "source"));
     out.slab = get_double(g, "slab");

@@ -25,6 +25,15 @@ void write_response_file(const std::filesystem::path& path, const ResponseResult
 // naming what is missing or damaged.
 ResponseResult read_response_summary(const std::filesystem::path& path, Workflow* parameters = nullptr);
 
+// The figures' readers (below) read only datasets whose layout greenpack-response/2 shares with
+// this format (/3 changed the maps alone), so that a run made before /3 still draws its
+// per-particle maps and Fig. 4's error bars.
+
+// Each run's method, delta_d and F with, per depth, its depth, central cut (headline width) and
+// background: what Fig. 4's per-realisation error bars need, without the maps. FileError naming
+// what is missing or damaged.
+ResponseResult read_response_cuts(const std::filesystem::path& path);
+
 // The per-particle stress change of one run (method, delta_d) of a response file, with the
 // central source and the slab: what a per-particle map needs, and no more of the file.
 struct ResponseParticles {

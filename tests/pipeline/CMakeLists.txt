@@ -8,6 +8,7 @@ greenpack_add_test(test_pipeline
   test_run.cpp
   test_results_file.cpp
   test_figures.cpp
+  test_figures_paper.cpp
   test_output_safety.cpp
   test_file_lock.cpp
   test_synthetic_fields.cpp

@@ -14,6 +14,7 @@
 
 #include "analysis/coordination_table.hpp"
 #include "figures/figure_common.hpp"
+#include "figures/figure_feature_errors.hpp"
 #include "figures/figure_map_pages.hpp"
 #include "figures/figure_particles.hpp"
 #include "figures/figures.hpp"
@@ -83,7 +84,8 @@ EnsembleResults paper_like_results() {
 std::vector<std::pair<std::string, BuiltPage>> built_pages(const EnsembleResults& r, const figures::FigureOptions& o,
                                                            Jobs (*plan)(const FigureInput&)) {
   figures::detail::ParticleData particles(".");
-  const FigureInput in{r, ".", o, particles};
+  figures::detail::FeatureErrorCache errors(".");
+  const FigureInput in{r, ".", o, particles, errors};
   std::vector<std::pair<std::string, BuiltPage>> out;
   for (const auto& job : plan(in)) {
     try {
@@ -98,7 +100,8 @@ std::vector<std::pair<std::string, BuiltPage>> built_pages(const EnsembleResults
 std::vector<std::string> planned_stems(const EnsembleResults& r, const figures::FigureOptions& o,
                                        Jobs (*plan)(const FigureInput&)) {
   figures::detail::ParticleData particles(".");
-  const FigureInput in{r, ".", o, particles};
+  figures::detail::FeatureErrorCache errors(".");
+  const FigureInput in{r, ".", o, particles, errors};
   std::vector<std::string> stems;
   for (const auto& job : plan(in)) stems.push_back(job.stem);
   return stems;
@@ -139,7 +142,8 @@ TEST(Figures, EmptyResultsSayWhichFigureHasNothingToDraw) {
 
 // ---- legibility, on the layout data the figures compute ------------------------------------
 
-// The legend box of an inside legend holds no point, error bar or line sample of any series.
+// The legend box of an inside legend holds no marker, error bar or line sample of any series
+// (markers and bars where they are drawn: render::marker_points).
 void expect_legend_clear(const render::LinePlot& plot, const render::LinePlotLayout& L, const std::string& where) {
   if (L.legend.empty()) return;
   if (!L.legend_inside) {
@@ -151,16 +155,19 @@ void expect_legend_clear(const render::LinePlot& plot, const render::LinePlotLay
   const double x0 = f.x0 + (b.x - f.box.x) * f.x_per_mm(), x1 = f.x0 + (b.right() - f.box.x) * f.x_per_mm();
   const double y0 = f.y0 + (f.box.bottom() - b.bottom()) * f.y_per_mm(), y1 = f.y0 + (f.box.bottom() - b.y) * f.y_per_mm();
   const auto inside = [&](double x, double y) { return x >= x0 && x <= x1 && y >= y0 && y <= y1; };
-  for (const render::Series& s : plot.series)
-    for (std::size_t i = 0; i < s.x.size(); ++i) {
+  for (const render::Series& s : plot.series) {
+    for (std::size_t i : render::marker_points(s)) {
       const double e = s.y_error.empty() ? 0.0 : s.y_error[i];
       for (double t = -1; t <= 1; t += 0.1) ASSERT_FALSE(inside(s.x[i], s.y[i] + t * e)) << where << ": " << s.label;
+    }
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (s.style.line != render::LineStyle::none && i + 1 < s.x.size()) {
         for (double t = 0; t <= 1; t += 0.02)
           ASSERT_FALSE(inside(s.x[i] + t * (s.x[i + 1] - s.x[i]), s.y[i] + t * (s.y[i + 1] - s.y[i])))
               << where << ": " << s.label << " segment " << i;
       }
     }
+  }
 }
 
 bool palette_colour(render::Rgb c) {
@@ -292,7 +299,8 @@ TEST(Figures, PaperFiguresFollowTheCaptions) {
   const auto fig7 = built_pages(r, o, figures::detail::plan_fig7);
   ASSERT_EQ(fig7[0].second.plots[0].series.size(), 4u);
   EXPECT_EQ(fig7[0].second.plots[0].series[1].style.line, render::LineStyle::dashed);
-  EXPECT_FALSE(fig7[0].second.plots[0].series[1].data);
+  EXPECT_TRUE(fig7[0].second.plots[0].series[1].data);  // a reference: the axes show it unless it is the outlier
+  EXPECT_TRUE(fig7[0].second.plots[0].series[1].reference);
 }
 
 // Fig. 7's model series are the analytic fields, written out here from their formulas
@@ -325,8 +333,9 @@ TEST(Figures, Fig7ModelsAreTheAnalyticFieldsAtTheFittedAmplitudes) {
   EXPECT_NE(series[1].label.find("amplitude F"), std::string::npos) << series[1].label;
   EXPECT_NE(series[2].label.find("fitted amplitude 0.37 F"), std::string::npos) << series[2].label;
   EXPECT_NE(series[3].label.find("centre of dilatation, fitted M = 2.5 F d"), std::string::npos) << series[3].label;
+  EXPECT_TRUE(series[1].reference);
   for (const render::Series* s : {&series[1], &series[2], &series[3]}) {
-    EXPECT_FALSE(s->data);
+    EXPECT_EQ(s->data, s == &series[1]);
     ASSERT_GT(s->x.size(), 100u);
     EXPECT_LE(s->x.front(), series[0].x.front() + 1e-12);  // over the whole cut
     EXPECT_GE(s->x.back(), series[0].x.back() - 1e-12);
@@ -485,7 +494,8 @@ TEST(Figures, ParticleMapsCoverTheLayerAndTakeTheMapsColours) {
   const RealRun run = real_run("cells");
   figures::FigureOptions o;
   figures::detail::ParticleData particles(run.dir);
-  const FigureInput in{run.results, run.dir, o, particles};
+  figures::detail::FeatureErrorCache errors(run.dir);
+  const FigureInput in{run.results, run.dir, o, particles, errors};
   const ConfigSummary& c = run.results.configs[0];
   render::MapPanel panel = figures::detail::face_panel(in, c, c.responses[0], c.responses[0].depths[0],
                                                        figures::MapStyle::particles, "");

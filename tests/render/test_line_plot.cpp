@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -127,6 +128,48 @@ TEST(LinePlot, OneOutlierSeriesIsLeftOffScaleAndSaysSo) {
   // Two normal series and no outlier: nothing is left out.
   const LinePlotLayout M = layout_line_plot(double_peaks(4), kPanel);
   EXPECT_TRUE(M.off_scale.empty());
+}
+
+// A reference curve (Boussinesq at F beside one measured cut) sets the range, unless it alone
+// stretches it more than 3 times: then it is the one left off scale, with how far it goes.
+TEST(LinePlot, AReferenceCurveSetsTheRangeUnlessItIsTheOutlier) {
+  LinePlot plot = double_peaks(1);  // y in [-0.03, 1.03] with its error bars
+  Series ref = curve("reference", 0.0, 1.0, kBlack, Marker::none, LineStyle::dashed);
+  ref.y_error.clear();
+  for (double& y : ref.y) y = 0.5 + y;  // up to 2.5: stretches the range 2.4 times
+  ref.data = ref.reference = true;
+  plot.series.push_back(ref);
+  const LinePlotLayout L = layout_line_plot(plot, kPanel);
+  EXPECT_TRUE(L.off_scale.empty());
+  EXPECT_GE(L.frame.y1, 2.5);
+  for (double& y : plot.series[1].y) y *= 4;  // up to 10: 9.7 times
+  const LinePlotLayout M = layout_line_plot(plot, kPanel);
+  ASSERT_EQ(M.off_scale, std::vector<std::size_t>{1});
+  EXPECT_LT(M.frame.y1, 1.5);  // the data's range (and headroom for the legend), not 10
+  EXPECT_EQ(M.legend[1].label, "reference (off scale, up to 10)");
+  // A plain data series beside one other is never left off scale (which one would be odd?).
+  plot.series[1].reference = false;
+  EXPECT_TRUE(layout_line_plot(plot, kPanel).off_scale.empty());
+}
+
+// Markers at one point per step: the point nearest each x = phase + k step, so a dense
+// profile carries a readable row of markers; the line still joins every point.
+TEST(LinePlot, MarkersAtOnePointPerStep) {
+  Series s;
+  for (int i = -200; i <= 200; ++i) {
+    s.x.push_back(0.05 * i + 0.01);
+    s.y.push_back(1.0);
+  }
+  EXPECT_EQ(marker_points(s).size(), s.x.size());
+  s.marker_step = 1.0;
+  s.marker_phase = 0.5;
+  const std::vector<std::size_t> m = marker_points(s);
+  ASSERT_EQ(m.size(), 20u);  // x = -9.99 .. 10.01: nearest to -9.5, ..., 9.5 (10.5 is beyond the end)
+  for (std::size_t k = 0; k < 20; ++k) EXPECT_NEAR(s.x[m[k]], -9.5 + static_cast<double>(k), 0.025 + 1e-12) << k;
+  EXPECT_TRUE(std::is_sorted(m.begin(), m.end()));
+  LinePlot plot = double_peaks(1);
+  plot.series[0].marker_step = -1;
+  EXPECT_THROW(layout_line_plot(plot, kPanel), RenderError);
 }
 
 TEST(LinePlot, AxisLabelsNeedAQuantityAndAUnit) {
