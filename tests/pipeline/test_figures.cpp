@@ -309,12 +309,11 @@ TEST(Figures, PaperFiguresFollowTheCaptions) {
 TEST(Figures, Fig7ModelsAreTheAnalyticFieldsAtTheFittedAmplitudes) {
   EnsembleResults r = paper_like_results();
   DepthSummary* d = nullptr;
-  double force = 0;
   for (ConfigSummary& c : r.configs)
     for (ResponseSummary& resp : c.responses)
       for (DepthSummary& depth : resp.depths)
         if (c.name == "C12" && resp.delta_d == 1e-3 && std::abs(depth.depth - 3 * std::numbers::sqrt2) < 1e-9)
-          d = &depth, force = resp.force;
+          d = &depth;
   ASSERT_NE(d, nullptr);
   const double A = 0.37, M = 2.5, b = 0.04;  // A / F; M / F in d; baseline in sigma h^2 / F
   d->boussinesq.amplitude = A;
