@@ -389,23 +389,32 @@ def claims(paper, lr, phis, sizes):
                  "least-squares R^2 of each shape above the background",
                  "confirmed in shape (R^2 >= 0.8), with A != F" if (b["r_squared"] or 0) >= 0.8 else "unresolved: R^2 below 0.8", cmd))
 
-    # robustness over phi
+    # robustness over phi: FCC (phi is its compression) and C2 (whose lattice is compressed to
+    # phi N / N', so the decades are counted on that)
     if phis:
-        parts, same = [], True
-        base = shapes_by_depth(c2, 1e-4)
-        for phi, dirs in sorted(phis.items()):
-            for path in dirs:
-                s = load(path)
-                cc = config(s, "C2")
-                if cc is None:
-                    continue
-                sh = shapes_by_depth(cc, 1e-4)
-                parts.append(f"phi {phi}: " + ", ".join(f"{h_label(h)} {v}" for h, v in sh))
+        phi_fcc = math.sqrt(2) * math.pi / 6
+        for name in ("FCC", "C2"):
+            base_c = config(paper, name)
+            if base_c is None:
+                continue
+            base = shapes_by_depth(base_c, 1e-4)
+            runs = [(0.742, base_c)] + [(float(phi), c) for phi, dirs in sorted(phis.items())
+                                        for c in (config(load(path), name) for path in dirs) if c is not None]
+            if len(runs) < 2:
+                continue
+            parts, same, compressions = [], True, []
+            for phi, c in runs:
+                sh = shapes_by_depth(c, 1e-4)
+                compressions.append(phi * 16384 / (16384 - c["removed"]) - phi_fcc)  # n = 16
+                parts.append(f"phi {phi:g}: " + ", ".join(f"{h_label(h)} {v}" for h, v in sh))
                 same = same and [v for _, v in sh] == [v for _, v in base]
-        rows.append(("Robustness: qualitatively the same C2 response for phi - phi_fcc over 3 decades",
-                     "phi 0.742: " + ", ".join(f"{h_label(h)} {v}" for h, v in base) + "; " + "; ".join(parts),
-                     "mean-cut shape per depth", "confirmed" if same else "contradicted at the phi where the shapes differ",
-                     "`greenpack run workflows/robustness-phi.toml --set packing.phi=PHI`"))
+            decades = math.log10(max(compressions) / min(compressions))
+            rows.append((f"Robustness: qualitatively the same {name} response for phi - phi_fcc over 3 decades",
+                         f"lattice compression {min(compressions):.1e} to {max(compressions):.1e} ({decades:.1f} decades); " + "; ".join(parts),
+                         "mean-cut shape per depth (linear, delta_d = 1e-4)",
+                         ("confirmed" if decades >= 2.95 else f"confirmed over the {decades:.1f} decades run") if same
+                         else "contradicted at the phi where the shapes differ",
+                         "`greenpack run workflows/robustness-phi.toml --set packing.phi=PHI`"))
 
     print("### Claims\n")
     print("| claim (the paper) | ours | test | verdict | regenerate |")
@@ -444,16 +453,21 @@ def cut_error_at(paper_dir, name, r, d):
 
 
 def size_table(paper, sizes):
-    print("### Finite size (linear, delta_d = 1e-4)\n")
+    # C2 at the delta_d of Figs. 2-4, C12 at that of Figs. 6-7 (at 1e-4 most C12 realisations
+    # change contacts to first order and are left out of the mean; at 1e-3 every one does, and
+    # all are kept, as in the Fig. 6 and 7 rows)
+    print("### Finite size (linear response; C2 at delta_d = 1e-4, C12 at 1e-3)\n")
     print("| config | n | realisations | h | shape (realisations) | W [95 %] | Delta r [95 %] | background b h^2 / F [95 %] |")
     print("|---|---|---|---|---|---|---|---|")
     runs = [(16, paper)] + [(n, load(p)) for n, ps in sorted(sizes.items()) for p in ps]
-    for name, m16 in (("C2", 200), ("C12", 6000)):
+    for name, m16, dd in (("C2", 200, 1e-4), ("C12", 6000, 1e-3)):
         for n, s in runs:
             for c in s["configs"]:
                 if c["removed"] * 4096 != m16 * n ** 3:
                     continue
-                r = response(c, "linear", 1e-4)
+                r = response(c, "linear", dd)
+                if r is None:
+                    continue
                 for d in r["depths"]:
                     cnt, k = shape_counts(d)
                     scale = d["depth"] ** 2 / r["F"]
@@ -471,7 +485,7 @@ def phi_table(paper, phis):
     print("|---|---|---|---|---|---|---|---|---|---|")
     phi_fcc = math.sqrt(2) * math.pi / 6
     runs = [(0.742, paper)] + [(float(p), load(d)) for p, ds in sorted(phis.items()) for d in ds]
-    for name in ("C2", "C12"):
+    for name in ("FCC", "C2", "C12"):
         for phi, s in runs:
             c = config(s, name)
             if c is None:
