@@ -4,25 +4,11 @@
 # the run recorded. Both layouts: the cache beside the folder (the relative path breaks when
 # the folder moves) and the cache inside it (the relative path moves along). The schematic
 # needs a packing file, so it is drawn only if the file is found.
-set -euo pipefail
-binary=$1 scratch=$2
-rm -rf "$scratch" && mkdir -p "$scratch" && cd "$scratch"
-cat > w.toml <<'TOML'
-name = "tiny"
-[packing]
-cells = 3
-configs = { C2 = 5 }
-[ensemble]
-realisations = 1
-[perturb]
-delta_d = [1e-4]
-[stress]
-depths = [1.5]
-coarse_graining = [0.5, 0.75]
-[output]
-figures = []
-TOML
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/../hostile/lib/hostile.sh" "$@"
+set -e
+binary=$GP
+tiny_workflow w.toml
+sed -i 's/configs = .*/configs = { C2 = 5 }/; s/realisations = 2/realisations = 1/' w.toml
 for layout in beside inside; do
   cache=$layout-cache
   [[ $layout == inside ]] && cache=$layout/cache
