@@ -16,6 +16,7 @@ add_library(greenpack_pipeline STATIC
   io/import_extxyz.cpp
   io/import_lammps_data.cpp
   io/import_packing.cpp
+  io/import_workflow_packing.cpp
   io/output_path.cpp
   io/packing_checks.cpp
   io/packing_file.cpp

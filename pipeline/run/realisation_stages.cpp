@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "io/import_workflow_packing.hpp"
 #include "io/packing_file.hpp"
 #include "io/response_file.hpp"
 #include "stages/fit_stage.hpp"
@@ -64,16 +65,21 @@ std::optional<io::FileLock>& entry_lock(Realisation& u, Entry e) {
 
 std::vector<Stage> realisation_stages(const Workflow& w, const ResponseSpec& response) {
   std::vector<Stage> stages;
-  stages.push_back({"generate", Entry::none, [](Realisation& u, StageCache& cache) {
+  stages.push_back({"generate", Entry::none, [&w](Realisation& u, StageCache& cache) {
                       if (load(cache, u, Entry::packing, read_packing)) {
                         u.packing_loaded = true;
                         return Outcome::cached;
                       }
+                      if (!w.packing_file.empty()) {  // packing.file: the file's particles, then relax
+                        u.defected = io::read_workflow_particles(w.packing_file, u.spec.seed);
+                        return Outcome::computed;
+                      }
                       u.lattice = generate_lattice(u.spec);
                       return Outcome::computed;
                     }});
-  stages.push_back({"defect", Entry::none, [](Realisation& u, StageCache&) {
+  stages.push_back({"defect", Entry::none, [&w](Realisation& u, StageCache&) {
                       if (u.packing_loaded) return Outcome::cached;
+                      if (!w.packing_file.empty()) return Outcome::skipped;
                       u.defected = add_defects(u.lattice, u.spec);
                       u.lattice = Packing{};
                       return Outcome::computed;

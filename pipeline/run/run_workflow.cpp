@@ -33,8 +33,10 @@ std::vector<RealisationPtr> plan(const Workflow& w, const RunOptions& o) {
       u->config = c;
       u->index = r;
       u->spec = w.packing;
-      u->spec.remove = w.configs[c].removed;
-      u->spec.seed = realisation_seed(w.seed, w.configs[c].removed, r);
+      if (w.packing_file.empty()) {  // packing.file: the spec of the file (io/import_workflow_packing.hpp)
+        u->spec.remove = w.configs[c].removed;
+        u->spec.seed = realisation_seed(w.seed, w.configs[c].removed, r);
+      }
       u->spec.fire.cancel = &interrupt_flag();
       u->label = w.configs[c].name + ", realisation " + std::to_string(r);
       u->packing_key = packing_key(u->spec);

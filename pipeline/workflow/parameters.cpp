@@ -155,9 +155,14 @@ std::vector<ParameterSpec> make_table() {
        .doc = "contact law: `hooke` f = k delta, `hertz` f = k delta^(3/2) (docs/response.md)",
        .stage = Stage::packing, .flag = "--law", .commands = packing_command, .attribute = "law",
        GP_FIELD(&Workflow::packing, &PackingSpec::law)},
+      {.name = "packing.file", .type = T::path,
+       .doc = "the workflow's one packing from a file (greenpack packing, minimal HDF5, LAMMPS data, extended XYZ; "
+              "docs/FORMAT.md): one configuration named by the file's stem, one realisation, instead of "
+              "`cells`, `phi` and `configs`; relative to the workflow file",
+       GP_FIELD(&Workflow::packing_file)},
       {.name = "packing.configs", .type = T::word_table, .fallback = required(),
        .range = {at_least(0), below_sites()},
-       .doc = "configurations: name = sites removed M (FCC = 0); run in ascending M",
+       .doc = "configurations: name = sites removed M (FCC = 0); run in ascending M; absent with `file`",
        GP_FIELD(&Workflow::configs)},
       {.name = "packing.remove", .type = T::integer, .range = {at_least(0), below_sites()},
        .doc = "sites removed at random (M); a workflow sets it per configuration",
@@ -466,6 +471,7 @@ std::optional<RangeProblem> range_problem(const ParameterSpec& p, const Paramete
       const std::string what = name_problem(std::get<std::string>(value));
       return problem("", what.empty() ? "" : what);
     }
+    case T::path: return std::nullopt;  // the file itself is checked when it is read
     case T::numbers: {
       const auto& v = std::get<std::vector<double>>(value);
       if (v.empty()) return problem("", "must not be empty");
@@ -555,7 +561,8 @@ std::optional<ParameterValue> parse_parameter_text(const ParameterSpec& p, std::
       problem = quote_text(text) + " is not true or false";
       return std::nullopt;
     case T::choice:
-    case T::word: return std::string(text);
+    case T::word:
+    case T::path: return std::string(text);
     case T::numbers: {
       std::vector<double> out;
       std::size_t start = 0;
@@ -607,6 +614,7 @@ std::string parameter_table_markdown() {
       case T::numbers: return "number or array";
       case T::choices: return "array of " + code_list(p.choices);
       case T::word: return "name";
+      case T::path: return "file path";
       case T::word_table: return "table of name = integer";
     }
     return "";

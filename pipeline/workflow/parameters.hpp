@@ -34,6 +34,7 @@ enum class ParameterType {
   choices,     // an array of distinct strings of `choices`
   word,        // a name (workflow/names.hpp)
   word_table,  // a table of name = integer (packing.configs)
+  path,        // a file path (TOML string), relative to the workflow file's folder (packing.file)
 };
 
 // Integers are int64 (a 64-bit seed is stored bit for bit, as in the files).

@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "io/bounded_read.hpp"
+#include "io/import_workflow_packing.hpp"
 #include "kernels/core/format.hpp"
 #include "kernels/generation/lattice.hpp"
 #include "workflow/derived_sizes.hpp"
@@ -106,7 +107,8 @@ class Reader {
         return *b;
       }
       case T::choice:
-      case T::word: return string(n, at);
+      case T::word:
+      case T::path: return string(n, at);
       case T::numbers: {
         if (!n.is_array()) return std::vector<double>{number(n, at)};
         std::vector<double> out;
@@ -189,7 +191,7 @@ bool in_scope(const ParameterSpec& p, bool respond) {
 void check_strip_particles(const Workflow& w, const ConfigSpec& smallest, double L, const Origin& strip) {
   const ResponseSpec& rs = w.response;
   PackingSpec packing = w.packing;
-  packing.remove = smallest.removed;
+  if (w.packing_file.empty()) packing.remove = smallest.removed;  // a file's spec is marked already
   const double density = 6 * w.packing.phi / std::numbers::pi;
   const double per_unit_width = 6 * density * slab_for(rs, packing, L) * rs.strip;
   std::vector<double> widths = rs.coarse_graining;
@@ -217,6 +219,34 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   for (const ParameterSpec& p : parameters())
     if (p.workflow_key)
       if (const toml::node* n = r.node(p)) given[p.name] = r.value(p, *n);
+  // packing.file: the file is the one configuration (named by its stem) and its one
+  // realisation, read and checked now; the keys that would describe another packing are refused.
+  std::optional<io::WorkflowPacking> file;
+  if (given.count("packing.file")) {
+    const ParameterSpec& key = *find_parameter("packing.file");
+    const std::string& text = std::get<std::string>(given.at(key.name));
+    const Origin at = r.origin_of(key);
+    if (text.empty()) at.fail("must not be empty");
+    for (std::string_view other : {"packing.cells", "packing.phi", "packing.configs"})
+      if (given.count(other))
+        r.origin_of(*find_parameter(other))
+            .fail("cannot be given with packing.file = " + quote_text(text) + " (the file is the packing)");
+    const ParameterSpec& realisations = *find_parameter("ensemble.realisations");
+    if (given.count(realisations.name) && std::get<std::int64_t>(given.at(realisations.name)) != 1)
+      r.origin_of(realisations)
+          .fail("must be 1 with packing.file = " + quote_text(text) +
+                ": one packing and one source give one response, further realisations would repeat it");
+    const std::filesystem::path path = std::filesystem::path(source).parent_path() / text;
+    try {
+      file = io::read_workflow_packing(path);
+    } catch (const io::FileError& e) {
+      at.fail(e.what());
+    }
+    if (const std::string problem = name_problem(file->name); !problem.empty())
+      at.fail("the file's stem names its configuration, and " + problem + "; rename the file");
+    given[key.name] = path.string();
+    given["packing.configs"] = std::vector<ConfigSpec>{{file->name, 0}};
+  }
   // Fixed bounds of the values as given (before they are set: a choice such as perturb.method
   // is not kept as text in its struct).
   for (const auto& [name, value] : given) {
@@ -242,6 +272,7 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
       if (given.count(key))
         if (const std::string problem = source_key_problem(key, w.response.source); !problem.empty())
           r.origin_of(*find_parameter(key)).fail(problem);
+  if (file) w.packing = io::workflow_packing_spec(w.packing, *file);  // its configuration removes nothing: M = 0
   std::stable_sort(w.configs.begin(), w.configs.end(),
                    [](const ConfigSpec& a, const ConfigSpec& b) { return a.removed < b.removed; });
   w.analysis.seed = w.seed;  // the bootstrap's stream follows the workflow seed
@@ -267,13 +298,21 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   BoxContext box;
   box.sites = w.packing.sites();
   const ConfigSpec& smallest = w.configs.back();
-  box.L = box_side_for(w.packing.sites() - std::min(smallest.removed, w.packing.sites() - 1), w.packing.phi);
-  box.L_of = "configuration " + smallest.name + ", the smallest box";
+  box.L = file ? file->packing.box.L
+               : box_side_for(w.packing.sites() - std::min(smallest.removed, w.packing.sites() - 1), w.packing.phi);
+  box.L_of = file ? "the box of packing.file" : "configuration " + smallest.name + ", the smallest box";
   check_all(box);
 
   // The minimum image needs L > 2 d_max (the largest diameter after the inflation).
   const bool inflates = w.respond && w.response.source == SourceKind::inflation;
-  const double d_max = 1 + (inflates ? *std::max_element(w.response.delta_d.begin(), w.response.delta_d.end()) : 0);
+  const double largest = file ? *std::max_element(file->packing.diameters.begin(), file->packing.diameters.end()) : 1;
+  const double d_max =
+      largest + (inflates ? *std::max_element(w.response.delta_d.begin(), w.response.delta_d.end()) : 0);
+  if (file && !(*box.L > 2 * d_max))
+    r.origin_of(*find_parameter("packing.file"))
+        .fail("the box of " + w.packing_file + ", L = " + format_number(*box.L) +
+              " d, is too small for the minimum image with the inflated source (L > 2 d_max = " +
+              format_number(2 * d_max) + " d)");
   if (!(*box.L > 2 * d_max))
     r.origin_of(*find_parameter("packing.cells"))
         .fail("= " + std::to_string(w.packing.cells) + " gives configuration " + smallest.name + " a box of L = " +
@@ -288,7 +327,8 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   resolve_response_tolerances(w, preset, tolerances);
   std::vector<double> box_sides;
   for (const ConfigSpec& c : w.configs)
-    box_sides.insert(box_sides.end(), w.realisations, box_side_for(w.packing.sites() - c.removed, w.packing.phi));
+    box_sides.insert(box_sides.end(), w.realisations,
+                     file ? *box.L : box_side_for(w.packing.sites() - c.removed, w.packing.phi));
   check_response_sizes(w.response, box_sides, [&](std::string_view key) { return r.origin_of(*find_parameter(key)); });
   check_strip_particles(w, smallest, *box.L, r.origin_of(*find_parameter("stress.strip")));
   return w;

@@ -33,6 +33,7 @@ struct Workflow {
   std::string text;              // the TOML as read
   std::string accuracy = "default";  // the solver preset (workflow/accuracy.hpp)
   PackingSpec packing;           // cells, phi, k, fire; remove/seed set per realisation
+  std::string packing_file;      // packing.file as given ("": the FCC protocol); io/import_workflow_packing.hpp
   std::vector<ConfigSpec> configs;  // ascending M, then name
   std::size_t realisations = 1;
   std::uint64_t seed = 1;

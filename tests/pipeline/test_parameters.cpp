@@ -57,6 +57,7 @@ const std::map<std::string, Other>& other_values() {
       {"relax.skin", {"0.4", 0.4}},
       {"relax.newton_below", {"1e-7", 1e-7}},
       {"perturb.delta_d", {"[2e-4, 3e-3]", std::vector<double>{2e-4, 3e-3}}},
+      {"packing.file", {"\"p.xyz\"", std::string("p.xyz")}},  // its path keys nothing (its content does)
       {"perturb.source", {"\"point\"", std::string("point")}},
       {"perturb.force", {"[2e-4, 3e-3]", std::vector<double>{2e-4, 3e-3}}},
       {"perturb.axis", {"\"x\"", std::string("x")}},
@@ -117,6 +118,9 @@ TEST(Parameters, EveryWorkflowKeyIsReadIntoItsField) {
     if (!p.workflow_key) continue;
     const auto other = other_values().find(std::string(p.name));
     ASSERT_NE(other, other_values().end()) << p.name << ": give this test a value for the new key";
+    // packing.file reads its file and replaces cells and configs: tests/python/test_workflow_file.py
+    // and tests/hostile/packing_file_key.sh read it.
+    if (p.name == "packing.file") continue;
     std::vector<std::string> overrides{std::string(p.name) + "=" + other->second.toml};
     // The force sources' keys apply to a force source only (source_key_problem).
     if (!source_key_problem(p.name, SourceKind::inflation).empty()) overrides.push_back("perturb.source=\"point\"");

@@ -1,0 +1,50 @@
+#include "io/import_workflow_packing.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace gp::io {
+
+std::uint64_t content_checksum(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileError(path.string() + ": cannot be read");
+  std::uint64_t h = 1469598103934665603ULL;
+  std::vector<char> buffer(1 << 16);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buffer[static_cast<std::size_t>(i)]);
+      h *= 1099511628211ULL;
+    }
+  }
+  if (in.bad()) throw FileError(path.string() + ": read failed");
+  return h;
+}
+
+WorkflowPacking read_workflow_packing(const std::filesystem::path& path) {
+  WorkflowPacking out;
+  out.packing = read_any_packing(path, {.require_equilibrium = false}).packing;
+  out.checksum = content_checksum(path);
+  out.name = path.stem().string();
+  return out;
+}
+
+PackingSpec workflow_packing_spec(PackingSpec settings, const WorkflowPacking& file) {
+  mark_imported(settings, file.packing);
+  settings.seed = file.checksum;
+  return settings;
+}
+
+Packing read_workflow_particles(const std::filesystem::path& path, std::uint64_t checksum) {
+  const std::uint64_t now = content_checksum(path);
+  if (now != checksum) {
+    std::ostringstream s;
+    s << path.string() << ": changed since the workflow was read (content checksum " << std::hex << now
+      << ", expected " << checksum << ")";
+    throw FileError(s.str());
+  }
+  return read_any_packing(path, {.require_equilibrium = false}).packing;
+}
+
+}  // namespace gp::io
