@@ -4,6 +4,7 @@
 pybind11_add_module(_greenpack
   module.cpp
   bindings.cpp
+  dicts.cpp
   packing.cpp
   response.cpp
   analysis.cpp

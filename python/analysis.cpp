@@ -7,6 +7,7 @@
 #include "analysis/fits.hpp"
 #include "analysis/peaks.hpp"
 #include "bindings.hpp"
+#include "dicts.hpp"
 
 namespace gp::python {
 namespace {
@@ -17,83 +18,6 @@ analysis::Profile profile_of(const py::handle& x, const py::handle& value, const
   p.value = as_vector(value, 0, "value");
   if (!error.is_none()) p.error = as_vector(error, 0, "error");
   return p;
-}
-
-py::dict peak_dict(const analysis::Peak& p) {
-  py::dict d;
-  d["x"] = p.x;
-  d["height"] = p.height;
-  d["left"] = p.left;
-  d["right"] = p.right;
-  d["fwhm"] = p.fwhm;
-  d["inner_edge_at_dip"] = p.inner_edge_at_dip;
-  return d;
-}
-
-py::dict peaks_dict(const analysis::PeakAnalysis& a) {
-  py::dict d;
-  d["shape"] = std::string(analysis::to_string(a.shape));
-  py::list maxima;
-  for (const analysis::Peak& p : a.maxima) maxima.append(peak_dict(p));
-  d["maxima"] = maxima;
-  d["W"] = a.width;
-  d["delta_r_peak"] = a.dip ? a.separation() : NAN;
-  d["dip"] = a.dip ? py::object(py::make_tuple(a.dip->x, a.dip->height)) : py::object(py::none());
-  d["baseline"] = a.baseline;
-  d["axis_distance"] = a.axis_distance;
-  d["note"] = a.note;
-  return d;
-}
-
-py::dict line_dict(const analysis::LineFit& f) {
-  py::dict d;
-  d["intercept"] = f.intercept;
-  d["slope"] = f.slope;
-  d["intercept_error"] = f.intercept_error;
-  d["slope_error"] = f.slope_error;
-  d["residual_norm"] = f.residual_norm;
-  d["dof"] = f.dof;
-  return d;
-}
-
-py::dict exponent_test_dict(const analysis::ExponentTest& t) {
-  py::dict d;
-  d["target"] = t.target;
-  d["t"] = t.t;
-  d["p_value"] = t.p_value;
-  d["dof"] = t.dof;
-  d["verdict"] = t.verdict;
-  return d;
-}
-
-py::dict power_dict(const analysis::PowerLawFit& f) {
-  py::dict d;
-  d["prefactor"] = f.prefactor;
-  d["exponent"] = f.exponent;
-  d["prefactor_error"] = f.prefactor_error;
-  d["exponent_error"] = f.exponent_error;
-  d["residual_norm"] = f.residual_norm;
-  d["dof"] = f.dof;
-  d["against_1"] = exponent_test_dict(analysis::test_exponent(f, 1.0));
-  d["against_half"] = exponent_test_dict(analysis::test_exponent(f, 0.5));
-  return d;
-}
-
-py::dict cw_dict(const analysis::CwFit& f) {
-  py::dict d;
-  d["c_prime"] = f.c_prime;
-  d["omega"] = f.omega;
-  d["amplitude"] = f.amplitude;
-  d["c_prime_error"] = f.c_prime_error;
-  d["omega_error"] = f.omega_error;
-  d["amplitude_error"] = f.amplitude_error;
-  d["residual_norm"] = f.residual_norm;
-  d["samples"] = f.samples;
-  d["iterations"] = f.iterations;
-  d["converged"] = f.converged;
-  d["well_determined"] = analysis::well_determined(f);
-  d["status"] = f.status;
-  return d;
 }
 
 // The option words of the convection-wave fit, as the keywords spell them.

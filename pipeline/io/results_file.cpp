@@ -1,6 +1,7 @@
 #include "io/results_file.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <set>
 
@@ -15,6 +16,23 @@ namespace {
 using i64 = std::int64_t;
 
 [[noreturn]] void fail(const H5::Group& g, const std::string& what) { throw FileError(where(g) + ": " + what); }
+
+// Numbered groups PREFIX0 .. PREFIX<n-1> of g with their count attribute `count`: the depths,
+// responses and sensitivity sets, written and read by one loop each.
+template <class T, class Write>
+void write_numbered(H5::Group& g, const std::string& count, const std::string& prefix, const std::vector<T>& items,
+                    Write write) {
+  set_count(g, count, items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) write(g, prefix + std::to_string(i), items[i]);
+}
+
+template <class Read>
+auto read_numbered(const H5::Group& g, const std::string& count, const std::string& prefix, Read read) {
+  std::vector<decltype(read(g, prefix))> out;
+  const std::size_t n = get_count(g, count);
+  for (std::size_t i = 0; i < n; ++i) out.push_back(read(g, prefix + std::to_string(i)));
+  return out;
+}
 
 // ---- structs ---------------------------------------------------------------------------
 
@@ -252,8 +270,8 @@ void write_feature_set(H5::Group& parent, const std::string& name, const Feature
   H5::Group g = parent.createGroup(name);
   set_attr(g, "width", fs.width, "d");
   set_attr(g, "baseline", fs.baseline);
-  set_count(g, "depths", fs.depths.size());
-  for (std::size_t k = 0; k < fs.depths.size(); ++k) write_features(g, fs.depths[k], "depth_" + std::to_string(k));
+  write_numbered(g, "depths", "depth_", fs.depths,
+                 [](H5::Group& p, const std::string& n, const CutFeatures& f) { write_features(p, f, n); });
   write_cw(g, "cw_global", fs.cw_global);
   write_power(g, "width_power", fs.width_power);
   write_power(g, "separation_power", fs.separation_power);
@@ -264,8 +282,7 @@ FeatureSet read_feature_set(const H5::Group& parent, const std::string& name) {
   FeatureSet fs;
   fs.width = get_double(g, "width");
   fs.baseline = get_string(g, "baseline");
-  const std::size_t n = get_count(g, "depths");
-  for (std::size_t k = 0; k < n; ++k) fs.depths.push_back(read_features(g, "depth_" + std::to_string(k)));
+  fs.depths = read_numbered(g, "depths", "depth_", [](const H5::Group& p, const std::string& n) { return read_features(p, n); });
   fs.cw_global = read_cw(g, "cw_global");
   fs.width_power = read_power(g, "width_power");
   fs.separation_power = read_power(g, "separation_power");
@@ -369,15 +386,12 @@ void write_response(H5::Group& parent, const std::string& name, const ResponseSu
   set_flag(g, "cw_global_well_determined", r.cw_global_well_determined);
   write_cw(g, "cw_global_previous", r.cw_global_previous);
   write_intervals(g, r.intervals);
-  set_count(g, "sensitivity", r.sensitivity.size());
-  for (std::size_t i = 0; i < r.sensitivity.size(); ++i)
-    write_feature_set(g, "sensitivity_" + std::to_string(i), r.sensitivity[i]);
+  write_numbered(g, "sensitivity", "sensitivity_", r.sensitivity, write_feature_set);
   set_count(g, "contacts_broken", r.contacts_broken);
   set_count(g, "contacts_made", r.contacts_made);
   set_attr(g, "solver_seconds", r.solver_seconds, "s");
   set_attr(g, "solver_iterations", r.solver_iterations, "1");
-  set_count(g, "depths", r.depths.size());
-  for (std::size_t k = 0; k < r.depths.size(); ++k) write_depth(g, "depth_" + std::to_string(k), r.depths[k]);
+  write_numbered(g, "depths", "depth_", r.depths, write_depth);
   write_map(g, "side", r.side.mean, &r.side.error);
   write_cw(g, "cw_global", r.cw_global);
   write_power(g, "width_power", r.width_power);
@@ -400,14 +414,12 @@ ResponseSummary read_response(const H5::Group& parent, const std::string& name) 
   r.cw_global_well_determined = get_flag(g, "cw_global_well_determined");
   r.cw_global_previous = read_cw(g, "cw_global_previous");
   r.intervals = read_intervals(g);
-  const std::size_t sets = get_count(g, "sensitivity");
-  for (std::size_t i = 0; i < sets; ++i) r.sensitivity.push_back(read_feature_set(g, "sensitivity_" + std::to_string(i)));
+  r.sensitivity = read_numbered(g, "sensitivity", "sensitivity_", read_feature_set);
   r.contacts_broken = get_count(g, "contacts_broken");
   r.contacts_made = get_count(g, "contacts_made");
   r.solver_seconds = get_double(g, "solver_seconds");
   r.solver_iterations = get_double(g, "solver_iterations");
-  const std::size_t depths = get_count(g, "depths");
-  for (std::size_t k = 0; k < depths; ++k) r.depths.push_back(read_depth(g, "depth_" + std::to_string(k)));
+  r.depths = read_numbered(g, "depths", "depth_", read_depth);
   r.side.mean = read_map(g, "side", &r.side.error);
   r.cw_global = read_cw(g, "cw_global");
   r.width_power = read_power(g, "width_power");
@@ -430,9 +442,8 @@ void write_config(H5::Group& parent, std::size_t index, const ConfigSummary& c) 
   write_estimate(g, "relax_seconds", c.relax_seconds, "s");
   write_strings(g, "packing_files", c.packing_files);
   write_strings(g, "response_files", c.response_files);
-  set_count(g, "responses", c.responses.size());
-  for (std::size_t i = 0; i < c.responses.size(); ++i)
-    write_response(g, "response_" + std::to_string(i), c.responses[i]);
+  if (!c.seeds.empty()) write_ints(g, "seeds", std::vector<i64>(c.seeds.begin(), c.seeds.end()));  // uint64 bits
+  write_numbered(g, "responses", "response_", c.responses, write_response);
 }
 
 ConfigSummary read_config(const H5::Group& parent, const std::string& name) {
@@ -449,8 +460,12 @@ ConfigSummary read_config(const H5::Group& parent, const std::string& name) {
   c.relax_seconds = read_estimate(g, "relax_seconds");
   c.packing_files = read_strings(g, "packing_files");
   c.response_files = read_strings(g, "response_files");
-  const std::size_t n = get_count(g, "responses");
-  for (std::size_t i = 0; i < n; ++i) c.responses.push_back(read_response(g, "response_" + std::to_string(i)));
+  if (g.nameExists("seeds")) {  // absent in files written before the index (and with no seeds)
+    const std::vector<i64> seeds = read_ints(g, "seeds");
+    if (seeds.size() != c.packing_files.size()) fail(g, "seeds and packing_files differ in length");
+    c.seeds.assign(seeds.begin(), seeds.end());
+  }
+  c.responses = read_numbered(g, "responses", "response_", read_response);
   return c;
 }
 
@@ -542,6 +557,87 @@ void relocate_into_cache(const std::filesystem::path& run_dir, EnsembleResults& 
   }
 }
 
+void write_index(H5::Group& parent, const EnsembleResults& r) {
+  const std::vector<ResultsIndexRow> rows = results_index(r);
+  H5::Group g = parent.createGroup("index");
+  set_count(g, "rows", rows.size());
+  std::vector<std::string> config, method, group;
+  std::vector<double> delta_d, depth;
+  std::vector<i64> response, depth_index;
+  for (const ResultsIndexRow& row : rows) {
+    config.push_back(row.config);
+    method.push_back(row.method);
+    group.push_back(row.group);
+    delta_d.push_back(row.delta_d);
+    depth.push_back(row.depth);
+    response.push_back(static_cast<i64>(row.response));
+    depth_index.push_back(static_cast<i64>(row.depth_index));
+  }
+  write_strings(g, "config", config);
+  write_strings(g, "method", method);
+  write_vector(g, "delta_d", delta_d, "d");
+  write_vector(g, "depth", depth, "d");
+  write_ints(g, "response", response);
+  write_ints(g, "depth_index", depth_index);
+  write_strings(g, "group", group);
+}
+
+void write_realisations(H5::Group& parent, const EnsembleResults& r) {
+  const std::vector<RealisationRow> rows = realisation_index(r);
+  H5::Group g = parent.createGroup("realisations");
+  set_count(g, "rows", rows.size());
+  std::vector<std::string> config, packing, response;
+  std::vector<i64> seed;
+  for (const RealisationRow& row : rows) {
+    config.push_back(row.config);
+    packing.push_back(row.packing_file);
+    response.push_back(row.response_file);
+    if (row.seed) seed.push_back(static_cast<i64>(*row.seed));
+  }
+  write_strings(g, "config", config);
+  if (seed.size() == rows.size()) write_ints(g, "seed", seed);
+  write_strings(g, "packing_file", packing);
+  write_strings(g, "response_file", response);
+}
+
+// A stored index must say what the groups say (it is derived from them): a file whose index
+// was edited or damaged apart from its groups is refused rather than mislabelled.
+void check_index(const H5::Group& parent, const EnsembleResults& r) {
+  if (parent.nameExists("index")) {
+    const H5::Group g = child(parent, "index");
+    const std::vector<ResultsIndexRow> want = results_index(r);
+    const std::vector<std::string> config = read_strings(g, "config"), method = read_strings(g, "method"),
+                                   group = read_strings(g, "group");
+    const std::vector<double> delta_d = read_vector(g, "delta_d"), depth = read_vector(g, "depth");
+    const std::vector<i64> response = read_ints(g, "response"), depth_index = read_ints(g, "depth_index");
+    bool same = get_count(g, "rows") == want.size();
+    for (std::size_t k : {config.size(), method.size(), group.size(), delta_d.size(), depth.size(), response.size(),
+                          depth_index.size()})
+      same = same && k == want.size();
+    for (std::size_t i = 0; same && i < want.size(); ++i)
+      same = config[i] == want[i].config && method[i] == want[i].method && group[i] == want[i].group &&
+             std::bit_cast<std::uint64_t>(delta_d[i]) == std::bit_cast<std::uint64_t>(want[i].delta_d) &&
+             std::bit_cast<std::uint64_t>(depth[i]) == std::bit_cast<std::uint64_t>(want[i].depth) &&
+             response[i] == static_cast<i64>(want[i].response) &&
+             depth_index[i] == static_cast<i64>(want[i].depth_index);
+    if (!same) fail(g, "the index disagrees with the configs' groups");
+  }
+  if (parent.nameExists("realisations")) {
+    const H5::Group g = child(parent, "realisations");
+    const std::vector<RealisationRow> want = realisation_index(r);
+    const std::vector<std::string> config = read_strings(g, "config"), packing = read_strings(g, "packing_file"),
+                                   response = read_strings(g, "response_file");
+    const std::vector<i64> seed = g.nameExists("seed") ? read_ints(g, "seed") : std::vector<i64>{};
+    bool same = get_count(g, "rows") == want.size() && config.size() == want.size() &&
+                packing.size() == want.size() && response.size() == want.size();
+    for (std::size_t i = 0; same && i < want.size(); ++i)
+      same = config[i] == want[i].config && packing[i] == want[i].packing_file &&
+             response[i] == want[i].response_file &&
+             (seed.empty() ? !want[i].seed : want[i].seed && static_cast<i64>(*want[i].seed) == seed.at(i));
+    if (!same) fail(g, "the realisations table disagrees with the configs' groups");
+  }
+}
+
 void check_config_names(const std::filesystem::path& path, const std::vector<ConfigSummary>& configs) {
   std::set<std::string> seen;
   for (const ConfigSummary& c : configs) {
@@ -554,6 +650,28 @@ void check_config_names(const std::filesystem::path& path, const std::vector<Con
 }
 
 }  // namespace
+
+std::vector<ResultsIndexRow> results_index(const EnsembleResults& r) {
+  std::vector<ResultsIndexRow> rows;
+  for (const ConfigSummary& c : r.configs)
+    for (std::size_t i = 0; i < c.responses.size(); ++i)
+      for (std::size_t k = 0; k < c.responses[i].depths.size(); ++k)
+        rows.push_back({c.name, c.responses[i].method, c.responses[i].delta_d, c.responses[i].depths[k].depth, i, k,
+                        "configs/" + c.name + "/response_" + std::to_string(i) + "/depth_" + std::to_string(k)});
+  return rows;
+}
+
+std::vector<RealisationRow> realisation_index(const EnsembleResults& r) {
+  std::vector<RealisationRow> rows;
+  for (const ConfigSummary& c : r.configs)
+    for (std::size_t k = 0; k < c.packing_files.size(); ++k) {
+      RealisationRow row{c.name, std::nullopt, c.packing_files[k], ""};
+      if (k < c.seeds.size()) row.seed = c.seeds[k];
+      if (k < c.response_files.size()) row.response_file = c.response_files[k];
+      rows.push_back(std::move(row));
+    }
+  return rows;
+}
 
 void write_results_file(const std::filesystem::path& path, const EnsembleResults& r) {
   require_replaceable(path);
@@ -576,6 +694,8 @@ std::string results_file_image(const std::filesystem::path& path, const Ensemble
     set_count(configs, "count", r.configs.size());
     for (std::size_t i = 0; i < r.configs.size(); ++i) write_config(configs, i, r.configs[i]);
     write_table(g, r.table);
+    write_index(g, r);
+    write_realisations(g, r);
     H5::Group stages = g.createGroup("stage_seconds");
     for (const auto& [stage, seconds] : r.stage_seconds) set_attr(stages, stage, seconds, "s");
     write_strings(g, "failures", r.failures);
@@ -625,6 +745,7 @@ EnsembleResults read_results_file(const std::filesystem::path& path) {
     }
     r.failures = read_strings(g, "failures");
     if (has_attr(g, "cache_dir")) r.cache_dir = get_string(g, "cache_dir");
+    check_index(g, r);  // on the paths as stored, before a moved folder's are relocated
     relocate_into_cache(path.parent_path(), r);
     return r;
   } catch (const H5::Exception& e) {

@@ -5,6 +5,7 @@
 // (DIR/results.h5), and the figures are drawn from it.
 //
 // Units: lengths in d, stress in k/d, forces in k d. Rescaled profiles are sigma h^2 / F.
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -112,6 +113,8 @@ struct ConfigSummary {
   analysis::Estimate z, z_nr, f_av, rattlers, relax_seconds;
   std::vector<std::string> packing_files;   // per realisation, relative to the run directory (io/results_file.hpp)
   std::vector<std::string> response_files;  // likewise (empty when no response was asked)
+  std::vector<std::uint64_t> seeds;         // likewise: each realisation's packing seed (empty in
+                                            // files written before the index)
   std::vector<ResponseSummary> responses;
 };
 

@@ -430,6 +430,7 @@ EnsembleResults summarise(const Workflow& w, std::vector<RealisationPtr> all,
       relax_seconds.push_back(r->relaxed.relax.seconds);
       cc.realisations.push_back({st.z, st.z_nr, st.f_av});
       cs.packing_files.push_back(std::filesystem::relative(r->packing_path, run_dir).string());
+      cs.seeds.push_back(r->spec.seed);
       if (w.respond) cs.response_files.push_back(std::filesystem::relative(r->response_path, run_dir).string());
     }
     cs.z = estimate(z);
