@@ -2,6 +2,7 @@
 // displacement (N x 3) and stress change (N x 6, xx yy zz xy xz yz) as NumPy views, contacts
 // broken and made, maps and profiles; saving as a response file; export for visualisers.
 #include "bindings.hpp"
+#include "dicts.hpp"
 #include "cli/respond_command.hpp"
 #include "io/export_extxyz.hpp"
 #include "io/export_lammps_dump.hpp"
@@ -18,44 +19,9 @@ struct Response {
   std::string packing_path;  // where it was read from, for the file's provenance and messages
   ResponseSpec spec;
   Baseline baseline = Baseline::global;  // of the features in `depths` (stress.baseline)
+  bool relaxed = false;                   // relax=True: `packing` is not the one read from packing_path
   ResponseResult result;
 };
-
-py::dict map_dict(const StressMap& m) {
-  py::dict d;
-  py::array_t<double> value({m.nv, m.nu}), weight({m.nv, m.nu});
-  std::copy(m.value.begin(), m.value.end(), value.mutable_data());
-  std::copy(m.weight.begin(), m.weight.end(), weight.mutable_data());
-  std::vector<double> u(m.nu), v(m.nv);
-  for (std::size_t i = 0; i < m.nu; ++i) u[i] = m.u_centre(i);
-  for (std::size_t j = 0; j < m.nv; ++j) v[j] = m.v_centre(j);
-  d["value"] = value;  // (nv, nu), k/d, NaN where empty
-  d["weight"] = weight;
-  d["u"] = copy_of(u);  // pixel centres, d
-  d["v"] = copy_of(v);
-  return d;
-}
-
-py::dict profile_dict(const Profile1D& p) {
-  py::dict d;
-  d["x"] = copy_of(p.x);
-  d["value"] = copy_of(p.value);
-  d["weight"] = copy_of(p.weight);
-  return d;
-}
-
-py::dict features_dict(const CutFeatures& f) {
-  py::dict d;
-  d["shape"] = f.shape;
-  d["peak_x"] = copy_of(f.peak_x);
-  d["peak_height"] = copy_of(f.peak_height);
-  d["peak_fwhm"] = copy_of(f.peak_fwhm);
-  d["W"] = f.width;
-  d["delta_r_peak"] = f.delta_r_peak;
-  d["baseline"] = f.baseline;
-  d["note"] = f.note;
-  return d;
-}
 
 py::list depths_list(const ResponseRun& run) {
   static const char* face_names[6] = {"px", "mx", "py", "my", "pz", "mz"};
@@ -81,13 +47,14 @@ std::shared_ptr<Response> respond(std::shared_ptr<RelaxedPacking> packing, const
   auto r = std::make_shared<Response>();
   const Workflow w = cli::respond_workflow(flags.flags(), *packing, packing_path, relax);
   r->packing_path = packing_path;
+  r->relaxed = relax;
   r->spec = w.response;
   r->baseline = w.analysis.baseline;
   const ThreadCap cap(threads);
   py::gil_scoped_release unlocked;
-  if (relax) {
+  if (relax || w.packing.law != packing->spec.law) {  // a prepared copy; the given packing stays as it is
     RelaxedPacking copy = *packing;
-    cli::relax_first(copy, w.packing, packing_path);
+    cli::prepare_packing(copy, w.packing, packing_path, relax);
     packing = std::make_shared<RelaxedPacking>(std::move(copy));
   }
   r->packing = std::move(packing);
@@ -174,13 +141,16 @@ void bind_response(py::module_& m) {
             return runs;
           },
           "per run, per depth: the central cut's features above the baseline (stress.baseline), as\n"
-          "`respond` reports them: shape, peak_x, peak_height, peak_fwhm, W, delta_r_peak, note")
+          "`respond` reports them, under results.h5's names: shape, peak_x, peak_height, peak_fwhm,\n"
+          "width (W), delta_r_peak, dip_x, dip_height, baseline, axis_distance, note")
       .def(
           "save",
           [](const Response& r, const std::string& path) {
-            io::write_response_file(path, r.result, r.spec, *r.packing, r.packing_path);
+            cli::save_response(path, r.result, r.spec, *r.packing, r.packing_path, r.relaxed);
           },
-          py::arg("path"), "Writes a response file (greenpack-response/1)")
+          py::arg("path"),
+          "Writes a response file (greenpack-response/3); after relax=True also the relaxed packing beside\n"
+          "it (PATH with .packing.h5), which the response names, as `respond --relax --out` does")
       .def(
           "export",
           [](const Response& r, const std::string& path, const std::string& format, std::size_t run) {
@@ -192,9 +162,12 @@ void bind_response(py::module_& m) {
   m.def("respond", &respond, py::arg("packing"), py::kw_only(), py::arg("packing_path") = "packing",
         py::arg("relax") = false, py::arg("threads") = py::none(),
         "The stress response of a packing: the keywords are the flags of `greenpack respond`\n"
-        "(method='linear'|'nonlinear'|'both', delta_d=[1e-4], radius=0, depths=[...], accuracy=...),\n"
-        "same defaults, checks and bits. packing_path names the packing in messages and files;\n"
-        "relax=True relaxes (a copy of) the packing to its f_tol, or a tighter f_tol, first (--relax).");
+        "(method='linear'|'nonlinear'|'both', delta_d=[1e-4], radius=0, depths=[...], accuracy=...;\n"
+        "source='inflation'|'point'|'dipole' with force=[...] and axis='x'|'y'|'z' for the force\n"
+        "sources; law='hooke'|'hertz', the packing's own unless given), same defaults, checks and bits.\n"
+        "packing_path names the packing in messages and files; relax=True relaxes (a copy of) the\n"
+        "packing to its f_tol, or a tighter f_tol, first (--relax); a law other than the packing's\n"
+        "needs an equilibrium of that law, or relax=True.");
   m.def(
       "export",
       [](const std::string& file, const std::string& path, const std::string& format, std::size_t run,

@@ -11,6 +11,7 @@
 #include "cli/report.hpp"
 #include "io/output_path.hpp"
 #include "io/import_packing.hpp"
+#include "io/packing_file.hpp"
 #include "io/response_file.hpp"
 #include "results/results_json.hpp"
 #include "stages/ensemble_stage.hpp"
@@ -70,17 +71,31 @@ nlohmann::json summary_json(const ResponseResult& r, const std::string& law, con
           {"runs", runs},       {"out", out}};
 }
 
+// relax: the packing is relaxed with FIRE to `target`'s f_tol unless it meets it already.
+void relax_first(RelaxedPacking& rp, const PackingSpec& target, const std::string& path) {
+  const double before = rp.relax.final.max_force;
+  if (before < target.fire.f_tol) return;
+  PackingSpec spec = target;
+  spec.fire.cancel = &interrupt_flag();
+  rp = relax_packing(std::move(rp.packing), spec, path + ", --relax");
+  std::cerr << "greenpack: relaxed " << path << " first (--relax): max|F| " << before << " -> "
+            << rp.relax.final.max_force << " in " << rp.relax.iterations << " FIRE steps\n";
+}
+
 void run(RespondOptions& o) {
   if (!o.out.empty()) io::check_output_path(o.out, {o.packing});
-  // Without --relax, a packing out of equilibrium at its own f_tol is refused (FileError, exit 2).
-  RelaxedPacking rp = io::read_any_packing(o.packing, {.require_equilibrium = !o.relax});
+  if (!o.out.empty() && o.relax) io::check_output_path(relaxed_packing_path(o.out), {o.packing, o.out});
+  // Without --relax, a packing out of equilibrium at its own f_tol is refused (FileError, exit 2);
+  // with --law, at that law's forces (prepare_packing).
+  const bool own_law = !o.flags->value("packing.law");
+  RelaxedPacking rp = io::read_any_packing(o.packing, {.require_equilibrium = !o.relax && own_law});
   Workflow w = respond_workflow(*o.flags, rp, o.packing, o.relax);
-  if (o.relax) relax_first(rp, w.packing, o.packing);
+  prepare_packing(rp, w.packing, o.packing, o.relax);
   ResponseSpec& spec = w.response;
   spec.fire.cancel = &interrupt_flag();
   spec.cg.cancel = &interrupt_flag();
   const ResponseResult result = compute_response(rp, spec, o.packing);
-  if (!o.out.empty()) io::write_response_file(o.out, result, spec, rp, o.packing);
+  if (!o.out.empty()) save_response(o.out, result, spec, rp, o.packing, o.relax);
   const nlohmann::json j = summary_json(result, rp.spec.law, o.out, w.analysis.baseline);
   if (o.json) {
     std::cout << j.dump() << '\n';
@@ -128,15 +143,22 @@ Workflow respond_workflow(const ParameterFlags& flags, const RelaxedPacking& rp,
   return w;
 }
 
-// relax: the packing is relaxed with FIRE to `target`'s f_tol unless it meets it already.
-void relax_first(RelaxedPacking& rp, const PackingSpec& target, const std::string& path) {
-  const double before = rp.relax.final.max_force;
-  if (before < target.fire.f_tol) return;
-  PackingSpec spec = target;
-  spec.fire.cancel = &interrupt_flag();
-  rp = relax_packing(std::move(rp.packing), spec, path + ", --relax");
-  std::cerr << "greenpack: relaxed " << path << " first (--relax): max|F| " << before << " -> "
-            << rp.relax.final.max_force << " in " << rp.relax.iterations << " FIRE steps\n";
+std::filesystem::path relaxed_packing_path(const std::filesystem::path& out) {
+  std::filesystem::path p = out;
+  return p.replace_extension(".packing.h5");
+}
+
+void save_response(const std::filesystem::path& out, const ResponseResult& result, const ResponseSpec& spec,
+                   const RelaxedPacking& rp, const std::string& packing_path, bool relaxed) {
+  if (!relaxed) return io::write_response_file(out, result, spec, rp, packing_path);
+  const std::filesystem::path packing = relaxed_packing_path(out);
+  io::write_packing_file(packing, rp);
+  io::write_response_file(out, result, spec, rp, packing.filename().string());
+}
+
+void prepare_packing(RelaxedPacking& rp, const PackingSpec& target, const std::string& path, bool relax) {
+  io::use_contact_law(rp, target.law, !relax, path);
+  if (relax) relax_first(rp, target, path);
 }
 
 void add_respond_command(CLI::App& app) {

@@ -112,15 +112,32 @@ RelaxedPacking read_any_packing(const std::filesystem::path& path, const Packing
   RelaxedPacking rp;
   rp.packing = read_foreign_particles(path);
   rp.spec = imported_spec(rp.packing);
-  rp.relax.final.max_force = measure_residual(rp, path.string());  // also refuses coincident centres
+  measure_state(rp, path.string());
+  if (options.require_equilibrium) require_equilibrium(rp, std::nullopt, path.string());
+  return rp;
+}
+
+void measure_state(RelaxedPacking& rp, const std::string& where) {
+  rp.relax.final.max_force = measure_residual(rp, where);  // also refuses coincident centres
   NeighbourList nlist(rp.spec.fire.skin);
   nlist.build(rp.packing);
-  const HookeanContact contact{rp.spec.k};
+  const ContactLaw contact = rp.spec.contact_law();
   std::vector<double> forces(rp.packing.positions.size());
   rp.relax.final.energy = compute_forces(rp.packing, nlist, contact, forces).energy;
   rp.stats = contact_statistics(rp.packing, nlist, contact);
-  if (options.require_equilibrium) require_equilibrium(rp, std::nullopt, path.string());
-  return rp;
+}
+
+void use_contact_law(RelaxedPacking& rp, const std::string& law, bool check_equilibrium, const std::string& where) {
+  if (law == rp.spec.law) return;
+  const std::string with_law = where + " (with the contact law " + law + ", not its own " + rp.spec.law + ")";
+  rp.spec.law = law;
+  try {
+    rp.spec.contact_law();
+  } catch (const std::invalid_argument& e) {
+    throw FileError(with_law + ": " + e.what());
+  }
+  measure_state(rp, with_law);
+  if (check_equilibrium) require_equilibrium(rp, std::nullopt, with_law);
 }
 
 }  // namespace gp::io

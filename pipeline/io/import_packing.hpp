@@ -40,4 +40,15 @@ Packing read_foreign_particles(const std::filesystem::path& path);
 // f_tol is refused (FileError): the caller relaxes it on request (respond --relax).
 RelaxedPacking read_any_packing(const std::filesystem::path& path, const PackingReadOptions& options = {});
 
+// The state of a packing measured with its own spec (k, law, skin): rp.relax.final's max|F| and
+// energy, and the contact statistics. FileError naming `where` for coincident centres.
+void measure_state(RelaxedPacking& rp, const std::string& where);
+
+// The packing under the contact law `law` (packing.law: `respond --law`, the module's
+// respond(law=...)) instead of its own (the recorded one, hooke for a foreign file): nothing if
+// they agree, else its state measured again with that law and, with `check_equilibrium`, refused
+// (FileError, "not in equilibrium") unless max|F| is below its f_tol: an equilibrium of one law
+// is not one of another (respond --relax relaxes it instead).
+void use_contact_law(RelaxedPacking& rp, const std::string& law, bool check_equilibrium, const std::string& where);
+
 }  // namespace gp::io

@@ -152,8 +152,9 @@ std::vector<ParameterSpec> make_table() {
        .stage = Stage::packing, .flag = "--k", .commands = packing_command, .attribute = "k",
        GP_FIELD(&Workflow::packing, &PackingSpec::k)},
       {.name = "packing.law", .type = T::choice, .choices = contact_law_names(),
-       .doc = "contact law: `hooke` f = k delta, `hertz` f = k delta^(3/2) (docs/response.md)",
-       .stage = Stage::packing, .flag = "--law", .commands = packing_command, .attribute = "law",
+       .doc = "contact law: `hooke` f = k delta, `hertz` f = k delta^(3/2) (docs/response.md); respond: the "
+              "packing's own unless given",
+       .stage = Stage::packing, .flag = "--law", .commands = packing_command | respond_command, .attribute = "law",
        GP_FIELD(&Workflow::packing, &PackingSpec::law)},
       {.name = "packing.file", .type = T::path,
        .doc = "the workflow's one packing from a file (greenpack packing, minimal HDF5, LAMMPS data, extended XYZ; "
