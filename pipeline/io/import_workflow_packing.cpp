@@ -24,10 +24,21 @@ std::uint64_t content_checksum(const std::filesystem::path& path) {
 
 WorkflowPacking read_workflow_packing(const std::filesystem::path& path) {
   WorkflowPacking out;
-  out.packing = read_any_packing(path, {.require_equilibrium = false}).packing;
+  RelaxedPacking rp = read_any_packing(path, {.require_equilibrium = false});
+  if (is_greenpack_file(path, "packing")) out.recorded = rp.spec;  // a foreign file records no law
+  out.packing = std::move(rp.packing);
   out.checksum = content_checksum(path);
   out.name = path.stem().string();
   return out;
+}
+
+std::string recorded_law_problem(const PackingSpec& settings, const WorkflowPacking& file) {
+  if (!file.recorded || (file.recorded->law == settings.law && file.recorded->k == settings.k)) return "";
+  std::ostringstream s;
+  s << "the file records the contact law \"" << file.recorded->law << "\" with k = " << file.recorded->k
+    << ", the workflow says \"" << settings.law << "\" with k = " << settings.k
+    << ": set packing.law and packing.k to the file's (its equilibrium is of its own law)";
+  return s.str();
 }
 
 PackingSpec workflow_packing_spec(PackingSpec settings, const WorkflowPacking& file) {

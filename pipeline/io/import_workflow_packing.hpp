@@ -10,6 +10,7 @@
 // and the key of every FCC packing stays as it was.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "io/file_errors.hpp"
@@ -27,12 +28,18 @@ struct WorkflowPacking {
   Packing packing;
   std::uint64_t checksum = 0;
   std::string name;
+  std::optional<PackingSpec> recorded;  // a greenpack packing file's parameter record
 };
 
 // Reads and checks the file (FileError naming it: missing, not a packing any reader takes,
 // malformed); equilibrium is not required here, the workflow's relax stage brings the packing
 // to relax.f_tol (a packing already below it is kept bit for bit, FIRE takes no step).
 WorkflowPacking read_workflow_packing(const std::filesystem::path& path);
+
+// Empty, or why the workflow's contact law and stiffness (`settings`) may not be used on the
+// file: a greenpack packing file records the law and k it is an equilibrium of, and relaxing it
+// under others would silently make another packing.
+std::string recorded_law_problem(const PackingSpec& settings, const WorkflowPacking& file);
 
 // The packing spec of a workflow with this file: `settings` (the workflow's k, law and FIRE
 // settings) marked as imported, seed = checksum.

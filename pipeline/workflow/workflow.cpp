@@ -272,7 +272,11 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
       if (given.count(key))
         if (const std::string problem = source_key_problem(key, w.response.source); !problem.empty())
           r.origin_of(*find_parameter(key)).fail(problem);
-  if (file) w.packing = io::workflow_packing_spec(w.packing, *file);  // its configuration removes nothing: M = 0
+  if (file) {
+    if (const std::string problem = io::recorded_law_problem(w.packing, *file); !problem.empty())
+      r.origin_of(*find_parameter("packing.file")).fail(problem);
+    w.packing = io::workflow_packing_spec(w.packing, *file);  // its configuration removes nothing: M = 0
+  }
   std::stable_sort(w.configs.begin(), w.configs.end(),
                    [](const ConfigSpec& a, const ConfigSpec& b) { return a.removed < b.removed; });
   w.analysis.seed = w.seed;  // the bootstrap's stream follows the workflow seed

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The workflow key packing.file: bad input is refused before any work with exit 2, naming the
 # key and the file (a missing file, a file no packing reader takes, the keys it contradicts:
-# packing.cells, packing.configs, and more than one realisation of its one packing), and a
+# packing.cells, packing.configs, more than one realisation of its one packing, and a contact
+# law other than the one a packing file records), and a
 # good file, named relative to the workflow file from another working folder, runs as the
 # workflow's one configuration named by the file's stem.
 source "$(dirname "$0")/lib/hostile.sh" "$@"
@@ -43,6 +44,16 @@ gp two run study/two.toml --out out-two --cache cache
 expect_status two 2
 expect_err two "ensemble.realisations: must be 1 with packing.file"
 absent cache
+
+# A greenpack packing file records its contact law: the workflow must use it.
+tiny_packing study/in/hertz.h5 --law hertz
+file_workflow study/law.toml in/hertz.h5
+gp law run study/law.toml --out out-law --cache cache
+expect_status law 2
+expect_err law "packing.file: the file records the contact law \"hertz\""
+sed -i 's|^file = .*|&\nlaw = "hertz"|' study/law.toml
+gp law_given run study/law.toml --out out-law --cache cache-law --quiet
+expect_status law_given 0
 
 # The good file, relative to study/ (not to the working folder elsewhere/).
 file_workflow study/good.toml in/mine.h5
