@@ -62,7 +62,7 @@ greenpack_kernel_layer(minimise
   SOURCES minimise/conjugate_gradient.cpp minimise/newton_polish.cpp minimise/fire.cpp
   LINKS greenpack_interaction)
 greenpack_kernel_layer(generation
-  SOURCES generation/lattice.cpp generation/generation.cpp
+  SOURCES generation/lattice.cpp generation/generation.cpp generation/random_packing.cpp
   LINKS greenpack_minimise)
 greenpack_kernel_layer(response
   SOURCES response/response_state.cpp response/source.cpp response/perturbation.cpp response/linear_response.cpp

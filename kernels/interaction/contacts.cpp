@@ -51,7 +51,7 @@ ContactStats statistics_of(const Packing& p, const NeighbourList& nlist, const L
   const FastImage image(p.box.L);
   struct Sums {
     std::size_t contacts = 0, non_rattler = 0;
-    double overlap = 0, max_overlap = 0, force = 0;
+    double overlap = 0, max_overlap = 0, force = 0, virial_trace = 0;
   };
   const Sums s = reduce_particles(
       p.size(), Sums{},
@@ -62,7 +62,9 @@ ContactStats statistics_of(const Packing& p, const NeighbourList& nlist, const L
           acc.non_rattler += !net.rattler[i] && !net.rattler[c.j];
           acc.overlap += overlap;
           acc.max_overlap = std::max(acc.max_overlap, overlap);
-          acc.force += law.force(overlap);
+          const double force = law.force(overlap);
+          acc.force += force;
+          acc.virial_trace += c.distance() * force;  // r_ij . f_ij, f along the line of centres
         });
       },
       [](Sums& a, const Sums& b) {
@@ -71,6 +73,7 @@ ContactStats statistics_of(const Packing& p, const NeighbourList& nlist, const L
         a.overlap += b.overlap;
         a.max_overlap = std::max(a.max_overlap, b.max_overlap);
         a.force += b.force;
+        a.virial_trace += b.virial_trace;
       });
   ContactStats st;
   st.particles = p.size();
@@ -84,6 +87,7 @@ ContactStats statistics_of(const Packing& p, const NeighbourList& nlist, const L
   st.mean_overlap = s.contacts ? s.overlap / count : 0.0;
   st.f_av = s.contacts ? s.force / count : 0.0;
   st.max_overlap = s.max_overlap;
+  st.pressure = s.virial_trace / (3 * p.box.L * p.box.L * p.box.L);
   return st;
 }
 

@@ -26,6 +26,7 @@ struct ContactStats {
   double f_av = 0;                      // mean contact force f(delta) over contacts, k d
   double mean_overlap = 0;              // mean of d_ij - r_ij over contacts, d
   double max_overlap = 0;               // d
+  double pressure = 0;                  // tr(W) / (3 L^3), W the contact virial (forces.hpp), k/d
 };
 
 // Per-particle contact counts and rattler flags, shared by the statistics and the response

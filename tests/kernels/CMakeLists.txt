@@ -15,4 +15,5 @@ greenpack_add_test(test_kernels
   test_sources.cpp
   test_hessian.cpp
   test_generation.cpp
+  test_random_packing.cpp
   LIBS greenpack_kernels)

@@ -52,6 +52,17 @@ inline std::vector<double> flatten(const std::vector<SymTensor>& t) {
   return out;
 }
 
+// r_j - r_i by the minimum image into d, written out without the library's box; returns |d|^2.
+inline double brute_force_offset(const Packing& p, std::size_t i, std::size_t j, double d[3]) {
+  double r2 = 0;
+  for (int a = 0; a < 3; ++a) {
+    d[a] = p.positions[3 * j + a] - p.positions[3 * i + a];
+    d[a] -= p.box.L * std::round(d[a] / p.box.L);
+    r2 += d[a] * d[a];
+  }
+  return r2;
+}
+
 // Energy by brute force over all pairs with the minimum image: the truth the kernels are
 // compared with. Written without the neighbour list or the law's struct (law_truth.hpp).
 template <class Law>
@@ -60,12 +71,8 @@ double brute_force_energy(const Packing& p, double k) {
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
-      double r2 = 0;
-      for (int a = 0; a < 3; ++a) {
-        double d = p.positions[3 * j + a] - p.positions[3 * i + a];
-        d -= p.box.L * std::round(d / p.box.L);
-        r2 += d * d;
-      }
+      double d[3];
+      const double r2 = brute_force_offset(p, i, j, d);
       const double dij = 0.5 * (p.diameters[i] + p.diameters[j]);
       const double r = std::sqrt(r2);
       if (r < dij) u += Truth<Law>::energy(k, dij - r);
