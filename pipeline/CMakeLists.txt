@@ -49,6 +49,7 @@ add_library(greenpack_pipeline STATIC
   workflow/accuracy.cpp
   workflow/derived_sizes.cpp
   workflow/names.cpp
+  workflow/packing_protocol.cpp
   workflow/parameters.cpp
   workflow/tolerances.cpp
   workflow/workflow.cpp

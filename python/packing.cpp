@@ -3,6 +3,7 @@
 #include "bindings.hpp"
 #include "cli/packing_command.hpp"
 #include "io/import_packing.hpp"
+#include "kernels/generation/random_packing.hpp"
 
 namespace gp::python {
 namespace {
@@ -20,6 +21,9 @@ py::dict stats_dict(const RelaxedPacking& rp) {
   d["z_nr"] = s.z_nr;
   d["rattlers"] = s.rattlers;
   d["f_av"] = s.f_av;
+  d["pressure"] = s.pressure;
+  d["delta_z"] = s.z_nr - z_isostatic;
+  d["jammed"] = is_jammed(s);
   d["mean_overlap"] = s.mean_overlap;
   d["max_overlap"] = s.max_overlap;
   d["max_force"] = rp.relax.final.max_force;
@@ -39,7 +43,7 @@ PackingPtr make_packing(std::optional<int> threads, const py::kwargs& kwargs) {
 // Relaxes any packing in a periodic cube with the settings of `packing` (k, f_tol, max_steps,
 // skin, newton_below); one that is not from the FCC protocol gets slab 1 d in its maps.
 PackingPtr relax_any(Packing p, std::optional<int> threads, const py::kwargs& kwargs, const char* function) {
-  for (const char* key : {"cells", "remove", "seed", "phi"})
+  for (const char* key : {"cells", "remove", "seed", "phi", "protocol", "particles", "dispersity"})
     if (kwargs.contains(key))
       throw std::invalid_argument(std::string(function) + ": '" + key + "' belongs to make_packing");
   const CommandFlags flags(packing_command, kwargs, function);
@@ -82,7 +86,7 @@ void bind_packing(py::module_& m) {
       .def_property_readonly("N", [](const RelaxedPacking& rp) { return rp.packing.size(); })
       .def_property_readonly("k", [](const RelaxedPacking& rp) { return rp.spec.k; }, "spring stiffness")
       .def_property_readonly("stats", &stats_dict,
-                             "contacts, z, z_nr, rattlers, f_av (k d), overlaps (d), max_force (k d), energy, ...")
+                             "contacts, z, z_nr, rattlers, f_av (k d), pressure (k/d), delta_z = z_nr - 6, jammed, overlaps (d), max_force (k d), energy, ...")
       .def(
           "save", [](const RelaxedPacking& rp, const std::string& path) { io::write_packing_file(path, rp); },
           py::arg("path"), "Writes a packing file (greenpack-packing/1, atomically)")
@@ -93,7 +97,8 @@ void bind_packing(py::module_& m) {
 
   m.def("make_packing", &make_packing, py::kw_only(), py::arg("threads") = py::none(),
         "Generate, defect and relax one packing: the keywords are the flags of `greenpack packing`\n"
-        "(cells=16, phi=0.742, k=1, remove=0, seed=1, f_tol=1e-13, ...), same defaults, checks and bits.");
+        "(cells=16, phi=0.742, k=1, remove=0, seed=1, f_tol=1e-13, ...; protocol=\"random\" with\n"
+        "particles=N, dispersity=\"mono\"|\"bidisperse\"), same defaults, checks and bits.");
   m.def(
       "load_packing",
       [](const std::string& path, bool check) {

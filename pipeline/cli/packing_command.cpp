@@ -5,11 +5,14 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/common_options.hpp"
+#include "kernels/core/format.hpp"
+#include "kernels/generation/random_packing.hpp"
 #include "cli/parameter_flags.hpp"
 #include "cli/report.hpp"
 #include "io/output_path.hpp"
 #include "io/packing_file.hpp"
 #include "run/interrupt.hpp"
+#include "workflow/packing_protocol.hpp"
 
 namespace gp::cli {
 namespace {
@@ -25,6 +28,8 @@ nlohmann::json packing_json(const RelaxedPacking& rp, const std::string& out) {
   return {{"N", rp.packing.size()},
           {"L", rp.packing.box.L},
           {"phi", rp.packing.packing_fraction()},
+          {"protocol", rp.spec.protocol},
+          {"dispersity", rp.spec.dispersity},
           {"cells", rp.spec.cells},
           {"removed", rp.spec.remove},
           {"seed", rp.spec.seed},
@@ -35,6 +40,9 @@ nlohmann::json packing_json(const RelaxedPacking& rp, const std::string& out) {
           {"z_nr", s.z_nr},
           {"rattlers", s.rattlers},
           {"f_av", s.f_av},
+          {"pressure", s.pressure},
+          {"delta_z", s.z_nr - z_isostatic},
+          {"jammed", is_jammed(s)},
           {"mean_overlap", s.mean_overlap},
           {"max_overlap", s.max_overlap},
           {"max_force", rp.relax.final.max_force},
@@ -69,10 +77,16 @@ PackingSpec packing_spec(const ParameterFlags& flags) {
   flags.apply(w, *accuracy_preset(w.accuracy), box);  // cells first: --remove's bound is N
   box.sites = w.packing.sites();
   flags.apply(w, *accuracy_preset(w.accuracy), box);
+  if (const auto q = protocol_problem(w.packing, [&](std::string_view key) { return flags.value(key).has_value(); },
+                                      {}, 0.0))
+    flags.origin(q->key).fail(q->problem);
   return w.packing;
 }
 
 std::string packing_context(const PackingSpec& spec) {
+  if (spec.random())
+    return "random " + spec.dispersity + " N " + std::to_string(spec.particles) + ", phi " + format_number(spec.phi) +
+           ", seed " + std::to_string(spec.seed);
   return "cells " + std::to_string(spec.cells) + ", remove " + std::to_string(spec.remove) + ", seed " +
          std::to_string(spec.seed);
 }

@@ -1,5 +1,7 @@
 #include "io/packing_file.hpp"
 
+#include <cmath>
+
 #include "greenpack/version.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/packing_checks.hpp"
@@ -52,6 +54,7 @@ void write_packing_file(const std::filesystem::path& path, const RelaxedPacking&
     set_attr(g, "f_av", rp.stats.f_av, "k d");
     set_attr(g, "mean_overlap", rp.stats.mean_overlap, "d");
     set_attr(g, "max_overlap", rp.stats.max_overlap, "d");
+    set_attr(g, "pressure", rp.stats.pressure, "k/d");
   });
 }
 
@@ -109,6 +112,8 @@ RelaxedPacking read_packing_file(const std::filesystem::path& path, const Packin
     rp.stats.f_av = get_double(g, "f_av");
     rp.stats.mean_overlap = get_double(g, "mean_overlap");
     rp.stats.max_overlap = get_double(g, "max_overlap");
+    // Files written before the pressure was recorded: not known (NaN), never a zero.
+    rp.stats.pressure = has_attr(g, "pressure") ? get_double(g, "pressure") : std::nan("");
     rp.relax.final.max_force = measure_residual(rp, path.string());
     if (options.require_equilibrium) require_equilibrium(rp, recorded, path.string());
     return rp;

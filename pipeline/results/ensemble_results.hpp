@@ -110,6 +110,7 @@ struct ConfigSummary {
   std::size_t removed = 0;           // M
   std::size_t realisations_ok = 0, realisations_failed = 0;
   analysis::Estimate z, z_nr, f_av, rattlers, relax_seconds;
+  analysis::Estimate pressure;       // k/d; in summary.json (with delta_z = z_nr - 6), not results.h5
   std::vector<std::string> packing_files;   // per realisation, relative to the run directory (io/results_file.hpp)
   std::vector<std::string> response_files;  // likewise (empty when no response was asked)
   std::vector<ResponseSummary> responses;

@@ -5,6 +5,8 @@
 
 #include "io/packing_file.hpp"
 #include "io/response_file.hpp"
+#include "kernels/core/format.hpp"
+#include "kernels/generation/random_packing.hpp"
 #include "stages/fit_stage.hpp"
 
 namespace gp {
@@ -26,6 +28,19 @@ void read_response(Realisation& u, const std::filesystem::path& f) {
 }
 
 using Reader = void (*)(Realisation&, const std::filesystem::path&);
+
+// A random packing below isostaticity is no result: the realisation stops there as unjammed
+// (the packing stays in the cache, so a rerun says the same at once) and the rest of the
+// ensemble goes on. FCC packings are rigid crystals whatever their rattlers.
+Outcome unless_unjammed(const Realisation& u, Outcome how) {
+  const ContactStats& st = u.relaxed.stats;
+  if (u.spec.random() && !is_jammed(st))
+    throw std::runtime_error("unjammed (not a result): z_nr = " + format_number(st.z_nr) + " with " +
+                             std::to_string(st.rattlers) + " of " + std::to_string(st.particles) +
+                             " particles rattlers, pressure " + format_number(st.pressure) +
+                             " k/d (jammed: z_nr >= 6 and at most half rattlers; docs/jamming.md)");
+  return how;
+}
 
 bool load(StageCache& cache, Realisation& u, Entry e, Reader read) {
   return cache.load(entry_path(u, e), [&](const std::filesystem::path& f) { read(u, f); });
@@ -79,15 +94,16 @@ std::vector<Stage> realisation_stages(const Workflow& w, const ResponseSpec& res
                       return Outcome::computed;
                     }});
   stages.push_back({"relax", Entry::packing, [](Realisation& u, StageCache& cache) {
-                      if (u.packing_loaded) return Outcome::cached;
+                      if (u.packing_loaded) return unless_unjammed(u, Outcome::cached);
                       const std::optional<Outcome> claimed =
                           claim_entry(cache, u, "relax", Entry::packing, read_packing);
                       if (claimed == Outcome::cached) u.defected = Packing{};
+                      if (claimed == Outcome::cached) return unless_unjammed(u, *claimed);
                       if (claimed) return *claimed;
                       u.relaxed = relax_packing(std::move(u.defected), u.spec, u.label);
                       cache.store([&] { io::write_packing_file(u.packing_path, u.relaxed); });
                       u.packing_lock.reset();
-                      return Outcome::computed;
+                      return unless_unjammed(u, Outcome::computed);
                     }});
   stages.push_back({"perturb", Entry::response, [&w, &response](Realisation& u, StageCache& cache) {
                       if (!w.respond) return Outcome::skipped;

@@ -2,6 +2,7 @@
 
 
 #include "io/atomic_file.hpp"
+#include "kernels/generation/random_packing.hpp"
 #include "io/results_file.hpp"
 
 #include "results/profiles_csv.hpp"
@@ -27,6 +28,8 @@ nlohmann::json summary_json(const RunReport& report) {
                        {"z", estimate_json(c.z)},
                        {"z_nr", estimate_json(c.z_nr)},
                        {"f_av", estimate_json(c.f_av)},
+                       {"pressure", estimate_json(c.pressure)},
+                       {"delta_z", estimate_json({c.z_nr.mean - z_isostatic, c.z_nr.error, c.z_nr.n})},
                        {"rattlers", estimate_json(c.rattlers)},
                        {"relax_seconds", estimate_json(c.relax_seconds)},
                        {"responses", responses},

@@ -410,7 +410,7 @@ EnsembleResults summarise(const Workflow& w, std::vector<RealisationPtr> all,
     cs.name = w.configs[c].name;
     cs.removed = w.configs[c].removed;
     std::vector<const Realisation*> ok;
-    std::vector<double> z, z_nr, f_av, rattlers, relax_seconds;
+    std::vector<double> z, z_nr, f_av, rattlers, relax_seconds, pressure;
     analysis::ConfigContacts cc{cs.name, {}};
     for (const RealisationPtr& r : all) {
       if (r->config != c) continue;
@@ -426,6 +426,7 @@ EnsembleResults summarise(const Workflow& w, std::vector<RealisationPtr> all,
       z.push_back(st.z);
       z_nr.push_back(st.z_nr);
       f_av.push_back(st.f_av);
+      pressure.push_back(st.pressure);
       rattlers.push_back(static_cast<double>(st.rattlers));
       relax_seconds.push_back(r->relaxed.relax.seconds);
       cc.realisations.push_back({st.z, st.z_nr, st.f_av});
@@ -435,6 +436,7 @@ EnsembleResults summarise(const Workflow& w, std::vector<RealisationPtr> all,
     cs.z = estimate(z);
     cs.z_nr = estimate(z_nr);
     cs.f_av = estimate(f_av);
+    cs.pressure = estimate(pressure);
     cs.rattlers = estimate(rattlers);
     cs.relax_seconds = estimate(relax_seconds);
     if (!cc.realisations.empty()) contacts.push_back(cc);

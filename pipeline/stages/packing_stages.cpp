@@ -3,10 +3,14 @@
 #include <stdexcept>
 
 #include "kernels/generation/lattice.hpp"
+#include "kernels/generation/random_packing.hpp"
 
 namespace gp {
 
-Packing generate_lattice(const PackingSpec& spec) { return make_fcc({spec.cells, spec.phi}); }
+Packing generate_lattice(const PackingSpec& spec) {
+  if (spec.random()) return make_random_packing(spec.particles, spec.phi, parse_dispersity(spec.dispersity), spec.seed);
+  return make_fcc({spec.cells, spec.phi});
+}
 
 Packing add_defects(const Packing& lattice, const PackingSpec& spec) {
   if (spec.remove == 0) return lattice;

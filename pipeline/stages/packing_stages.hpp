@@ -1,6 +1,6 @@
 #pragma once
-// The first three pipeline stages: generate (FCC) -> defect (remove sites, rescale) -> relax
-// (FIRE 2.0), with the parameters that determine them in one struct.
+// The first three pipeline stages: generate (FCC, or random positions) -> defect (remove sites,
+// rescale; FCC only) -> relax (FIRE 2.0), with the parameters that determine them in one struct.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -12,6 +12,7 @@
 namespace gp {
 
 struct PackingSpec {
+  std::string protocol = "fcc-vacancies";  // fcc-vacancies, random (docs/jamming.md)
   int cells = 16;          // FCC cells a side, N = 4 cells^3 sites
   double phi = 0.742;      // volume fraction, kept through the defect step
   double k = 1.0;          // stiffness prefactor of the contact law
@@ -19,6 +20,12 @@ struct PackingSpec {
   std::size_t remove = 0;  // sites removed (M); 0 keeps the perfect crystal
   std::uint64_t seed = 1;  // seeds the choice of removed sites
   FireParams fire;         // relaxation; fire.f_tol is the packing's f_tol
+  // The random protocol (kernels/generation/random_packing.hpp): N particles of this size
+  // distribution at uniform random positions, seeded by `seed`; cells and remove unused.
+  std::size_t particles = 1000;
+  std::string dispersity = "mono";  // mono, bidisperse
+
+  bool random() const { return protocol == "random"; }
 
   std::size_t sites() const { return 4 * static_cast<std::size_t>(cells) * cells * cells; }
   // The law with its stiffness; throws std::invalid_argument for an unknown law name.

@@ -14,7 +14,7 @@ std::string to_string(ResponseMethod m) { return m == ResponseMethod::linear ? "
 
 double slab_for(const ResponseSpec& spec, const PackingSpec& packing, double L) {
   if (spec.slab > 0) return spec.slab;
-  const bool lattice = 4 * packing.remove <= packing.sites();
+  const bool lattice = !packing.random() && 4 * packing.remove <= packing.sites();
   return lattice ? 0.5 * L / packing.cells : 1.0;
 }
 

@@ -13,6 +13,7 @@
 #include "kernels/generation/lattice.hpp"
 #include "workflow/derived_sizes.hpp"
 #include "workflow/names.hpp"
+#include "workflow/packing_protocol.hpp"
 #include "workflow/parameters.hpp"
 #include "workflow/tolerances.hpp"
 
@@ -185,12 +186,13 @@ bool in_scope(const ParameterSpec& p, bool respond) {
 
 // The coarse-grained profiles need, pooled over the six faces, at least
 // min_strip_particles_per_width particles in the strip per width (the stress stage counts the
-// actual ones): estimated here for the smallest box from the number density 6 phi / pi.
+// actual ones): estimated here for the smallest box from the number density (6 phi / pi, or N / L^3).
 void check_strip_particles(const Workflow& w, const ConfigSpec& smallest, double L, const Origin& strip) {
   const ResponseSpec& rs = w.response;
   PackingSpec packing = w.packing;
   packing.remove = smallest.removed;
-  const double density = 6 * w.packing.phi / std::numbers::pi;
+  const double density = packing.random() ? static_cast<double>(packing.particles) / (L * L * L)
+                                           : 6 * w.packing.phi / std::numbers::pi;
   const double per_unit_width = 6 * density * slab_for(rs, packing, L) * rs.strip;
   std::vector<double> widths = rs.coarse_graining;
   widths.push_back(rs.profile_width);
@@ -242,6 +244,12 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
       if (given.count(key))
         if (const std::string problem = source_key_problem(key, w.response.source); !problem.empty())
           r.origin_of(*find_parameter(key)).fail(problem);
+  // Which keys apply to the protocol, and the random protocol's own limits.
+  const bool inflates = w.respond && w.response.source == SourceKind::inflation;
+  const double inflation = inflates ? *std::max_element(w.response.delta_d.begin(), w.response.delta_d.end()) : 0;
+  if (const auto q = protocol_problem(w.packing, [&](std::string_view key) { return given.count(key) > 0; },
+                                      w.configs, inflation))
+    r.origin_of(*find_parameter(q->key)).fail(q->problem);
   std::stable_sort(w.configs.begin(), w.configs.end(),
                    [](const ConfigSpec& a, const ConfigSpec& b) { return a.removed < b.removed; });
   w.analysis.seed = w.seed;  // the bootstrap's stream follows the workflow seed
@@ -265,16 +273,16 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   };
   check_all({});
   BoxContext box;
-  box.sites = w.packing.sites();
+  box.sites = w.packing.random() ? w.packing.particles : w.packing.sites();
   const ConfigSpec& smallest = w.configs.back();
-  box.L = box_side_for(w.packing.sites() - std::min(smallest.removed, w.packing.sites() - 1), w.packing.phi);
+  box.L = protocol_box_side(w.packing, smallest.removed);
   box.L_of = "configuration " + smallest.name + ", the smallest box";
   check_all(box);
 
-  // The minimum image needs L > 2 d_max (the largest diameter after the inflation).
-  const bool inflates = w.respond && w.response.source == SourceKind::inflation;
-  const double d_max = 1 + (inflates ? *std::max_element(w.response.delta_d.begin(), w.response.delta_d.end()) : 0);
-  if (!(*box.L > 2 * d_max))
+  // The minimum image needs L > 2 d_max (the largest diameter after the inflation); the
+  // random protocol's box was checked with the skin above.
+  const double d_max = 1 + inflation;
+  if (!w.packing.random() && !(*box.L > 2 * d_max))
     r.origin_of(*find_parameter("packing.cells"))
         .fail("= " + std::to_string(w.packing.cells) + " gives configuration " + smallest.name + " a box of L = " +
               format_number(*box.L) + " d, too small for the minimum image (L > 2 d_max = " +
@@ -288,7 +296,7 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   resolve_response_tolerances(w, preset, tolerances);
   std::vector<double> box_sides;
   for (const ConfigSpec& c : w.configs)
-    box_sides.insert(box_sides.end(), w.realisations, box_side_for(w.packing.sites() - c.removed, w.packing.phi));
+    box_sides.insert(box_sides.end(), w.realisations, protocol_box_side(w.packing, c.removed));
   check_response_sizes(w.response, box_sides, [&](std::string_view key) { return r.origin_of(*find_parameter(key)); });
   check_strip_particles(w, smallest, *box.L, r.origin_of(*find_parameter("stress.strip")));
   return w;

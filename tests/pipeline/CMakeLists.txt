@@ -6,6 +6,7 @@ greenpack_add_test(test_pipeline
   test_parameters.cpp
   test_progress.cpp
   test_run.cpp
+  test_random_run.cpp
   test_results_file.cpp
   test_figures.cpp
   test_output_safety.cpp

@@ -33,6 +33,14 @@ method = "both"
 depths = [2.0, 3.0]
 )";
 
+// The same with the random protocol, for its own keys (docs/jamming.md: cells and sites removed
+// are the FCC protocol's).
+std::string random_base() {
+  std::string text = base;
+  const std::string fcc = "cells = 6\nconfigs = { C2 = 54 }";
+  return text.replace(text.find(fcc), fcc.size(), "protocol = \"random\"\nconfigs = { J = 0 }");
+}
+
 // For every workflow key, a valid value other than the default, as TOML and as the value the
 // reader must produce (written out here, not derived from the table).
 struct Other {
@@ -47,6 +55,9 @@ const std::map<std::string, Other>& other_values() {
       {"packing.phi", {"0.75", 0.75}},
       {"packing.k", {"2", 2.0}},
       {"packing.law", {"\"hertz\"", std::string("hertz")}},
+      {"packing.protocol", {"\"random\"", std::string("random")}},
+      {"packing.particles", {"500", std::int64_t{500}}},
+      {"packing.dispersity", {"\"bidisperse\"", std::string("bidisperse")}},
       {"packing.configs", {"{ C4 = 100, B = 3 }", std::vector<ConfigSpec>{{"B", 3}, {"C4", 100}}}},
       {"ensemble.realisations", {"3", std::int64_t{3}}},
       {"ensemble.seed", {"9", std::int64_t{9}}},
@@ -120,7 +131,9 @@ TEST(Parameters, EveryWorkflowKeyIsReadIntoItsField) {
     std::vector<std::string> overrides{std::string(p.name) + "=" + other->second.toml};
     // The force sources' keys apply to a force source only (source_key_problem).
     if (!source_key_problem(p.name, SourceKind::inflation).empty()) overrides.push_back("perturb.source=\"point\"");
-    const Workflow w = parse_workflow_text(base, "w.toml", overrides);
+    // The random protocol's keys apply to it only (workflow/packing_protocol.hpp).
+    const bool random = p.name == "packing.protocol" || p.name == "packing.particles" || p.name == "packing.dispersity";
+    const Workflow w = parse_workflow_text(random ? random_base() : base, "w.toml", overrides);
     EXPECT_EQ(p.get(w), other->second.value) << p.name;
     EXPECT_NE(p.get(w), p.get(plain)) << p.name << ": the test value is the default";
   }
