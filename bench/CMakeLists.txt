@@ -53,3 +53,9 @@ target_compile_options(machine_probe PRIVATE -ffp-contract=off ${GREENPACK_ARCH_
 # docs/performance.md). Prints Markdown tables, optionally a CSV and the error-time plot.
 add_executable(accuracy_study accuracy_study.cpp)
 target_link_libraries(accuracy_study PRIVATE greenpack_pipeline greenpack_render)
+
+# jamming_study: workflows/jamming.toml over phi into one cache: z_nr, Delta z and pressure per
+# phi, phi_J and the scaling exponents with bootstrap intervals, and the response length scale
+# l* beside the paper run's C-series (docs/jamming.md).
+add_executable(jamming_study jamming_study.cpp)
+target_link_libraries(jamming_study PRIVATE greenpack_pipeline)

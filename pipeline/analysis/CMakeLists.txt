@@ -14,7 +14,9 @@ add_library(greenpack_analysis STATIC
   dilatation_centre.cpp
   ensemble.cpp
   bootstrap.cpp
-  coordination_table.cpp)
+  coordination_table.cpp
+  realisation_scatter.cpp
+  jamming_scaling.cpp)
 # Users include "analysis/<name>.hpp", so the include root is pipeline/. The bootstrap draws
 # with the kernels' seeded generator and runs through their deterministic parallel loops.
 target_include_directories(greenpack_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
