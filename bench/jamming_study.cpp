@@ -308,8 +308,15 @@ int main(int argc, char** argv) {
         std::vector<DepthProfiles> profiles;
         std::vector<std::vector<DepthProfiles>> by_width;
         std::vector<double> depths, widths;
+        std::string unreadable;
         for (const std::string& f : c.response_files) {
-          const gp::ResponseResult r = gp::io::read_response_summary(std::filesystem::path(paper) / f);
+          gp::ResponseResult r;
+          try {
+            r = gp::io::read_response_summary(std::filesystem::path(paper) / f);
+          } catch (const std::exception& e) {  // e.g. a response file of an earlier format
+            unreadable = e.what();
+            break;
+          }
           if (depths.empty()) {
             for (const gp::DepthMaps& d : r.runs.front().depths) depths.push_back(d.depth);
             for (const gp::WidthProfiles& wp : r.runs.front().depths.front().widths) widths.push_back(wp.width);
@@ -317,6 +324,12 @@ int main(int argc, char** argv) {
           profiles.push_back(depth_profiles(r));
           by_width.emplace_back();
           for (std::size_t j = 0; j < widths.size(); ++j) by_width.back().push_back(depth_profiles(r, static_cast<int>(j)));
+        }
+        if (!unreadable.empty() || profiles.size() < 2) {
+          std::cout << "| " << c.name << " | " << num(c.z_nr.mean - gp::z_isostatic, "%.3f") << " | " << profiles.size()
+                    << " | not measured: " << (unreadable.empty() ? "fewer than 2 responses" : unreadable)
+                    << " | - | - | - | - | - |\n";
+          continue;
         }
         const LengthScale l = length_scale(depths, profiles, resamples, first.seed);
         std::size_t ref = 0;

@@ -72,8 +72,8 @@ Fit fit_once(const std::vector<PhiSamples>& data, std::size_t points, const std:
 JammingScaling fit_jamming_scaling(const std::vector<PhiSamples>& data, std::size_t points, std::size_t resamples,
                                    std::uint64_t seed) {
   if (data.size() < 3) throw AnalysisError("jamming scaling: needs at least 3 volume fractions");
-  if (points < 2 || points > data.size())
-    throw AnalysisError("jamming point: points = " + std::to_string(points) + " must lie in [2, " +
+  if (points < 3 || points > data.size())
+    throw AnalysisError("jamming point: points = " + std::to_string(points) + " must lie in [3, " +
                         std::to_string(data.size()) + "]");
   const std::size_t n = data.front().pressure.size();
   for (std::size_t i = 0; i < data.size(); ++i) {
@@ -93,9 +93,14 @@ JammingScaling fit_jamming_scaling(const std::vector<PhiSamples>& data, std::siz
   out.pressure_one = test_exponent(best.pressure, 1.0);
   if (resamples == 0) return out;
   const std::vector<Interval> iv = bootstrap_intervals(n, resamples, seed, 3, [&](const std::vector<std::size_t>& pick) {
-    const Fit f = fit_once(data, points, pick, false);
-    if (!f.defined) return std::vector<double>(3, NAN);
-    return std::vector<double>{f.phi_j, f.delta_z.exponent, f.pressure.exponent};
+    try {
+      const Fit f = fit_once(data, points, pick, false);
+      if (f.defined) return std::vector<double>{f.phi_j, f.delta_z.exponent, f.pressure.exponent};
+    } catch (const AnalysisError&) {
+      // A resample that draws one realisation only at some phi has no standard error there
+      // to weight the power laws with: undefined, like the others above.
+    }
+    return std::vector<double>(3, NAN);
   });
   out.phi_j_interval = iv[0];
   out.delta_z_exponent = iv[1];

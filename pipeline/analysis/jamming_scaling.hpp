@@ -14,8 +14,8 @@
 // it one sample path through the volume fractions; a resample takes the drawn r at every phi
 // (those that are jammed there), then refits phi_J and both power laws, so the intervals carry
 // phi_J's uncertainty and the correlation between volume fractions into the exponents. A
-// resample whose fit is undefined (fewer than 2 jammed draws at a phi, a volume fraction at
-// or below its phi_J, a non-positive slope) counts as undefined.
+// resample whose fit is undefined (fewer than 2 distinct jammed draws at a phi, a volume
+// fraction at or below its phi_J, a non-positive slope) counts as undefined.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -42,7 +42,8 @@ struct JammingScaling {
 };
 
 // Throws AnalysisError for fewer than 3 volume fractions (each with at least 2 jammed
-// realisations), realisation counts that differ, points < 2 or > their number, phi not
+// realisations), realisation counts that differ, points < 3 (a line with a degree of freedom)
+// or > their number, phi not
 // strictly ascending, or a non-positive fitted slope.
 JammingScaling fit_jamming_scaling(const std::vector<PhiSamples>& data, std::size_t points, std::size_t resamples,
                                    std::uint64_t seed);

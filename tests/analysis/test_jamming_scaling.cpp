@@ -44,6 +44,13 @@ TEST(JammingScaling, RecoversTheJammingPointAndTheExponents) {
   EXPECT_NE(s.delta_z_half.verdict, "undetermined");
 }
 
+TEST(JammingScaling, ResamplesWithoutAnErrorAreUndefinedNotFatal) {
+  // Two realisations: half of the resamples draw the same one twice (at every phi).
+  const JammingScaling s = fit_jamming_scaling(synthetic(0.5, 0.02, 2, 5), 3, 200, 1);
+  EXPECT_LT(s.pressure_exponent.defined, 1.0);
+  EXPECT_GT(s.pressure_exponent.defined, 0.0);
+}
+
 TEST(JammingScaling, AWrongExponentIsExcluded) {
   const JammingScaling s = fit_jamming_scaling(synthetic(1.0, 0.01, 8, 2), 3, 0, 7);
   EXPECT_NEAR(s.delta_z.exponent, 1.0, 0.03);
@@ -56,11 +63,11 @@ TEST(JammingScaling, UnjammedRealisationsAreLeftOutAndBadInputRefused) {
   const JammingScaling s = fit_jamming_scaling(d, 3, 0, 1);
   EXPECT_NEAR(s.phi_j, phi_j, 1e-7);
   EXPECT_NEAR(s.delta_z.exponent, 0.5, 1e-5);
-  EXPECT_THROW(fit_jamming_scaling(d, 1, 0, 1), AnalysisError);
-  EXPECT_THROW(fit_jamming_scaling({d[0], d[1]}, 2, 0, 1), AnalysisError);
+  EXPECT_THROW(fit_jamming_scaling(d, 2, 0, 1), AnalysisError);
+  EXPECT_THROW(fit_jamming_scaling({d[0], d[1]}, 3, 0, 1), AnalysisError);
   std::vector<PhiSamples> unordered = d;
   std::swap(unordered[2], unordered[3]);
-  EXPECT_THROW(fit_jamming_scaling(unordered, 2, 0, 1), AnalysisError);
+  EXPECT_THROW(fit_jamming_scaling(unordered, 3, 0, 1), AnalysisError);
   d[2].pressure[0] = d[2].pressure[1] = d[2].pressure[2] = NAN;
   EXPECT_THROW(fit_jamming_scaling(d, 3, 0, 1), AnalysisError);
 }
