@@ -14,6 +14,7 @@
 #include "kernels/generation/lattice.hpp"
 #include "workflow/derived_sizes.hpp"
 #include "workflow/names.hpp"
+#include "workflow/packing_protocol.hpp"
 #include "workflow/parameters.hpp"
 #include "workflow/tolerances.hpp"
 
@@ -187,12 +188,13 @@ bool in_scope(const ParameterSpec& p, bool respond) {
 
 // The coarse-grained profiles need, pooled over the six faces, at least
 // min_strip_particles_per_width particles in the strip per width (the stress stage counts the
-// actual ones): estimated here for the smallest box from the number density 6 phi / pi.
+// actual ones): estimated here for the smallest box from the number density (6 phi / pi, or N / L^3).
 void check_strip_particles(const Workflow& w, const ConfigSpec& smallest, double L, const Origin& strip) {
   const ResponseSpec& rs = w.response;
   PackingSpec packing = w.packing;
   if (w.packing_file.empty()) packing.remove = smallest.removed;  // a file's spec is marked already
-  const double density = 6 * w.packing.phi / std::numbers::pi;
+  const double density = packing.random() ? static_cast<double>(packing.particles) / (L * L * L)
+                                           : 6 * w.packing.phi / std::numbers::pi;
   const double per_unit_width = 6 * density * slab_for(rs, packing, L) * rs.strip;
   std::vector<double> widths = rs.coarse_graining;
   widths.push_back(rs.profile_width);
@@ -277,6 +279,12 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
       r.origin_of(*find_parameter("packing.file")).fail(problem);
     w.packing = io::workflow_packing_spec(w.packing, *file);  // its configuration removes nothing: M = 0
   }
+  // Which keys apply to the protocol, and the random protocol's own limits.
+  const bool inflates = w.respond && w.response.source == SourceKind::inflation;
+  const double inflation = inflates ? *std::max_element(w.response.delta_d.begin(), w.response.delta_d.end()) : 0;
+  if (const auto q = protocol_problem(w.packing, [&](std::string_view key) { return given.count(key) > 0; },
+                                      w.configs, inflation))
+    r.origin_of(*find_parameter(q->key)).fail(q->problem);
   std::stable_sort(w.configs.begin(), w.configs.end(),
                    [](const ConfigSpec& a, const ConfigSpec& b) { return a.removed < b.removed; });
   w.analysis.seed = w.seed;  // the bootstrap's stream follows the workflow seed
@@ -300,24 +308,22 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   };
   check_all({});
   BoxContext box;
-  box.sites = w.packing.sites();
+  box.sites = w.packing.random() ? w.packing.particles : w.packing.sites();
   const ConfigSpec& smallest = w.configs.back();
-  box.L = file ? file->packing.box.L
-               : box_side_for(w.packing.sites() - std::min(smallest.removed, w.packing.sites() - 1), w.packing.phi);
+  box.L = file ? file->packing.box.L : protocol_box_side(w.packing, smallest.removed);
   box.L_of = file ? "the box of packing.file" : "configuration " + smallest.name + ", the smallest box";
   check_all(box);
 
-  // The minimum image needs L > 2 d_max (the largest diameter after the inflation).
-  const bool inflates = w.respond && w.response.source == SourceKind::inflation;
+  // The minimum image needs L > 2 d_max (the largest diameter after the inflation); the
+  // random protocol's box was checked with the skin above.
   const double largest = file ? *std::max_element(file->packing.diameters.begin(), file->packing.diameters.end()) : 1;
-  const double d_max =
-      largest + (inflates ? *std::max_element(w.response.delta_d.begin(), w.response.delta_d.end()) : 0);
+  const double d_max = largest + inflation;
   if (file && !(*box.L > 2 * d_max))
     r.origin_of(*find_parameter("packing.file"))
         .fail("the box of " + w.packing_file + ", L = " + format_number(*box.L) +
               " d, is too small for the minimum image with the inflated source (L > 2 d_max = " +
               format_number(2 * d_max) + " d)");
-  if (!(*box.L > 2 * d_max))
+  if (!file && !w.packing.random() && !(*box.L > 2 * d_max))
     r.origin_of(*find_parameter("packing.cells"))
         .fail("= " + std::to_string(w.packing.cells) + " gives configuration " + smallest.name + " a box of L = " +
               format_number(*box.L) + " d, too small for the minimum image (L > 2 d_max = " +
@@ -331,8 +337,7 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   resolve_response_tolerances(w, preset, tolerances);
   std::vector<double> box_sides;
   for (const ConfigSpec& c : w.configs)
-    box_sides.insert(box_sides.end(), w.realisations,
-                     file ? *box.L : box_side_for(w.packing.sites() - c.removed, w.packing.phi));
+    box_sides.insert(box_sides.end(), w.realisations, file ? *box.L : protocol_box_side(w.packing, c.removed));
   check_response_sizes(w.response, box_sides, [&](std::string_view key) { return r.origin_of(*find_parameter(key)); });
   check_strip_particles(w, smallest, *box.L, r.origin_of(*find_parameter("stress.strip")));
   return w;
