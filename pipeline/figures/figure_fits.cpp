@@ -152,8 +152,8 @@ render::LinePlot cw_parameters_plot(const std::vector<Entry>& entries, std::stri
   const auto position = [&](std::size_t i) { return named ? static_cast<double>(i) : static_cast<double>(entries[i].config->removed); };
   render::Series cp{"c′ (±1 s.e.)", {}, {}, {}, {series_colour(1), render::Marker::circle, false, render::LineStyle::solid, 0.6}};
   render::Series om{"ω (±1 s.e.)", {}, {}, {}, {series_colour(2), render::Marker::square, false, render::LineStyle::solid, 0.6}};
-  render::Series cpg{"c′, all depths", {}, {}, {}, {series_colour(1), render::Marker::circle, true, render::LineStyle::none}};
-  render::Series omg{"ω, all depths", {}, {}, {}, {series_colour(2), render::Marker::square, true, render::LineStyle::none}};
+  render::Series cpg{"c′, double-peaked depths", {}, {}, {}, {series_colour(1), render::Marker::circle, true, render::LineStyle::none}};
+  render::Series omg{"ω, double-peaked depths", {}, {}, {}, {series_colour(2), render::Marker::square, true, render::LineStyle::none}};
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const Entry& e = entries[i];
     if (e.fitted()) {
