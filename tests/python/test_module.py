@@ -64,19 +64,28 @@ def test_bad_input_raises_the_cli_message():
 
 def test_computation_releases_the_gil():
     # While a relaxation runs in a worker thread, this thread keeps running: the longest pause
-    # between its steps stays far below the relaxation's time (holding the GIL, it would be all of it).
-    done = []
-    worker = threading.Thread(target=lambda: done.append(greenpack.make_packing(cells=6, remove=60, threads=1)))
-    start = time.perf_counter()
+    # between its steps stays far below the relaxation's own time (holding the GIL, it would be
+    # all of it). The call's time is measured inside the worker, so thread start-up and a fast
+    # machine cannot make the comparison meaningless; the packing is large enough (~0.2 s) that
+    # the interpreter's 5 ms switch interval is small beside it.
+    timing = {}
+
+    def relax_in_worker():
+        begin = time.perf_counter()
+        timing["packing"] = greenpack.make_packing(cells=8, remove=120, threads=1)
+        timing["call"] = time.perf_counter() - begin
+
+    worker = threading.Thread(target=relax_in_worker)
+    last = time.perf_counter()
+    longest = 0.0
     worker.start()
-    last, longest = start, 0.0
     while worker.is_alive():
         now = time.perf_counter()
         longest, last = max(longest, now - last), now
     worker.join()
-    elapsed = time.perf_counter() - start
-    assert done and elapsed > 0.03
-    assert longest < 0.25 * elapsed, (longest, elapsed)
+    assert "packing" in timing
+    assert timing["call"] > 0.05, f"the relaxation took {timing['call']:.3f} s, too short to tell"
+    assert longest < 0.25 * timing["call"], (longest, timing["call"])
 
 
 def brute_force_max_force(pos, diam, L, k=1.0):
