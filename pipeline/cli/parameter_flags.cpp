@@ -89,6 +89,12 @@ Origin ParameterFlags::origin(std::string_view name) const {
   return {"", std::string(f->spec->flag)};
 }
 
+void ParameterFlags::show_default(std::string_view name, const std::string& text) {
+  const Flag* f = find(name);
+  if (!f) throw std::logic_error("no flag for parameter " + std::string(name));
+  f->option->default_str(text);
+}
+
 std::optional<ParameterValue> ParameterFlags::value(std::string_view name) const {
   const Flag* f = find(name);
   if (!f || f->option->count() == 0) return std::nullopt;

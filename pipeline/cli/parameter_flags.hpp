@@ -30,6 +30,10 @@ class ParameterFlags {
   // against its range in `box`. Rule-decided parameters (perturb.f_tol) are left to the rule.
   void apply(Workflow& w, const AccuracyPreset& preset, const BoxContext& box) const;
 
+  // Shows `text` as the default of `name`'s flag in --help, for a command whose default is not
+  // the parameter table's (respond: the packing's own contact law).
+  void show_default(std::string_view name, const std::string& text);
+
   // The given flags as workflow overrides "name=value" in TOML syntax (for `run`).
   std::vector<std::string> overrides() const;
 

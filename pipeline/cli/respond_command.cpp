@@ -166,6 +166,7 @@ void add_respond_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("respond", "Stress response of a relaxed packing file");
   cmd->add_option("packing", o->packing, "Packing file: from `greenpack packing --out`, or HDF5 with /positions, /diameters and L, LAMMPS data, extended XYZ")->required();
   o->flags = std::make_unique<ParameterFlags>(*cmd, respond_command);
+  o->flags->show_default("packing.law", "the packing's own");
   cmd->add_option("--out", o->out, "Response file to write (HDF5; default: none)")->check(non_empty_path());
   cmd->add_flag("--relax", o->relax,
                 "Relax the packing with FIRE to its f_tol (or a tighter --f-tol) first; without it a packing out of "

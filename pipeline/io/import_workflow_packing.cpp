@@ -4,22 +4,21 @@
 #include <sstream>
 #include <vector>
 
+#include "io/fnv1a_hash.hpp"
+
 namespace gp::io {
 
 std::uint64_t content_checksum(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path.string() + ": cannot be read");
-  std::uint64_t h = 1469598103934665603ULL;
+  Fnv1aHash h;
   std::vector<char> buffer(1 << 16);
   while (in) {
     in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    for (std::streamsize i = 0; i < in.gcount(); ++i) {
-      h ^= static_cast<unsigned char>(buffer[static_cast<std::size_t>(i)]);
-      h *= 1099511628211ULL;
-    }
+    h.add({buffer.data(), static_cast<std::size_t>(in.gcount())});
   }
   if (in.bad()) throw FileError(path.string() + ": read failed");
-  return h;
+  return h.value();
 }
 
 WorkflowPacking read_workflow_packing(const std::filesystem::path& path) {

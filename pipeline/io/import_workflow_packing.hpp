@@ -18,7 +18,7 @@
 
 namespace gp::io {
 
-// 64-bit FNV-1a of the file's bytes (the hash of the cache keys); FileError naming the file if
+// FNV-1a (io/fnv1a_hash.hpp) of the file's bytes; FileError naming the file if
 // it cannot be read.
 std::uint64_t content_checksum(const std::filesystem::path& path);
 

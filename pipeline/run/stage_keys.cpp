@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "io/fnv1a_hash.hpp"
 #include "workflow/parameters.hpp"
 
 namespace gp {
@@ -21,13 +22,10 @@ std::string key_text(const std::string& tag, Stage stage, const Workflow& w) {
 }
 
 StageKey finish(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
+  io::Fnv1aHash h;
+  h.add(text);
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h.value()));
   return {text, buf};
 }
 

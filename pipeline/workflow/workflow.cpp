@@ -206,6 +206,58 @@ void check_strip_particles(const Workflow& w, const ConfigSpec& smallest, double
                "; widen stress.strip or the coarse-graining widths");
 }
 
+// packing.file: the file is the one configuration (named by its stem) and its one
+// realisation, read and checked now; the keys that would describe another packing are refused.
+// Sets, in `given`, the key to the file's path (relative to the workflow file) and
+// packing.configs to the file's one configuration; nullopt without the key.
+std::optional<io::WorkflowPacking> read_packing_file_key(const Reader& r, const std::string& source,
+                                                         std::map<std::string_view, ParameterValue>& given) {
+  if (!given.count("packing.file")) return std::nullopt;
+  const ParameterSpec& key = *find_parameter("packing.file");
+  const std::string text = std::get<std::string>(given.at(key.name));
+  const Origin at = r.origin_of(key);
+  if (text.empty()) at.fail("must not be empty");
+  for (std::string_view other : {"packing.cells", "packing.phi", "packing.configs"})
+    if (given.count(other))
+      r.origin_of(*find_parameter(other))
+          .fail("cannot be given with packing.file = " + quote_text(text) + " (the file is the packing)");
+  const ParameterSpec& realisations = *find_parameter("ensemble.realisations");
+  if (given.count(realisations.name) && std::get<std::int64_t>(given.at(realisations.name)) != 1)
+    r.origin_of(realisations)
+        .fail("must be 1 with packing.file = " + quote_text(text) +
+              ": one packing and one source give one response, further realisations would repeat it");
+  const std::filesystem::path path = std::filesystem::path(source).parent_path() / text;
+  std::optional<io::WorkflowPacking> file;
+  try {
+    file = io::read_workflow_packing(path);
+  } catch (const io::FileError& e) {
+    at.fail(e.what());
+  }
+  if (const std::string problem = name_problem(file->name); !problem.empty())
+    at.fail("the file's stem names its configuration, and " + problem + "; rename the file");
+  given[key.name] = path.string();
+  given["packing.configs"] = std::vector<ConfigSpec>{{file->name, 0}};
+  return file;
+}
+
+// The minimum image needs L > 2 d_max (the largest diameter after the inflation `inflation`);
+// the random protocol's box was checked with the skin by protocol_problem.
+void check_minimum_image(const Reader& r, const Workflow& w, const std::optional<io::WorkflowPacking>& file,
+                         double L, const ConfigSpec& smallest, double inflation) {
+  const double largest = file ? *std::max_element(file->packing.diameters.begin(), file->packing.diameters.end()) : 1;
+  const double d_max = largest + inflation;
+  if (L > 2 * d_max || (!file && w.packing.random())) return;
+  if (file)
+    r.origin_of(*find_parameter("packing.file"))
+        .fail("the box of " + w.packing_file + ", L = " + format_number(L) +
+              " d, is too small for the minimum image with the inflated source (L > 2 d_max = " +
+              format_number(2 * d_max) + " d)");
+  r.origin_of(*find_parameter("packing.cells"))
+      .fail("= " + std::to_string(w.packing.cells) + " gives configuration " + smallest.name + " a box of L = " +
+            format_number(L) + " d, too small for the minimum image (L > 2 d_max = " + format_number(2 * d_max) +
+            " d); use more cells or remove fewer sites");
+}
+
 Workflow read(const toml::table& root, const std::string& source, const std::string& text,
               std::map<std::string, std::string> overridden) {
   const Reader r(root, source, std::move(overridden));
@@ -221,34 +273,7 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   for (const ParameterSpec& p : parameters())
     if (p.workflow_key)
       if (const toml::node* n = r.node(p)) given[p.name] = r.value(p, *n);
-  // packing.file: the file is the one configuration (named by its stem) and its one
-  // realisation, read and checked now; the keys that would describe another packing are refused.
-  std::optional<io::WorkflowPacking> file;
-  if (given.count("packing.file")) {
-    const ParameterSpec& key = *find_parameter("packing.file");
-    const std::string& text = std::get<std::string>(given.at(key.name));
-    const Origin at = r.origin_of(key);
-    if (text.empty()) at.fail("must not be empty");
-    for (std::string_view other : {"packing.cells", "packing.phi", "packing.configs"})
-      if (given.count(other))
-        r.origin_of(*find_parameter(other))
-            .fail("cannot be given with packing.file = " + quote_text(text) + " (the file is the packing)");
-    const ParameterSpec& realisations = *find_parameter("ensemble.realisations");
-    if (given.count(realisations.name) && std::get<std::int64_t>(given.at(realisations.name)) != 1)
-      r.origin_of(realisations)
-          .fail("must be 1 with packing.file = " + quote_text(text) +
-                ": one packing and one source give one response, further realisations would repeat it");
-    const std::filesystem::path path = std::filesystem::path(source).parent_path() / text;
-    try {
-      file = io::read_workflow_packing(path);
-    } catch (const io::FileError& e) {
-      at.fail(e.what());
-    }
-    if (const std::string problem = name_problem(file->name); !problem.empty())
-      at.fail("the file's stem names its configuration, and " + problem + "; rename the file");
-    given[key.name] = path.string();
-    given["packing.configs"] = std::vector<ConfigSpec>{{file->name, 0}};
-  }
+  const std::optional<io::WorkflowPacking> file = read_packing_file_key(r, source, given);
   // Fixed bounds of the values as given (before they are set: a choice such as perturb.method
   // is not kept as text in its struct).
   for (const auto& [name, value] : given) {
@@ -314,20 +339,7 @@ Workflow read(const toml::table& root, const std::string& source, const std::str
   box.L_of = file ? "the box of packing.file" : "configuration " + smallest.name + ", the smallest box";
   check_all(box);
 
-  // The minimum image needs L > 2 d_max (the largest diameter after the inflation); the
-  // random protocol's box was checked with the skin above.
-  const double largest = file ? *std::max_element(file->packing.diameters.begin(), file->packing.diameters.end()) : 1;
-  const double d_max = largest + inflation;
-  if (file && !(*box.L > 2 * d_max))
-    r.origin_of(*find_parameter("packing.file"))
-        .fail("the box of " + w.packing_file + ", L = " + format_number(*box.L) +
-              " d, is too small for the minimum image with the inflated source (L > 2 d_max = " +
-              format_number(2 * d_max) + " d)");
-  if (!file && !w.packing.random() && !(*box.L > 2 * d_max))
-    r.origin_of(*find_parameter("packing.cells"))
-        .fail("= " + std::to_string(w.packing.cells) + " gives configuration " + smallest.name + " a box of L = " +
-              format_number(*box.L) + " d, too small for the minimum image (L > 2 d_max = " +
-              format_number(2 * d_max) + " d); use more cells or remove fewer sites");
+  check_minimum_image(r, w, file, *box.L, smallest, inflation);
 
   w.response.fire = w.packing.fire;  // the re-relaxation runs with the relaxation's FIRE settings
   if (!w.respond) return w;

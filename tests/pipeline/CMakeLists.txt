@@ -16,6 +16,7 @@ greenpack_add_test(test_pipeline
   test_rank_records.cpp
   test_profiles_csv.cpp
   test_serialisers.cpp
+  test_fnv1a_hash.cpp
   LIBS greenpack_pipeline)
 target_compile_definitions(test_pipeline PRIVATE GREENPACK_BINARY="$<TARGET_FILE:greenpack>"
                                                  GREENPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

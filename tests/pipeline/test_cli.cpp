@@ -156,6 +156,13 @@ TEST(Cli, HelpListsEveryOptionWithItsDefault) {
   EXPECT_NE(run("inspect --help").output.find("--depth"), std::string::npos);
 }
 
+TEST(Cli, RespondShowsThePackingsOwnLawAsTheDefault) {
+  // respond keeps the law the packing is an equilibrium of unless --law is given; packing
+  // makes a new one with the table's default.
+  EXPECT_NE(run("respond --help").output.find("--law CHOICE=the packing's own"), std::string::npos);
+  EXPECT_NE(run("packing --help").output.find("--law CHOICE=hooke"), std::string::npos);
+}
+
 TEST(Cli, RunRejectsAnUnknownAccuracyPreset) {
   const CommandResult r = run("run " + std::string(GREENPACK_SOURCE_DIR) + "/workflows/quick.toml --accuracy exact --out " +
                               ::testing::TempDir() + "/accuracy-out");
