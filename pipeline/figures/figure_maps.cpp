@@ -17,6 +17,19 @@ std::string response_text(const ConfigSummary& c, const ResponseSummary& r) {
          " realisations=" + std::to_string(r.realisations);
 }
 
+// Under a panel: how many realisations its mean map holds when not all of them (those outside
+// the linear regime at this delta_d are left out of the means; when all are, the mean is over
+// every one and the verdicts are void). Empty when every realisation entered.
+std::string realisations_note(const ConfigSummary& c, const ResponseSummary& r) {
+  const std::string all = std::to_string(c.realisations_ok);
+  if (r.nonlinear_regime) return "all " + all + " realisations nonlinear";
+  if (r.realisations >= c.realisations_ok) return "";
+  return "mean of " + std::to_string(r.realisations) + " of " + all + " (" + std::to_string(r.realisations_nonlinear) +
+         " nonlinear)";
+}
+
+std::string joined_note(const std::string& a, const std::string& b) { return a.empty() || b.empty() ? a + b : a + "; " + b; }
+
 std::string style_text(MapStyle style) {
   return style == MapStyle::pixels ? "rendering=pixels (ensemble-mean six-face map)"
                                    : "rendering=particles (per-site mean over faces and realisations on a lattice, "
@@ -114,7 +127,7 @@ Jobs plan_fig6(const FigureInput& in) {
   const auto add = [&](const ConfigSummary* c, std::string note) {
     const ResponseSummary* r = c ? find_response(*c, 1e-3) : nullptr;
     const DepthSummary* d = r ? find_depth(*r, 3 * kSqrt2) : nullptr;
-    if (d && has_map(*d)) entries.push_back({c, r, d, std::move(note)});
+    if (d && has_map(*d)) entries.push_back({c, r, d, joined_note(note, realisations_note(*c, *r))});
   };
   add(find_config(in.results, "C8"), "");
   if (const ConfigSummary* c11 = find_config(in.results, "C11")) add(c11, "");

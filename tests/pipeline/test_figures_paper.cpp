@@ -208,6 +208,33 @@ TEST(FiguresPaper, Fig6TakesC11sStandIn) {
   EXPECT_EQ(panels(), (Panels{{"C8, z = 10.67", ""}, {"C12, z = 6.00", ""}}));  // C7 is less disordered than C8
 }
 
+// A Fig. 6 panel whose mean holds fewer than all realisations (the others outside the linear
+// regime at delta_d = 1e-3) says how many; one whose every realisation is nonlinear says so.
+TEST(FiguresPaper, Fig6SaysHowManyRealisationsEachMeanHolds) {
+  EnsembleResults r = dense_results();
+  r.configs[1].z.mean = 11.22;  // C6 at Table 1's z, so that C9 stands in for C11
+  r.configs.push_back(test::synthetic_config("C8", 1330, {1.0, 0.25}, {1e-3}));
+  r.configs.push_back(test::synthetic_config("C9", 1530, {0.9, 0.25}, {1e-3}));
+  for (ConfigSummary& c : r.configs) {
+    c.realisations_ok = 20;
+    for (ResponseSummary& s : c.responses) s.realisations = 20;
+  }
+  const auto response_of = [&](const std::string& name) -> ResponseSummary& {
+    auto& responses = std::find_if(r.configs.begin(), r.configs.end(), [&](auto& c) { return c.name == name; })->responses;
+    return *std::find_if(responses.begin(), responses.end(), [](auto& s) { return s.delta_d == 1e-3; });
+  };
+  response_of("C9").realisations = 1;
+  response_of("C9").realisations_nonlinear = 19;
+  response_of("C12").realisations_nonlinear = 20;
+  response_of("C12").nonlinear_regime = true;
+  const BuiltPage page = only_page(r, figures::detail::plan_fig6);
+  std::vector<std::string> notes;
+  for (const auto& row : page.map->rows)
+    for (const render::MapPanel& p : row) notes.push_back(p.note);
+  EXPECT_EQ(notes, (std::vector<std::string>{"", "in C11's place; mean of 1 of 20 (19 nonlinear)",
+                                             "all 20 realisations nonlinear"}));
+}
+
 // A 4-cell crystal with two vacancies and its linear response at two delta_d, written twice as
 // two realisations' files.
 struct TwoFiles {
