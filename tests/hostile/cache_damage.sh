@@ -41,9 +41,15 @@ for file in "${packings[0]}" "${responses[0]}"; do
   done
 done
 
-# Another seed's packing under this one's name: intact, but stored for other parameters.
+# Another seed's packing under this one's name: intact, but stored for other parameters. The
+# two files are of the same configuration (same M), whichever order their keys sort in.
+removed_of() { h5dump -a /packing/removed "$1" | sed -n 's/.*(0): *//p'; }
+for other in "${packings[@]:1}"; do
+  [[ "$(removed_of "$other")" == "$(removed_of "${packings[0]}")" ]] && break
+done
+[[ "$(removed_of "$other")" == "$(removed_of "${packings[0]}")" ]] || fail "no two cached packings of one configuration"
 restore
-cp "${packings[1]}" "${packings[0]}"
+cp "$other" "${packings[0]}"
 run swapped
 expect_err swapped "stored for other parameters"
 expect_err swapped "seed="
