@@ -52,6 +52,12 @@ void BM_Relax(benchmark::State& state) {
   nlist.build(relaxed);
   const gp::ContactStats stats = gp::contact_statistics(relaxed, nlist, contact);
   const double n = static_cast<double>(relaxed.size());
+  // The force pass's work at the relaxed state: list entries (each pair twice) and the sliced
+  // view's stored entries, padding included, per particle.
+  std::size_t stored = 0;
+  for (std::size_t s = 0; s < nlist.slices(); ++s) stored += nlist.slice_rows(s) * gp::NeighbourList::slice_width;
+  state.counters["relaxed_list_entries_per_particle"] = static_cast<double>(nlist.pair_entries()) / n;
+  state.counters["relaxed_view_slots_per_particle"] = static_cast<double>(stored) / n;
   state.counters["N"] = n;
   state.counters["iterations"] = static_cast<double>(result.iterations);
   state.counters["force_evals"] = static_cast<double>(result.force_evals);

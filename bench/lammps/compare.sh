@@ -16,6 +16,9 @@
 #   TABLE_RLO [0.7] (table inner cutoff: the seed-1 C12 start has pairs at r = 0.86; seed 4's
 #   has one at 0.699, so other seeds want TABLE_RLO=0.5, which keeps the table error at 2.6e-16)
 #   GP_THREADS ["2 1"]  LMP_RANKS ["2 1"]
+#   BASELINE [none] (another build directory: its greenpack runs in the same rounds, right after
+#   this build's, as rows "baseline-t<threads>", so that a change is timed against the code before
+#   it under the same load)
 set -euo pipefail
 
 BUILD=${1:-./build}
@@ -27,12 +30,14 @@ TABLE=${TABLE:-"spline 20000"}
 TABLE_RLO=${TABLE_RLO:-0.7}
 GP_THREADS=${GP_THREADS:-"2 1"}
 LMP_RANKS=${LMP_RANKS:-"2 1"}
+BASELINE=${BASELINE:-}
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 DECK=$HERE/relax.in
 
 GREENPACK=$BUILD/greenpack
 WRITE_START=$BUILD/bench/write_start
-for exe in "$GREENPACK" "$WRITE_START"; do
+BASE_GREENPACK=${BASELINE:+$BASELINE/greenpack}
+for exe in "$GREENPACK" "$WRITE_START" $BASE_GREENPACK; do
   [[ -x $exe ]] || { echo "compare.sh: $exe not found; build first (cmake --build $BUILD)" >&2; exit 2; }
 done
 command -v lmp >/dev/null || { echo "compare.sh: lmp not found (apt-get install lammps)" >&2; exit 2; }
@@ -77,12 +82,12 @@ run_lammps() {  # config tool rep data ranks omp
   echo "$cfg $tool $rep $loop $(echo "$t1 - $t0" | bc -l) $iters $evals $fmax $z $stop" >>"$RESULTS"
 }
 
-run_greenpack() {  # config tool rep removed threads
-  local cfg=$1 tool=$2 rep=$3 removed=$4 threads=$5
+run_greenpack() {  # config tool rep removed threads executable
+  local cfg=$1 tool=$2 rep=$3 removed=$4 threads=$5 exe=$6
   local out=$WORK/$cfg.$tool.$rep.json
   local t0 t1
   t0=$(now)
-  "$GREENPACK" --threads "$threads" packing --cells 16 --remove "$removed" --seed "$SEED" --f-tol "$FTOL" \
+  "$exe" --threads "$threads" packing --cells 16 --remove "$removed" --seed "$SEED" --f-tol "$FTOL" \
       --json >"$out" || { echo "compare.sh: greenpack failed ($tool, $cfg)" >&2; exit 1; }
   t1=$(now)
   echo "$cfg $tool $rep $(json_get "$out" seconds) $(echo "$t1 - $t0" | bc -l) $(json_get "$out" iterations)" \
@@ -117,7 +122,11 @@ for cfgspec in $CONFIGS; do
     fi
     for t in $GP_THREADS; do
       echo "  $cfg rep $rep: greenpack $t thread(s)" >&2
-      run_greenpack "$cfg" "greenpack-t$t" "$rep" "$removed" "$t"
+      run_greenpack "$cfg" "greenpack-t$t" "$rep" "$removed" "$t" "$GREENPACK"
+      if [[ -n $BASELINE ]]; then
+        echo "  $cfg rep $rep: baseline greenpack $t thread(s)" >&2
+        run_greenpack "$cfg" "baseline-t$t" "$rep" "$removed" "$t" "$BASE_GREENPACK"
+      fi
     done
   done
 done
