@@ -16,6 +16,8 @@ add_library(greenpack_analysis STATIC
   bootstrap.cpp
   coordination_table.cpp
   realisation_scatter.cpp
+  displacement_fluctuation.cpp
+  displacement_coarse_graining.cpp
   jamming_scaling.cpp)
 # Users include "analysis/<name>.hpp", so the include root is pipeline/. The bootstrap draws
 # with the kernels' seeded generator and runs through their deterministic parallel loops.

@@ -10,5 +10,6 @@ greenpack_add_test(test_analysis
   test_ensemble.cpp
   test_coordination_table.cpp
   test_realisation_scatter.cpp
+  test_displacement_fluctuation.cpp
   test_jamming_scaling.cpp
   LIBS greenpack_analysis)
