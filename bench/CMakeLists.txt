@@ -58,4 +58,4 @@ target_link_libraries(accuracy_study PRIVATE greenpack_pipeline greenpack_render
 # phi, phi_J and the scaling exponents with bootstrap intervals, and the response length scale
 # l* beside the paper run's C-series (docs/jamming.md).
 add_executable(jamming_study jamming_study.cpp)
-target_link_libraries(jamming_study PRIVATE greenpack_pipeline)
+target_link_libraries(jamming_study PRIVATE greenpack_pipeline greenpack_render)

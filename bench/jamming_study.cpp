@@ -12,9 +12,19 @@
 // And w*: at the depth nearest --depth (default 3 d), the coarse-graining width (over the
 // workflow's stress.coarse_graining) at which the same ratio falls to 1.
 //
+// The response length l* from the displacement field (pipeline/analysis/displacement_fluctuation.hpp):
+// the distance from the source beyond which a packing's displacement response stays within its
+// disorder average (the fluctuation ratio Q(r) below 1 out to L/4), per phi with a bootstrap
+// interval over realisations, under the definition's variants (threshold, coarse-graining,
+// shell width, r_max); the power law l* ~ Delta z^e per variant (exponent, standard error, dof,
+// t test against -1, a bootstrap over realisation paths); the C-series' l* (--paper); and a PNG
+// of l* against Delta z with the C-series on it (--plot FILE).
+//
 //   jamming_study WORKFLOW --phi 0.66,0.67,... --out DIR --cache DIR [--points 3] [--depth 3]
-//                 [--set KEY=VALUE ...] [--paper DIR] [--threads N] [--resamples 1000]
+//                 [--set KEY=VALUE ...] [--paper DIR] [--threads N] [--resamples 1000] [--plot FILE]
 #include <tbb/global_control.h>
+
+#include <H5Cpp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,13 +37,20 @@
 #include <vector>
 
 #include "analysis/bootstrap.hpp"
+#include "analysis/displacement_coarse_graining.hpp"
+#include "analysis/displacement_fluctuation.hpp"
 #include "analysis/ensemble.hpp"
+#include "analysis/error.hpp"
+#include "analysis/fits.hpp"
 #include "analysis/jamming_scaling.hpp"
 #include "analysis/realisation_scatter.hpp"
+#include "io/file_errors.hpp"
+#include "io/hdf5_file.hpp"
 #include "io/packing_file.hpp"
 #include "io/response_file.hpp"
 #include "io/results_file.hpp"
 #include "kernels/generation/random_packing.hpp"
+#include "render/line_plot.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_workflow.hpp"
 
@@ -157,10 +174,290 @@ std::string ratio_text(const LengthScale& l) {
   return s;
 }
 
+// ---- The response length l* from the displacement field ----
+
+using gp::analysis::DisplacementSample;
+
+// The coarse-graining widths of the displacement field (0: the particles' own displacements).
+const std::vector<double> field_widths = {0.0, 0.5, 1.0};
+
+// One choice of the definition's free parameters; the first is the headline l*.
+struct Variant {
+  const char* name;
+  std::size_t width;  // index into field_widths
+  double shell;       // dr, d
+  double reach;       // r_max as a fraction of L
+  double threshold;   // Q at which the response counts as continuum-like
+};
+const std::vector<Variant> variants = {
+    {"headline: w = 0, dr = 0.5 d, r <= L/4, Q = 1", 0, 0.5, 0.25, 1.0},
+    {"threshold Q = 0.75", 0, 0.5, 0.25, 0.75},
+    {"threshold Q = 1.5", 0, 0.5, 0.25, 1.5},
+    {"coarse-grained w = 0.5 d", 1, 0.5, 0.25, 1.0},
+    {"coarse-grained w = 1 d", 2, 0.5, 0.25, 1.0},
+    {"shells dr = 0.25 d", 0, 0.25, 0.25, 1.0},
+    {"shells dr = 1 d", 0, 1.0, 0.25, 1.0},
+    {"r <= L/3", 0, 0.5, 1.0 / 3.0, 1.0},
+};
+constexpr double widest_reach = 1.0 / 3.0;  // of L: the samples keep the particles within it
+
+// A set of realisations' displacement fields: one phi, or one C-series configuration.
+struct FieldSet {
+  double box = 0;                                          // L, d (the same for every realisation)
+  double source_reach = 0;                                 // largest source particle's distance from the origin, d
+  std::vector<std::vector<DisplacementSample>> by_width;   // [field_widths index][sample]
+  std::vector<std::size_t> realisation;                    // realisation number of each sample
+};
+
+// run_0's displacement (3N, d) of a response file.
+std::vector<double> read_displacement(const std::filesystem::path& path) {
+  try {
+    H5::H5File file = gp::io::open_for_reading(path);
+    std::size_t rows = 0;
+    return gp::io::read_matrix(file.openGroup("/response/run_0"), "displacement", 3, &rows);
+  } catch (const H5::Exception& e) {
+    throw gp::io::FileError(path.string() + ": no /response/run_0/displacement (" + gp::io::hdf5_error_text(e) + ")");
+  }
+}
+
+// Adds one realisation: the particles the solve moved (rattlers keep u = 0 exactly) that are
+// not the source's, within widest_reach L of the source, at every width of field_widths.
+void add_realisation(FieldSet& set, std::size_t realisation, const gp::RelaxedPacking& rp, const gp::ResponseResult& rr,
+                     const std::vector<double>& u) {
+  const gp::PeriodicBox& box = rp.packing.box;
+  const std::size_t n = rp.packing.size();
+  if (u.size() != 3 * n) throw std::runtime_error("a response whose displacement does not match its packing");
+  if (set.by_width.empty()) {
+    set.box = box.L;
+    set.by_width.resize(field_widths.size());
+  } else if (box.L != set.box) {
+    throw std::runtime_error("realisations of one configuration in boxes of different sides");
+  }
+  std::vector<bool> moved(n), source(n, false);
+  for (std::size_t i = 0; i < n; ++i) moved[i] = u[3 * i] != 0 || u[3 * i + 1] != 0 || u[3 * i + 2] != 0;
+  for (std::size_t s : rr.sources) {
+    source.at(s) = true;
+    const gp::Vec3 d = box.separation(rr.origin, rp.packing.position(s));
+    set.source_reach = std::max(set.source_reach, std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z));
+  }
+  std::vector<std::size_t> at;
+  std::vector<double> offsets;
+  for (std::size_t i = 0; i < n; ++i) {
+    const gp::Vec3 d = box.separation(rr.origin, rp.packing.position(i));
+    if (!moved[i] || source[i] || std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z) > widest_reach * box.L) continue;
+    at.push_back(i);
+    offsets.insert(offsets.end(), {d.x, d.y, d.z});
+  }
+  for (std::size_t w = 0; w < field_widths.size(); ++w) {
+    DisplacementSample s;
+    s.offset = offsets;
+    if (field_widths[w] == 0)
+      for (std::size_t i : at) s.displacement.insert(s.displacement.end(), {u[3 * i], u[3 * i + 1], u[3 * i + 2]});
+    else
+      s.displacement = gp::analysis::coarse_grain_displacement(rp.packing.positions, u, moved, box.L, field_widths[w], at);
+    set.by_width[w].push_back(std::move(s));
+  }
+  set.realisation.push_back(realisation);
+}
+
+gp::analysis::ShellGrid grid_of(const Variant& v, double box) { return {0.5, v.reach * box, v.shell}; }
+
+// l* of variant v over the samples `pick` of a set; NaN where it is undefined.
+double l_star_variant(const FieldSet& set, const Variant& v, const std::vector<std::size_t>& pick) {
+  try {
+    return gp::analysis::fluctuation_length(gp::analysis::radial_fluctuation(set.by_width[v.width], pick, grid_of(v, set.box)),
+                                            v.threshold);
+  } catch (const gp::analysis::AnalysisError&) {
+    return NAN;
+  }
+}
+
+std::vector<std::size_t> all_samples(const FieldSet& set) {
+  std::vector<std::size_t> every(set.realisation.size());
+  for (std::size_t i = 0; i < every.size(); ++i) every[i] = i;
+  return every;
+}
+
+// Per variant: l* of the whole set, its bootstrap interval over the set's realisations, and
+// where the crossing lies when it is undefined.
+struct SetLengths {
+  std::vector<double> l_star;
+  std::vector<Interval> interval;
+  std::vector<std::string> note;               // "", "> r_max" or "< first shell"
+  gp::analysis::RadialFluctuation headline;    // Q(r) of the headline variant
+  // Q of the headline variant in the first shell centred at least 2.25 d beyond the source's
+  // particles ([2, 2.5) d for one inflated particle), inside L/4 of every box studied: the
+  // fluctuation ratio at one distance, comparable across Delta z when l* is out of range.
+  double q_ref = NAN;
+  Interval q_ref_interval;
+};
+
+constexpr double q_ref_distance = 2.25;  // d beyond the source's particles
+
+double q_at_reference(const gp::analysis::RadialFluctuation& f, double source_reach) {
+  for (std::size_t k = 0; k < f.r.size(); ++k)
+    if (f.r[k] >= source_reach + q_ref_distance - 1e-9) return std::isfinite(f.ratio[k]) ? f.ratio[k] : NAN;
+  return NAN;
+}
+
+double q_ref_of(const FieldSet& set, const std::vector<std::size_t>& pick) {
+  try {
+    return q_at_reference(gp::analysis::radial_fluctuation(set.by_width[0], pick, grid_of(variants.front(), set.box)),
+                          set.source_reach);
+  } catch (const gp::analysis::AnalysisError&) {
+    return NAN;
+  }
+}
+
+SetLengths set_lengths(const FieldSet& set, std::size_t resamples, std::uint64_t seed) {
+  SetLengths out;
+  const std::vector<std::size_t> every = all_samples(set);
+  if (every.size() < 2) return out;
+  for (const Variant& v : variants) {
+    out.l_star.push_back(l_star_variant(set, v, every));
+    const gp::analysis::RadialFluctuation f = gp::analysis::radial_fluctuation(set.by_width[v.width], every, grid_of(v, set.box));
+    if (&v == &variants.front()) {
+      out.headline = f;
+      out.q_ref = q_at_reference(f, set.source_reach);
+    }
+    out.note.push_back(std::isfinite(out.l_star.back()) ? "" : f.ratio.back() >= v.threshold ? "> r_max" : "< first shell");
+  }
+  if (resamples > 0)
+    out.interval = gp::analysis::bootstrap_intervals(every.size(), resamples, seed, variants.size() + 1, [&](const auto& pick) {
+      std::vector<double> l;
+      for (const Variant& v : variants) l.push_back(l_star_variant(set, v, pick));
+      l.push_back(q_ref_of(set, pick));
+      return l;
+    });
+  else
+    out.interval.assign(variants.size() + 1, Interval{});
+  out.q_ref_interval = out.interval.back();
+  out.interval.pop_back();
+  return out;
+}
+
+using SetLengthsList = std::vector<SetLengths>;
+
+std::string q_text(const gp::analysis::RadialFluctuation& f) {
+  std::string s;
+  for (std::size_t k = 0; k < f.r.size(); ++k) s += (k ? " " : "") + num(f.r[k], "%.3g") + ":" + num(f.ratio[k], "%.2f");
+  return s.empty() ? "-" : s;
+}
+
+// The RMS of r^2 |u| per shell, sqrt(F^2 + M^2), relative to the first shell's: flat where the
+// response decays as the continuum's 1 / r^2, rising where it decays more slowly.
+std::string growth_text(const gp::analysis::RadialFluctuation& f) {
+  std::string s;
+  if (f.r.empty()) return "-";
+  const double first = std::hypot(f.fluctuation[0], f.mean[0]);
+  for (std::size_t k = 0; k < f.r.size(); ++k)
+    s += (k ? " " : "") + num(f.r[k], "%.3g") + ":" + num(std::hypot(f.fluctuation[k], f.mean[k]) / first, "%.2f");
+  return s;
+}
+
+// The power law l* = A Delta z^e through the points with a defined l* and interval, weighted by
+// the interval's half-width over 1.96 (its standard error for a normal sampling distribution).
+struct LengthFit {
+  gp::analysis::PowerLawFit fit;
+  gp::analysis::ExponentTest against_minus_one;
+  std::vector<std::size_t> used;  // indices of the points fitted
+  bool defined = false;
+};
+
+LengthFit fit_length(const std::vector<double>& delta_z, const std::vector<double>& l_star,
+                     const std::vector<Interval>& iv) {
+  LengthFit out;
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < delta_z.size(); ++i)
+    if (std::isfinite(delta_z[i]) && delta_z[i] > 0 && std::isfinite(l_star[i]) && std::isfinite(iv[i].lo) && iv[i].hi > iv[i].lo)
+      order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return delta_z[a] < delta_z[b]; });
+  if (order.size() < 3) return out;
+  gp::analysis::Profile p;
+  for (std::size_t i : order) {
+    p.x.push_back(delta_z[i]);
+    p.value.push_back(l_star[i]);
+    p.error.push_back((iv[i].hi - iv[i].lo) / (2 * 1.959964));
+  }
+  try {
+    out.fit = gp::analysis::fit_power_law(p);
+    out.against_minus_one = gp::analysis::test_exponent(out.fit, -1.0);
+    out.used = order;
+    out.defined = true;
+  } catch (const gp::analysis::AnalysisError&) {
+  }
+  return out;
+}
+
+// The plot on log axes against Delta z: l* when the headline fit exists (with the fit and a
+// 1 / Delta z guide through its geometric centre), else Q at 2.25 d beyond the source; the random packings'
+// and the C-series' 95 % intervals as vertical bars.
+void write_length_plot(const std::filesystem::path& path, const std::vector<double>& dz, const SetLengthsList& random,
+                       const LengthFit& fit, const std::vector<double>& paper_dz, const SetLengthsList& paper) {
+  const bool lengths = fit.defined;
+  gp::render::LinePlot plot;
+  plot.title = lengths ? "Response length of the displacement field" : "Displacement fluctuation ratio 2-2.5 d beyond the source";
+  plot.x = {"#gDz", "", true};
+  plot.y = lengths ? gp::render::AxisLabel{"l*", "d"} : gp::render::AxisLabel{"Q at 2.25 d beyond the source", "", true};
+  plot.log_x = plot.log_y = true;
+  auto add_points = [&](const std::vector<double>& x, const SetLengthsList& sets, const char* label, gp::render::Rgb colour,
+                        gp::render::Marker marker) {
+    gp::render::Series s;
+    s.label = label;
+    s.style.colour = colour;
+    s.style.marker = marker;
+    for (std::size_t i = 0; i < sets.size(); ++i) {
+      if (sets[i].l_star.empty() || !(x[i] > 0)) continue;
+      const double y = lengths ? sets[i].l_star[0] : sets[i].q_ref;
+      const Interval& iv = lengths ? sets[i].interval[0] : sets[i].q_ref_interval;
+      if (!std::isfinite(y) || !(y > 0)) continue;
+      s.x.push_back(x[i]);
+      s.y.push_back(y);
+      if (std::isfinite(iv.lo) && iv.lo > 0 && std::isfinite(iv.hi)) {
+        gp::render::Series bar;
+        bar.style = {colour, gp::render::Marker::none, false, gp::render::LineStyle::solid};
+        bar.x = {x[i], x[i]};
+        bar.y = {iv.lo, iv.hi};
+        plot.series.push_back(bar);
+      }
+    }
+    if (!s.x.empty()) plot.series.push_back(s);
+  };
+  add_points(dz, random, "random packings (95 % bootstrap)", {0, 0, 0}, gp::render::Marker::circle);
+  add_points(paper_dz, paper, "C-series (paper run)", {200, 0, 0}, gp::render::Marker::square);
+  if (lengths) {
+    const double lo = dz[fit.used.front()], hi = dz[fit.used.back()];
+    gp::render::Series law, guide;
+    law.label = "fit l* ~ #gDz#u" + num(fit.fit.exponent, "%.2f") + "#d";
+    law.style = {{0, 0, 200}, gp::render::Marker::none, false, gp::render::LineStyle::dashed};
+    guide.label = "1 / #gDz (guide)";
+    guide.style = {{0, 140, 0}, gp::render::Marker::none, false, gp::render::LineStyle::dotted};
+    law.data = guide.data = false;
+    const double centre = std::sqrt(lo * hi), l_centre = fit.fit.prefactor * std::pow(centre, fit.fit.exponent);
+    for (int k = 0; k <= 20; ++k) {
+      const double x = lo * std::pow(hi / lo, k / 20.0);
+      law.x.push_back(x);
+      law.y.push_back(fit.fit.prefactor * std::pow(x, fit.fit.exponent));
+      guide.x.push_back(x);
+      guide.y.push_back(l_centre * centre / x);
+    }
+    plot.series.push_back(law);
+    plot.series.push_back(guide);
+  }
+  bool any = false;
+  for (const auto& s : plot.series) any = any || (s.data && !s.label.empty());
+  if (!any) {
+    std::cout << "\nnothing defined to plot; " << path.string() << " not written\n";
+    return;
+  }
+  gp::render::write_line_plot_png(path, plot, {{"Software", "greenpack bench/jamming_study"}});
+  std::cout << "\nplot written to " << path.string() << '\n';
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string workflow, out, cache, paper;
+  std::string workflow, out, cache, paper, plot_path;
   std::vector<double> phis;
   std::vector<std::string> sets;
   std::size_t points = 3, resamples = 1000;
@@ -181,6 +478,7 @@ int main(int argc, char** argv) {
     else if (a == "--threads") threads = std::stoi(next());
     else if (a == "--resamples") resamples = std::stoul(next());
     else if (a == "--depth") reference_depth = std::stod(next());
+    else if (a == "--plot") plot_path = next();
     else if (workflow.empty() && a.rfind("--", 0) != 0) workflow = a;
     else {
       std::cerr << "jamming_study: unknown argument " << a << '\n';
@@ -189,7 +487,7 @@ int main(int argc, char** argv) {
   }
   if (workflow.empty() || phis.empty() || out.empty() || cache.empty()) {
     std::cerr << "usage: jamming_study WORKFLOW --phi P1,P2,... --out DIR --cache DIR [--points 3] [--set K=V]...\n"
-                 "                     [--paper DIR] [--threads 2] [--resamples 1000]\n";
+                 "                     [--paper DIR] [--threads 2] [--resamples 1000] [--plot FILE]\n";
     return 2;
   }
   std::sort(phis.begin(), phis.end());
@@ -198,6 +496,8 @@ int main(int argc, char** argv) {
     std::vector<gp::analysis::PhiSamples> samples;
     std::vector<LengthScale> scales;
     std::vector<std::pair<double, Interval>> widths_star;
+    std::vector<FieldSet> fields;  // per phi
+    SetLengthsList lengths;        // per phi
     std::cout << "| phi | jammed | z_nr | Delta z | pressure (k/d) | relax s (mean) | R(h) at h = depth:ratio | l* (d) | l* 95 % "
                  "| R(w) at h_ref, w = width:ratio | w* (d) | w* 95 % |\n"
                  "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -218,6 +518,7 @@ int main(int argc, char** argv) {
       gp::analysis::PhiSamples s{phi, std::vector<double>(n, NAN), std::vector<double>(n, NAN)};
       std::vector<DepthProfiles> profiles;
       std::vector<std::vector<DepthProfiles>> by_width;  // [realisation][width]
+      FieldSet field;
       std::vector<double> z_nr, seconds;
       const gp::ConfigSummary& c = report.results.configs.at(0);
       for (std::size_t k = 0; k < c.packing_files.size(); ++k) {
@@ -232,6 +533,7 @@ int main(int argc, char** argv) {
         seconds.push_back(rp.relax.seconds);
         if (w.respond) {
           const gp::ResponseResult rr = gp::io::read_response_summary(dir / c.response_files[k]);
+          add_realisation(field, r, rp, rr, read_displacement(dir / c.response_files[k]));
           profiles.push_back(depth_profiles(rr));
           by_width.emplace_back();
           for (std::size_t j = 0; j < w.response.coarse_graining.size(); ++j)
@@ -239,6 +541,8 @@ int main(int argc, char** argv) {
         }
       }
       samples.push_back(s);
+      lengths.push_back(set_lengths(field, resamples, w.seed));
+      fields.push_back(std::move(field));
       LengthScale l;
       if (w.respond) l = length_scale(w.response.depths, profiles, resamples, w.seed);
       scales.push_back(l);
@@ -297,6 +601,101 @@ int main(int argc, char** argv) {
                 << num(scales[i].l_star, "%.3g") << " | " << interval(scales[i].l_star_interval, "%.3g") << " | "
                 << num(widths_star[i].first, "%.3g") << " | " << interval(widths_star[i].second, "%.3g") << " |\n";
     }
+    // The response length l* of the displacement field.
+    std::vector<double> dz_mean(samples.size(), NAN);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      std::vector<double> dz;
+      for (double v : samples[i].delta_z)
+        if (std::isfinite(v)) dz.push_back(v);
+      if (!dz.empty()) dz_mean[i] = gp::analysis::ensemble_mean(dz).mean;
+    }
+    std::cout << "\nResponse length l* of the displacement field (" << variants.front().name
+              << "; Q(r) at shell centre r:Q)\n\n| phi | Delta z | L (d) | realisations | Q(r) | l* (d) | l* 95 % | Q 2.25 d beyond the source | 95 % "
+                 "| RMS r^2 |u| / first shell's |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const SetLengths& sl = lengths[i];
+      std::cout << "| " << num(samples[i].phi, "%.4f") << " | " << num(dz_mean[i], "%.3f") << " | "
+                << num(fields[i].box, "%.3g") << " | " << fields[i].realisation.size() << " | "
+                << (sl.l_star.empty() ? "-" : q_text(sl.headline)) << " | "
+                << (sl.l_star.empty() ? "-" : num(sl.l_star[0], "%.3g") + (sl.note[0].empty() ? "" : " (" + sl.note[0] + ")"))
+                << " | " << (sl.l_star.empty() ? "-" : interval(sl.interval[0], "%.3g")) << " | " << num(sl.q_ref, "%.3g")
+                << " | " << interval(sl.q_ref_interval, "%.3g") << " | " << growth_text(sl.headline) << " |\n";
+    }
+    // Per variant: l* at every phi and the power law against Delta z, with a bootstrap over
+    // realisation paths (realisation r at every phi, as for the exponents above).
+    std::vector<LengthFit> fits;
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      std::vector<double> l;
+      std::vector<Interval> iv;
+      for (const SetLengths& sl : lengths) {
+        l.push_back(sl.l_star.empty() ? NAN : sl.l_star[v]);
+        iv.push_back(sl.l_star.empty() ? Interval{} : sl.interval[v]);
+      }
+      fits.push_back(fit_length(dz_mean, l, iv));
+    }
+    const std::size_t n_paths = first.realisations;
+    std::vector<Interval> exponent_iv(variants.size());
+    if (resamples > 0)
+      exponent_iv = gp::analysis::bootstrap_intervals(n_paths, resamples, first.seed, variants.size(), [&](const auto& pick) {
+        std::vector<double> out(variants.size(), NAN);
+        std::vector<std::vector<std::size_t>> picks(fields.size());
+        std::vector<double> dz(fields.size(), NAN);
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+          double sum = 0;
+          for (std::size_t r : pick)
+            for (std::size_t k = 0; k < fields[i].realisation.size(); ++k)
+              if (fields[i].realisation[k] == r) {
+                picks[i].push_back(k);
+                sum += samples[i].delta_z[r];
+              }
+          if (!picks[i].empty()) dz[i] = sum / static_cast<double>(picks[i].size());
+        }
+        for (std::size_t v = 0; v < variants.size(); ++v) {
+          if (!fits[v].defined) continue;
+          gp::analysis::Profile p;
+          bool ok = true;
+          for (std::size_t i : fits[v].used) {
+            const double l = picks[i].size() >= 2 ? l_star_variant(fields[i], variants[v], picks[i]) : NAN;
+            ok = ok && std::isfinite(l) && dz[i] > 0;
+            p.x.push_back(dz[i]);
+            p.value.push_back(l);
+          }
+          if (!ok) continue;
+          std::vector<std::size_t> order(p.x.size());
+          for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+          std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.x[a] < p.x[b]; });
+          gp::analysis::Profile q;
+          for (std::size_t k : order) {
+            q.x.push_back(p.x[k]);
+            q.value.push_back(p.value[k]);
+            q.error.push_back((lengths[fits[v].used[k]].interval[v].hi - lengths[fits[v].used[k]].interval[v].lo) / (2 * 1.959964));
+          }
+          try {
+            out[v] = gp::analysis::fit_power_law(q).exponent;
+          } catch (const gp::analysis::AnalysisError&) {
+          }
+        }
+        return out;
+      });
+    std::cout << "\nl* (d) per phi under each variant of the definition, and l* = A Delta z^e (weighted by the intervals)\n\n| variant |";
+    for (const auto& s : samples) std::cout << ' ' << num(s.phi, "%.3f") << " |";
+    std::cout << " points | e +- se (dof) | 95 % bootstrap | t against -1 | p-value | verdict |\n|---|";
+    for (std::size_t i = 0; i < samples.size(); ++i) std::cout << "---|";
+    std::cout << "---|---|---|---|---|---|\n";
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      std::cout << "| " << variants[v].name << " |";
+      for (const SetLengths& sl : lengths)
+        std::cout << ' ' << (sl.l_star.empty() ? "-" : std::isfinite(sl.l_star[v]) ? num(sl.l_star[v], "%.3g") : sl.note[v]) << " |";
+      const LengthFit& f = fits[v];
+      if (!f.defined) {
+        std::cout << ' ' << f.used.size() << " | fewer than 3 defined | - | - | - | - |\n";
+        continue;
+      }
+      std::cout << ' ' << f.used.size() << " | " << num(f.fit.exponent, "%.3f") << " +- " << num(f.fit.exponent_error, "%.3f")
+                << " (" << f.fit.dof << ") | " << interval(exponent_iv[v], "%.3f") << " | "
+                << num(f.against_minus_one.t, "%.2f") << " | " << num(f.against_minus_one.p_value, "%.2g") << " | "
+                << f.against_minus_one.verdict << " |\n";
+    }
     if (!paper.empty()) {
       // The paper run's C-series: z_nr - 6 and l* from its per-realisation response files.
       const gp::EnsembleResults pr = gp::io::read_results_file(std::filesystem::path(paper) / "results.h5");
@@ -347,6 +746,46 @@ int main(int argc, char** argv) {
                   << " |\n";
       }
     }
+    // The C-series on the same measure (its source is the paper workflow's, read from its files).
+    std::vector<double> paper_dz;
+    SetLengthsList paper_lengths;
+    if (!paper.empty()) {
+      const std::filesystem::path pdir(paper);
+      const gp::EnsembleResults pr = gp::io::read_results_file(pdir / "results.h5");
+      std::cout << "\nPaper run's C-series: l* of the displacement field (" << variants.front().name
+                << ")\n\n| config | Delta z = z_nr - 6 | L (d) | realisations | Q(r) | l* (d) | l* 95 % | l* (w = 1 d) | 95 % "
+                   "| Q 2.25 d beyond the source | 95 % | RMS r^2 |u| / first shell's |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const gp::ConfigSummary& c : pr.configs) {
+        FieldSet field;
+        std::string unreadable;
+        for (std::size_t k = 0; k < c.response_files.size() && k < c.packing_files.size(); ++k) {
+          try {
+            const gp::RelaxedPacking rp = gp::io::read_packing_file(pdir / c.packing_files[k], {});
+            const gp::ResponseResult rr = gp::io::read_response_summary(pdir / c.response_files[k]);
+            add_realisation(field, k, rp, rr, read_displacement(pdir / c.response_files[k]));
+          } catch (const std::exception& e) {  // e.g. a response file of an earlier format
+            unreadable = e.what();
+            break;
+          }
+        }
+        paper_dz.push_back(c.z_nr.mean - gp::z_isostatic);
+        paper_lengths.push_back(unreadable.empty() ? set_lengths(field, resamples, first.seed) : SetLengths{});
+        const SetLengths& sl = paper_lengths.back();
+        std::cout << "| " << c.name << " | " << num(paper_dz.back(), "%.3f") << " | " << num(field.box, "%.3g") << " | "
+                  << field.realisation.size() << " | ";
+        if (sl.l_star.empty()) {
+          std::cout << "not measured: " << (unreadable.empty() ? "fewer than 2 responses" : unreadable)
+                    << " | - | - | - | - | - | - | - |\n";
+          continue;
+        }
+        auto with_note = [&](std::size_t v) { return num(sl.l_star[v], "%.3g") + (sl.note[v].empty() ? "" : " (" + sl.note[v] + ")"); };
+        std::cout << q_text(sl.headline) << " | " << with_note(0) << " | " << interval(sl.interval[0], "%.3g") << " | "
+                  << with_note(4) << " | " << interval(sl.interval[4], "%.3g") << " | " << num(sl.q_ref, "%.3g") << " | "
+                  << interval(sl.q_ref_interval, "%.3g") << " | " << growth_text(sl.headline) << " |\n";
+        std::cout.flush();
+      }
+    }
+    if (!plot_path.empty()) write_length_plot(plot_path, dz_mean, lengths, fits.front(), paper_dz, paper_lengths);
   } catch (const std::exception& e) {
     std::cerr << "jamming_study: " << e.what() << '\n';
     return 1;
