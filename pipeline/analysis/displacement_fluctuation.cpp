@@ -44,13 +44,15 @@ void for_each_in_shells(const std::vector<DisplacementSample>& all, const std::v
 RadialFluctuation radial_fluctuation(const std::vector<DisplacementSample>& all, const std::vector<std::size_t>& pick,
                                      const ShellGrid& g) {
   if (pick.empty()) throw AnalysisError("displacement fluctuation: no realisation picked");
-  if (!(g.r_min >= 0 && g.r_max > g.r_min && g.width > 0 && std::isfinite(g.r_max)))
-    throw AnalysisError("displacement fluctuation: shells need 0 <= r_min < r_max and width > 0");
+  if (!(g.r_min >= 0 && g.width > 0 && g.r_max >= g.r_min + g.width && std::isfinite(g.r_max)))
+    throw AnalysisError("displacement fluctuation: shells need 0 <= r_min, width > 0 and r_max >= r_min + width");
   for (std::size_t a : pick) {
     if (a >= all.size()) throw AnalysisError("displacement fluctuation: realisation index out of range");
     check(all[a], a);
   }
-  const auto shells = static_cast<std::size_t>(std::ceil((g.r_max - g.r_min) / g.width));
+  // Whole shells only: a last shell cut by r_max would hold a sliver of its volume, labelled by
+  // a centre beyond r_max.
+  const auto shells = static_cast<std::size_t>(std::floor((g.r_max - g.r_min) / g.width * (1 + 1e-12)));
   std::vector<double> radial(shells, 0.0), squares(shells, 0.0);
   std::vector<std::size_t> count(shells, 0);
   // Two passes: the shell means first, then the departures from them (no cancellation of

@@ -1,6 +1,6 @@
 #pragma once
 // The response's length scale l* from its displacement field (docs/jamming.md, "The response
-// length scale"): the distance from an inflation source beyond which a single packing's
+// length l*: definition"): the distance from an inflation source beyond which a single packing's
 // displacement response stays close to the disorder-averaged one.
 //
 // Why displacements: the stress at particle scale carries the contact-force fluctuations,
@@ -15,7 +15,7 @@
 // continuum form is r^2 m = A (1 - 4 pi r^3 / (3 L^3)): within 7 % of A for r <= L/4, which
 // the shell means below absorb anyway.)
 //
-// In radial shells [r_min + k dr, r_min + (k + 1) dr) up to r_max, pooling the particles of
+// In radial shells [r_min + k dr, r_min + (k + 1) dr) inside r_max (whole shells only), pooling the particles of
 // every realisation given:
 //   mean        M_k = < v . r_hat >                             the disorder-averaged response
 //   fluctuation F_k = sqrt(< |v - M_k r_hat|^2 >)                a packing's departure from it
@@ -60,7 +60,7 @@ struct RadialFluctuation {
 // Q(r) of the realisations `pick` of `all` (indices, repetitions allowed: the bootstrap's
 // resamples). Throws AnalysisError for an empty pick, an index out of range, offset and
 // displacement of different sizes or not multiples of 3, a non-finite value, a bad grid
-// (r_min < 0, r_max <= r_min, width <= 0) or no shell with min_shell_samples particles.
+// (r_min < 0, width <= 0, r_max < r_min + width) or no shell with min_shell_samples particles.
 RadialFluctuation radial_fluctuation(const std::vector<DisplacementSample>& all, const std::vector<std::size_t>& pick,
                                      const ShellGrid& shells);
 // The same over every realisation of `all`.

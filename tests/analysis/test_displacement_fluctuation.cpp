@@ -84,6 +84,14 @@ TEST(DisplacementFluctuation, BootstrapPicksUseTheirRealisationsOnly) {
   EXPECT_NEAR(radial_fluctuation(all, {0, 0}, grid).mean[0] / amplitude, 1.0, 0.1);
 }
 
+TEST(DisplacementFluctuation, ShellsEndAtTheLastWholeOneInsideRmax) {
+  const std::vector<DisplacementSample> all = synthetic(2, 3000, amplitude, 9);
+  const RadialFluctuation f = radial_fluctuation(all, ShellGrid{0.5, 3.6, 0.5});
+  ASSERT_FALSE(f.r.empty());
+  EXPECT_DOUBLE_EQ(f.r.back(), 3.25);  // [3, 3.5): the sliver [3.5, 3.6) is no shell
+  EXPECT_DOUBLE_EQ(radial_fluctuation(all, ShellGrid{0.5, 3.5, 0.5}).r.back(), 3.25);
+}
+
 TEST(DisplacementFluctuation, NoDisorderAveragedResponseMeansNoLength) {
   // Pure noise: the mean is its own sampling noise, the ratio infinite or far above 1, and the
   // ratio never falls below 1.
@@ -114,7 +122,7 @@ TEST(DisplacementFluctuation, BadInputIsRefused) {
   std::vector<DisplacementSample> all = synthetic(2, 100, amplitude, 1);
   EXPECT_THROW(radial_fluctuation(all, {}, ShellGrid{0.5, 5.0, 0.5}), AnalysisError);
   EXPECT_THROW(radial_fluctuation(all, {0, 2}, ShellGrid{0.5, 5.0, 0.5}), AnalysisError);
-  EXPECT_THROW(radial_fluctuation(all, ShellGrid{0.5, 0.5, 0.5}), AnalysisError);
+  EXPECT_THROW(radial_fluctuation(all, ShellGrid{0.5, 0.9, 0.5}), AnalysisError);  // not one whole shell
   EXPECT_THROW(radial_fluctuation(all, ShellGrid{0.5, 5.0, 0.0}), AnalysisError);
   EXPECT_THROW(radial_fluctuation(all, ShellGrid{7.0, 8.0, 0.5}), AnalysisError);  // no particle there
   all[1].displacement[4] = NAN;
