@@ -396,7 +396,7 @@ void write_length_plot(const std::filesystem::path& path, const std::vector<doub
                        const LengthFit& fit, const std::vector<double>& paper_dz, const SetLengthsList& paper) {
   const bool lengths = fit.defined;
   gp::render::LinePlot plot;
-  plot.title = lengths ? "Response length of the displacement field" : "Displacement fluctuation ratio 2-2.5 d beyond the source";
+  plot.title = lengths ? "Response length of the displacement field" : "Fluctuation ratio 2.25 d beyond the source";
   plot.x = {"#gDz", "", true};
   plot.y = lengths ? gp::render::AxisLabel{"l*", "d"} : gp::render::AxisLabel{"Q at 2.25 d beyond the source", "", true};
   plot.log_x = plot.log_y = true;

@@ -1,6 +1,7 @@
 #pragma once
 // The response's realisation-to-realisation scatter against its ensemble mean, and the length
-// at which the scatter falls below the mean (docs/jamming.md, "The response length scale").
+// at which the scatter falls below the mean: the stress-based ratio of docs/jamming.md ("The
+// response length l*: definition"), kept beside the displacement-based l*.
 //
 // For n realisations of one profile sampled on a common grid (x_k), with mean m_k and sample
 // variance s_k^2 over the realisations at each sample:
