@@ -1,5 +1,6 @@
 #include "kernels/stress/profiles.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -24,14 +25,16 @@ void require_spec(const ProfileSpec& s, double L) {
                                 format_number(L / 4) + "]");
 }
 
-// Weighted sums on the grid x_k = (first + k) step. add() spreads one particle at coordinate
-// c (already the right image) over the grid points within the Gaussian's reach.
+// Weighted sums of several fields on the grid x_k = (first + k) step. add() spreads one
+// particle at coordinate c (already the right image) over the grid points within the
+// Gaussian's reach, its Gaussian weight computed once for all fields.
 class Smoother {
  public:
-  Smoother(std::ptrdiff_t first, std::size_t n, double width)
-      : first_(first), width_(width), sum_wv_(n, 0.0), sum_w_(n, 0.0) {}
+  Smoother(std::ptrdiff_t first, std::size_t n, double width, std::size_t fields)
+      : first_(first), width_(width), fields_(fields), sum_wv_(n * fields, 0.0), sum_w_(n, 0.0) {}
 
-  void add(double c, double weight, double value) {
+  // values[f]: the particle's value in field f.
+  void add(double c, double weight, std::span<const double> values) {
     const double reach = gaussian_reach * width_;
     const auto lo = static_cast<std::ptrdiff_t>(std::ceil((c - reach) / profile_step)) - first_;
     const auto hi = static_cast<std::ptrdiff_t>(std::floor((c + reach) / profile_step)) - first_;
@@ -43,18 +46,22 @@ class Smoother {
       if (std::abs(d) > reach) continue;
       const double g = weight * norm * std::exp(-d * d / (2 * width_ * width_));
       sum_w_[static_cast<std::size_t>(k)] += g;
-      sum_wv_[static_cast<std::size_t>(k)] += g * value;
+      double* sums = &sum_wv_[static_cast<std::size_t>(k) * fields_];
+      for (std::size_t f = 0; f < fields_; ++f) sums[f] += g * values[f];
     }
   }
 
-  Profile1D finish() && {
-    Profile1D p;
-    for (std::size_t k = 0; k < sum_w_.size(); ++k) {
-      p.x.push_back(x(k));
-      p.value.push_back(sum_w_[k] > 0 ? sum_wv_[k] / sum_w_[k] : std::numeric_limits<double>::quiet_NaN());
+  std::vector<Profile1D> finish() && {
+    std::vector<Profile1D> out(fields_);
+    for (std::size_t f = 0; f < fields_; ++f) {
+      Profile1D& p = out[f];
+      for (std::size_t k = 0; k < sum_w_.size(); ++k) {
+        p.x.push_back(x(k));
+        p.value.push_back(sum_w_[k] > 0 ? sum_wv_[k * fields_ + f] / sum_w_[k] : std::numeric_limits<double>::quiet_NaN());
+      }
+      p.weight = sum_w_;
     }
-    p.weight = std::move(sum_w_);
-    return p;
+    return out;
   }
 
  private:
@@ -63,8 +70,27 @@ class Smoother {
 
   std::ptrdiff_t first_;
   double width_;
-  std::vector<double> sum_wv_, sum_w_;
+  std::size_t fields_;
+  std::vector<double> sum_wv_;  // per grid point k, per field f: [k * fields + f]
+  std::vector<double> sum_w_;
 };
+
+// Each field's sigma^{ee} of slab particle q times `sign` into `values`.
+void field_values(StressFields fields, const SlabParticle& q, Face face, double sign, std::vector<double>& values) {
+  for (std::size_t f = 0; f < fields.size(); ++f) values[f] = sign * fields[f][q.index][face_axis(face)];
+}
+
+// The sample's own stress as the one field of a single-field call.
+std::array<std::span<const SymTensor>, 1> own_field(const StressSample& s) { return {std::span<const SymTensor>(s.stress)}; }
+
+std::array<double, 3> mean_normal(std::span<const SymTensor> stress) {
+  if (stress.empty()) throw std::invalid_argument("mean_normal_stress: the sample holds no particle");
+  std::array<double, 3> sum{0, 0, 0};
+  for (const SymTensor& s : stress)
+    for (int a = 0; a < 3; ++a) sum[a] += s[a];
+  for (double& v : sum) v /= static_cast<double>(stress.size());
+  return sum;
+}
 
 // Largest grid index with k step <= L/2.
 std::ptrdiff_t half_points(double L) { return static_cast<std::ptrdiff_t>(std::floor(L / 2 / profile_step)); }
@@ -73,18 +99,26 @@ std::ptrdiff_t half_points(double L) { return static_cast<std::ptrdiff_t>(std::f
 
 Profile1D coarse_grained_cut(const StressSample& sample, const ProfileSpec& spec,
                              std::span<const SignedFace> faces) {
-  const double L = sample.box.L;
+  return std::move(coarse_grained_cuts(sample, own_field(sample), spec, faces).front());
+}
+
+std::vector<Profile1D> coarse_grained_cuts(const StressSample& geometry, StressFields fields, const ProfileSpec& spec,
+                                           std::span<const SignedFace> faces) {
+  const double L = geometry.box.L;
   require_spec(spec, L);
+  check_fields(geometry, fields);
   const std::ptrdiff_t K = half_points(L);
-  Smoother smooth(-K, static_cast<std::size_t>(2 * K + 1), spec.width);
+  Smoother smooth(-K, static_cast<std::size_t>(2 * K + 1), spec.width, fields.size());
+  std::vector<double> values(fields.size());
   std::size_t count = 0;
   for (const SignedFace& f : faces)
-    for (const SlabParticle& q : face_slab(sample, f.face, spec.depth, spec.slab)) {
+    for (const SlabParticle& q : face_slab_positions(geometry, f.face, spec.depth, spec.slab)) {
       if (!(std::abs(q.v) < spec.strip / 2)) continue;
       ++count;
+      field_values(fields, q, f.face, f.sign, values);
       // u in [-L/2, L/2) and the grid in [-L/2, L/2]: image m is at least (|m| - 1) L away,
       // so with the reach 5 w <= 1.25 L images up to |m| = 2 can count.
-      for (int m = -2; m <= 2; ++m) smooth.add(q.u + m * L, q.weight, f.sign * q.sigma);
+      for (int m = -2; m <= 2; ++m) smooth.add(q.u + m * L, q.weight, values);
     }
   const double needed = min_strip_particles_per_width * L / spec.width;
   if (static_cast<double>(count) < needed)
@@ -99,35 +133,47 @@ Profile1D coarse_grained_cut(const StressSample& sample, const ProfileSpec& spec
 
 Profile1D coarse_grained_radial(const StressSample& sample, const ProfileSpec& spec,
                                 std::span<const SignedFace> faces) {
-  require_spec(spec, sample.box.L);
-  Smoother smooth(0, static_cast<std::size_t>(half_points(sample.box.L) + 1), spec.width);
+  return std::move(coarse_grained_radials(sample, own_field(sample), spec, faces).front());
+}
+
+std::vector<Profile1D> coarse_grained_radials(const StressSample& geometry, StressFields fields,
+                                              const ProfileSpec& spec, std::span<const SignedFace> faces) {
+  require_spec(spec, geometry.box.L);
+  check_fields(geometry, fields);
+  Smoother smooth(0, static_cast<std::size_t>(half_points(geometry.box.L) + 1), spec.width, fields.size());
+  std::vector<double> values(fields.size());
   for (const SignedFace& f : faces)
-    for (const SlabParticle& q : face_slab(sample, f.face, spec.depth, spec.slab))
-      smooth.add(std::hypot(q.u, q.v), q.weight, f.sign * q.sigma);
+    for (const SlabParticle& q : face_slab_positions(geometry, f.face, spec.depth, spec.slab)) {
+      field_values(fields, q, f.face, f.sign, values);
+      smooth.add(std::hypot(q.u, q.v), q.weight, values);
+    }
   return std::move(smooth).finish();
 }
 
-std::array<double, 3> mean_normal_stress(const StressSample& sample) {
-  if (sample.stress.empty()) throw std::invalid_argument("mean_normal_stress: the sample holds no particle");
-  std::array<double, 3> sum{0, 0, 0};
-  for (const SymTensor& s : sample.stress)
-    for (int a = 0; a < 3; ++a) sum[a] += s[a];
-  for (double& v : sum) v /= static_cast<double>(sample.stress.size());
-  return sum;
-}
+std::array<double, 3> mean_normal_stress(const StressSample& sample) { return mean_normal(sample.stress); }
 
 double slab_background(const StressSample& sample, double depth, double slab, std::span<const SignedFace> faces) {
-  const std::array<double, 3> b = mean_normal_stress(sample);
-  double sum_wb = 0, sum_w = 0;
+  return slab_backgrounds(sample, own_field(sample), depth, slab, faces).front();
+}
+
+std::vector<double> slab_backgrounds(const StressSample& geometry, StressFields fields, double depth, double slab,
+                                     std::span<const SignedFace> faces) {
+  check_fields(geometry, fields);
+  std::vector<std::array<double, 3>> b;
+  for (std::span<const SymTensor> field : fields) b.push_back(mean_normal(field));
+  std::vector<double> sum_wb(fields.size(), 0.0), signed_b(fields.size());
+  double sum_w = 0;
   for (const SignedFace& f : faces) {
-    const double signed_b = f.sign * b[face_axis(f.face)];
-    for (const SlabParticle& q : face_slab(sample, f.face, depth, slab)) {
-      sum_wb += q.weight * signed_b;
+    for (std::size_t k = 0; k < fields.size(); ++k) signed_b[k] = f.sign * b[k][face_axis(f.face)];
+    for (const SlabParticle& q : face_slab_positions(geometry, f.face, depth, slab)) {
+      for (std::size_t k = 0; k < fields.size(); ++k) sum_wb[k] += q.weight * signed_b[k];
       sum_w += q.weight;
     }
   }
-  if (!(sum_w > 0)) return std::numeric_limits<double>::quiet_NaN();
-  return sum_wb / sum_w;
+  std::vector<double> out(fields.size(), std::numeric_limits<double>::quiet_NaN());
+  if (sum_w > 0)
+    for (std::size_t k = 0; k < fields.size(); ++k) out[k] = sum_wb[k] / sum_w;
+  return out;
 }
 
 void rescale(Profile1D& profile, double h, double F) {

@@ -16,6 +16,11 @@
 // azimuthal profile smooths the in-plane radius r_i = sqrt(u_i^2 + v_i^2) of every slab
 // particle. Pixel maps (stress_maps.hpp) stay for pictures.
 //
+// Several fields on the same particles (StressFields, stress_maps.hpp) are profiled in one
+// call: one slab selection and one Gaussian weight per (particle, grid point) for all, each
+// field's sums added in the single-field order, so result f has the bits of the single-field
+// profile of fields[f].
+//
 // Units: x in d, value in k/d (k/d times h^2 / F = dimensionless after rescale), weight =
 // sum_i V_i G_w, in d^2 (volume per unit length). Serial, fixed particle order: deterministic.
 #include <array>
@@ -62,6 +67,13 @@ Profile1D coarse_grained_cut(const StressSample& sample, const ProfileSpec& spec
 Profile1D coarse_grained_radial(const StressSample& sample, const ProfileSpec& spec,
                                 std::span<const SignedFace> faces = six_faces);
 
+// The same for several fields: result f is the single-field profile of fields[f] (the
+// geometry's own stress is not read).
+std::vector<Profile1D> coarse_grained_cuts(const StressSample& geometry, StressFields fields, const ProfileSpec& spec,
+                                           std::span<const SignedFace> faces = six_faces);
+std::vector<Profile1D> coarse_grained_radials(const StressSample& geometry, StressFields fields,
+                                              const ProfileSpec& spec, std::span<const SignedFace> faces = six_faces);
+
 // The uniform finite-box background of the map at depth h (docs/analysis.md, "Background"):
 // on face e it is Delta W_ee / L^3, the change of the global stress, which mean_normal_stress
 // returns as the mean of the per-particle sigma_i (sum_i sigma_i V = W with V = L^3 / N). The
@@ -70,6 +82,10 @@ Profile1D coarse_grained_radial(const StressSample& sample, const ProfileSpec& s
 std::array<double, 3> mean_normal_stress(const StressSample& sample);
 double slab_background(const StressSample& sample, double depth, double slab,
                        std::span<const SignedFace> faces = six_faces);
+
+// slab_background of each field (result f for fields[f]).
+std::vector<double> slab_backgrounds(const StressSample& geometry, StressFields fields, double depth, double slab,
+                                     std::span<const SignedFace> faces = six_faces);
 
 // The rescaled profile of docs/protocol.md: value *= h^2 / F, h the depth (d), F the source force
 // (k d, F = k delta_d / 2 > 0). Weights are unchanged.

@@ -1,5 +1,6 @@
 #include "kernels/stress/stress_maps.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -12,7 +13,8 @@
 namespace gp {
 namespace {
 
-void require_sample(const StressSample& s) {
+// The sample's box, positions, weights and source.
+void require_geometry(const StressSample& s) {
   const double L = s.box.L;
   if (!(std::isfinite(L) && L > 0))
     throw std::invalid_argument("box side L = " + format_number(L) + " must be positive");
@@ -20,9 +22,6 @@ void require_sample(const StressSample& s) {
   if (s.positions.size() != 3 * n)
     throw std::invalid_argument("positions has " + std::to_string(s.positions.size()) +
                                 " entries, expected 3 x " + std::to_string(n) + " weights");
-  if (s.stress.size() != n)
-    throw std::invalid_argument("stress has " + std::to_string(s.stress.size()) +
-                                " tensors, expected one per weight (" + std::to_string(n) + ")");
   for (std::size_t i = 0; i < n; ++i) {
     if (!(std::isfinite(s.weights[i]) && s.weights[i] >= 0))
       throw std::invalid_argument("weight of particle " + std::to_string(i) + " = " + format_number(s.weights[i]) +
@@ -30,12 +29,29 @@ void require_sample(const StressSample& s) {
     for (int a = 0; a < 3; ++a)
       if (!std::isfinite(s.positions[3 * i + a]))
         throw std::invalid_argument("position of particle " + std::to_string(i) + " is not finite");
-    for (double c : s.stress[i])
-      if (!std::isfinite(c))
-        throw std::invalid_argument("stress of particle " + std::to_string(i) + " is not finite");
   }
   for (int a = 0; a < 3; ++a)
     if (!std::isfinite(s.source[a])) throw std::invalid_argument("source position is not finite");
+}
+
+// Each field: one finite tensor per weight. The messages name the field when there are several.
+void require_fields(StressFields fields, std::size_t n) {
+  if (fields.empty()) throw std::invalid_argument("no stress field to map");
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    const std::string which = fields.size() == 1 ? "stress" : "stress field " + std::to_string(f);
+    if (fields[f].size() != n)
+      throw std::invalid_argument(which + " has " + std::to_string(fields[f].size()) +
+                                  " tensors, expected one per weight (" + std::to_string(n) + ")");
+    for (std::size_t i = 0; i < n; ++i)
+      for (double c : fields[f][i])
+        if (!std::isfinite(c))
+          throw std::invalid_argument(which + " of particle " + std::to_string(i) + " is not finite");
+  }
+}
+
+void require_sample(const StressSample& s, StressFields fields) {
+  require_geometry(s);
+  require_fields(fields, s.weights.size());
 }
 
 void require_grid(const MapGrid& g, double L) {
@@ -84,36 +100,39 @@ Frame frame_of(Face face) {
   throw std::invalid_argument("unknown face");
 }
 
-// A particle in a face frame: depth s r_n, in-plane (u, v) = s (r_{n+1}, r_{n+2}), and its
-// normal stress sigma^{nn} (SymTensor stores xx, yy, zz first).
+// A particle in a face frame: depth s r_n, in-plane (u, v) = s (r_{n+1}, r_{n+2}). Its
+// mapped value is sigma^{nn} of each field (SymTensor stores xx, yy, zz first).
 struct FramePoint {
-  double depth, u, v, weight, sigma;
+  double depth, u, v, weight;
 };
 
 FramePoint to_frame(const StressSample& s, std::size_t i, const Frame& f) {
   const Vec3 r = s.box.minimum_image(load3(s.positions, i) - s.source);
   const auto n = static_cast<std::size_t>(f.normal);
-  return {f.sign * r[n], f.sign * r[(n + 1) % 3], f.sign * r[(n + 2) % 3], s.weights[i], s.stress[i][n]};
+  return {f.sign * r[n], f.sign * r[(n + 1) % 3], f.sign * r[(n + 2) % 3], s.weights[i]};
 }
 
-// Weighted sums on a pixel grid. Offsets from pixel centres are minimum-imaged, so every
-// pixel sees the nearest periodic image of each particle: that is what fills the outermost
-// pixels, which reach past +-L/2, from both sides.
+// Weighted sums of several fields on one pixel grid. Offsets from pixel centres are
+// minimum-imaged, so every pixel sees the nearest periodic image of each particle: that is
+// what fills the outermost pixels, which reach past +-L/2, from both sides. The pixels a
+// particle reaches and their kernel weights are found once for all fields; each field's sum
+// at a pixel takes the particles in the order they are added.
 class Accumulator {
  public:
   Accumulator(const PeriodicBox& box, const MapGrid& grid, std::ptrdiff_t first_u, std::size_t nu,
-              std::ptrdiff_t first_v, std::size_t nv)
-      : box_(box), grid_(grid) {
+              std::ptrdiff_t first_v, std::size_t nv, std::size_t fields)
+      : box_(box), grid_(grid), fields_(fields) {
     map_.nu = nu;
     map_.nv = nv;
     map_.pixel = grid.pixel;
     map_.first_u = first_u;
     map_.first_v = first_v;
     map_.weight.assign(nu * nv, 0.0);
-    sum_wv_.assign(nu * nv, 0.0);
+    sum_wv_.assign(fields * nu * nv, 0.0);
   }
 
-  void add(double u, double v, double weight, double value) {
+  // values[f]: the particle's value in field f.
+  void add(double u, double v, double weight, std::span<const double> values) {
     hits(u, map_.first_u, map_.nu, hu_);
     hits(v, map_.first_v, map_.nv, hv_);
     const double w = grid_.gaussian_width;
@@ -129,17 +148,22 @@ class Accumulator {
           g = norm * std::exp(-r2 / (2 * w * w));
         }
         const std::size_t k = b.index * map_.nu + a.index;
-        map_.weight[k] += weight * g;
-        sum_wv_[k] += weight * g * value;
+        const double wg = weight * g;
+        map_.weight[k] += wg;
+        double* sums = &sum_wv_[k * fields_];
+        for (std::size_t f = 0; f < fields_; ++f) sums[f] += wg * values[f];
       }
   }
 
-  StressMap finish() && {
-    map_.value.resize(map_.weight.size());
-    for (std::size_t k = 0; k < map_.weight.size(); ++k)
-      map_.value[k] =
-          map_.weight[k] > 0 ? sum_wv_[k] / map_.weight[k] : std::numeric_limits<double>::quiet_NaN();
-    return std::move(map_);
+  std::vector<StressMap> finish() && {
+    std::vector<StressMap> maps(fields_, map_);
+    for (std::size_t f = 0; f < fields_; ++f) {
+      StressMap& m = maps[f];
+      m.value.resize(m.weight.size());
+      for (std::size_t k = 0; k < m.weight.size(); ++k)
+        m.value[k] = m.weight[k] > 0 ? sum_wv_[k * fields_ + f] / m.weight[k] : std::numeric_limits<double>::quiet_NaN();
+    }
+    return maps;
   }
 
  private:
@@ -164,21 +188,22 @@ class Accumulator {
 
   PeriodicBox box_;
   MapGrid grid_;
-  StressMap map_;
-  std::vector<double> sum_wv_;
-  std::vector<Hit> hu_, hv_;  // scratch, reused across particles
+  std::size_t fields_;
+  StressMap map_;               // the grid and the summed weights, shared by the fields
+  std::vector<double> sum_wv_;  // per pixel k, per field f: [k * fields + f]
+  std::vector<Hit> hu_, hv_;    // scratch, reused across particles
 };
 
-Accumulator face_accumulator(const StressSample& s, const MapGrid& grid) {
+Accumulator face_accumulator(const StressSample& s, const MapGrid& grid, std::size_t fields) {
   const std::ptrdiff_t K = half_count(grid.pixel, s.box.L);
   const auto n = static_cast<std::size_t>(2 * K + 1);
-  return Accumulator(s.box, grid, -K, n, -K, n);
+  return Accumulator(s.box, grid, -K, n, -K, n, fields);
 }
 
-Accumulator side_accumulator(const StressSample& s, const MapGrid& grid) {
+Accumulator side_accumulator(const StressSample& s, const MapGrid& grid, std::size_t fields) {
   const std::ptrdiff_t K = half_count(grid.pixel, s.box.L);
   return Accumulator(s.box, grid, -K, static_cast<std::size_t>(2 * K + 1), 0,
-                     static_cast<std::size_t>(K + 1));
+                     static_cast<std::size_t>(K + 1), fields);
 }
 
 // Calls visit(i, q, offset) for every particle of the face slab |s r_n - h| < slab/2, in
@@ -208,19 +233,32 @@ void for_side_slab(const StressSample& s, Face face, SideAxis horizontal, double
   }
 }
 
-// The face's slab particles binned, values times `sign` (1.0 leaves their bits).
-void add_face(const StressSample& s, Face face, double depth, const MapGrid& grid, Accumulator& acc,
-              double sign = 1.0) {
-  for_face_slab(s, face, depth, grid.slab,
-                [&](std::size_t, const FramePoint& q, double) { acc.add(q.u, q.v, q.weight, sign * q.sigma); });
+// Each field's sigma^{nn} of particle i times `sign` (1.0 leaves their bits) into `values`.
+void field_values(StressFields fields, std::size_t i, std::size_t n, double sign, std::vector<double>& values) {
+  for (std::size_t f = 0; f < fields.size(); ++f) values[f] = sign * fields[f][i][n];
 }
 
-void add_side(const StressSample& s, Face face, SideAxis horizontal, const MapGrid& grid, Accumulator& acc,
-              double sign = 1.0) {
-  for_side_slab(s, face, horizontal, grid.slab, [&](std::size_t, const FramePoint& q, double along, double) {
-    acc.add(along, q.depth, q.weight, sign * q.sigma);
+// The face's slab particles binned, values times `sign`.
+void add_face(const StressSample& s, StressFields fields, Face face, double depth, const MapGrid& grid,
+              Accumulator& acc, double sign = 1.0) {
+  std::vector<double> values(fields.size());
+  for_face_slab(s, face, depth, grid.slab, [&](std::size_t i, const FramePoint& q, double) {
+    field_values(fields, i, face_axis(face), sign, values);
+    acc.add(q.u, q.v, q.weight, values);
   });
 }
+
+void add_side(const StressSample& s, StressFields fields, Face face, SideAxis horizontal, const MapGrid& grid,
+              Accumulator& acc, double sign = 1.0) {
+  std::vector<double> values(fields.size());
+  for_side_slab(s, face, horizontal, grid.slab, [&](std::size_t i, const FramePoint& q, double along, double) {
+    field_values(fields, i, face_axis(face), sign, values);
+    acc.add(along, q.depth, q.weight, values);
+  });
+}
+
+// The sample's own stress as the one field of a single-field call.
+std::array<std::span<const SymTensor>, 1> own_field(const StressSample& s) { return {std::span<const SymTensor>(s.stress)}; }
 
 }  // namespace
 
@@ -237,31 +275,51 @@ std::vector<double> volume_weights(const std::vector<double>& diameters) {
 }
 
 StressMap face_map(const StressSample& sample, Face face, double depth, const MapGrid& grid) {
-  require_sample(sample);
-  require_grid(grid, sample.box.L);
-  require_depth(depth, sample.box.L);
-  Accumulator acc = face_accumulator(sample, grid);
-  add_face(sample, face, depth, grid, acc);
+  return std::move(face_maps(sample, own_field(sample), face, depth, grid).front());
+}
+
+std::vector<StressMap> face_maps(const StressSample& geometry, StressFields fields, Face face, double depth,
+                                 const MapGrid& grid) {
+  require_sample(geometry, fields);
+  require_grid(grid, geometry.box.L);
+  require_depth(depth, geometry.box.L);
+  Accumulator acc = face_accumulator(geometry, grid, fields.size());
+  add_face(geometry, fields, face, depth, grid, acc);
   return std::move(acc).finish();
 }
 
 std::vector<SlabParticle> face_slab(const StressSample& sample, Face face, double depth, double slab) {
-  require_sample(sample);
+  require_sample(sample, own_field(sample));
   require_depth(depth, sample.box.L);
   require_slab(slab, sample.box.L);
   std::vector<SlabParticle> out;
+  const std::size_t n = face_axis(face);
   for_face_slab(sample, face, depth, slab, [&](std::size_t i, const FramePoint& q, double offset) {
-    out.push_back({i, q.u, q.v, offset, q.weight, q.sigma});
+    out.push_back({i, q.u, q.v, offset, q.weight, sample.stress[i][n]});
   });
   return out;
 }
 
+std::vector<SlabParticle> face_slab_positions(const StressSample& geometry, Face face, double depth, double slab) {
+  require_geometry(geometry);
+  require_depth(depth, geometry.box.L);
+  require_slab(slab, geometry.box.L);
+  std::vector<SlabParticle> out;
+  for_face_slab(geometry, face, depth, slab, [&](std::size_t i, const FramePoint& q, double offset) {
+    out.push_back({i, q.u, q.v, offset, q.weight, std::numeric_limits<double>::quiet_NaN()});
+  });
+  return out;
+}
+
+void check_fields(const StressSample& geometry, StressFields fields) { require_sample(geometry, fields); }
+
 std::vector<SlabParticle> side_slab(const StressSample& sample, Face face, SideAxis horizontal, double slab) {
-  require_sample(sample);
+  require_sample(sample, own_field(sample));
   require_slab(slab, sample.box.L);
   std::vector<SlabParticle> out;
+  const std::size_t n = face_axis(face);
   for_side_slab(sample, face, horizontal, slab, [&](std::size_t i, const FramePoint& q, double along, double across) {
-    out.push_back({i, along, q.depth, across, q.weight, q.sigma});
+    out.push_back({i, along, q.depth, across, q.weight, sample.stress[i][n]});
   });
   return out;
 }
@@ -272,20 +330,26 @@ StressMap six_face_mean(const StressSample& sample, double depth, const MapGrid&
 
 StressMap pooled_face_map(const StressSample& sample, std::span<const SignedFace> faces, double depth,
                           const MapGrid& grid) {
-  require_sample(sample);
-  require_grid(grid, sample.box.L);
-  require_depth(depth, sample.box.L);
-  Accumulator acc = face_accumulator(sample, grid);
-  for (const SignedFace& f : faces) add_face(sample, f.face, depth, grid, acc, f.sign);
+  return std::move(pooled_face_maps(sample, own_field(sample), faces, depth, grid).front());
+}
+
+std::vector<StressMap> pooled_face_maps(const StressSample& geometry, StressFields fields,
+                                        std::span<const SignedFace> faces, double depth, const MapGrid& grid) {
+  require_sample(geometry, fields);
+  require_grid(grid, geometry.box.L);
+  require_depth(depth, geometry.box.L);
+  Accumulator acc = face_accumulator(geometry, grid, fields.size());
+  for (const SignedFace& f : faces) add_face(geometry, fields, f.face, depth, grid, acc, f.sign);
   return std::move(acc).finish();
 }
 
 StressMap side_view(const StressSample& sample, Face face, SideAxis horizontal, const MapGrid& grid) {
-  require_sample(sample);
+  const auto fields = own_field(sample);
+  require_sample(sample, fields);
   require_grid(grid, sample.box.L);
-  Accumulator acc = side_accumulator(sample, grid);
-  add_side(sample, face, horizontal, grid, acc);
-  return std::move(acc).finish();
+  Accumulator acc = side_accumulator(sample, grid, 1);
+  add_side(sample, fields, face, horizontal, grid, acc);
+  return std::move(std::move(acc).finish().front());
 }
 
 StressMap side_view(const StressSample& sample, const MapGrid& grid) {
@@ -293,11 +357,17 @@ StressMap side_view(const StressSample& sample, const MapGrid& grid) {
 }
 
 StressMap pooled_side_view(const StressSample& sample, std::span<const SignedFace> faces, const MapGrid& grid) {
-  require_sample(sample);
-  require_grid(grid, sample.box.L);
-  Accumulator acc = side_accumulator(sample, grid);
+  return std::move(pooled_side_views(sample, own_field(sample), faces, grid).front());
+}
+
+std::vector<StressMap> pooled_side_views(const StressSample& geometry, StressFields fields,
+                                         std::span<const SignedFace> faces, const MapGrid& grid) {
+  require_sample(geometry, fields);
+  require_grid(grid, geometry.box.L);
+  Accumulator acc = side_accumulator(geometry, grid, fields.size());
   for (const SignedFace& f : faces)
-    for (SideAxis horizontal : {SideAxis::u, SideAxis::v}) add_side(sample, f.face, horizontal, grid, acc, f.sign);
+    for (SideAxis horizontal : {SideAxis::u, SideAxis::v})
+      add_side(geometry, fields, f.face, horizontal, grid, acc, f.sign);
   return std::move(acc).finish();
 }
 

@@ -18,8 +18,13 @@
 // sides. Plain binning puts a particle in the pixel whose cell [c - p/2, c + p/2) holds it;
 // the Gaussian option spreads its weight over nearby pixels. Empty pixels are NaN.
 //
-// The code is serial with a fixed particle order, hence deterministic; a map touches each
-// particle once per face, far below the cost of producing the stress field.
+// Several fields on the same particles (the runs of one response share their packing's
+// positions) are mapped in one call (StressFields): the slab selection and the kernel weight of
+// each (particle, pixel) are computed once and every field's sums are added in the order a
+// single-field call adds them, so each field's map has exactly the bits of the single-field
+// function on a sample holding that field.
+//
+// The code is serial with a fixed particle order, hence deterministic.
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -38,6 +43,11 @@ struct StressSample {
   std::vector<SymTensor> stress;  // N, per-particle stress (change), k/d
   Vec3 source;                    // source position x_s
 };
+
+// Several per-particle fields on one sample's particles, each N tensors (k/d). The multi-field
+// functions take the box, positions, weights and source from a sample and ignore its own
+// stress (which may be empty); they return one result per field, in this order.
+using StressFields = std::span<const std::span<const SymTensor>>;
 
 // pi d_i^3 / 6 for each diameter: the volume weighting of docs/protocol.md.
 std::vector<double> volume_weights(const std::vector<double>& diameters);
@@ -103,6 +113,12 @@ StressMap six_face_mean(const StressSample& sample, double depth, const MapGrid&
 StressMap pooled_face_map(const StressSample& sample, std::span<const SignedFace> faces, double depth,
                           const MapGrid& grid);
 
+// The same for several fields: result f is the single-field map of fields[f].
+std::vector<StressMap> face_maps(const StressSample& geometry, StressFields fields, Face face, double depth,
+                                 const MapGrid& grid);
+std::vector<StressMap> pooled_face_maps(const StressSample& geometry, StressFields fields,
+                                        std::span<const SignedFace> faces, double depth, const MapGrid& grid);
+
 // The horizontal axis of a side view: the face's u or v.
 enum class SideAxis { u, v };
 
@@ -118,6 +134,12 @@ struct SlabParticle {
 };
 // The particles face_map bins for the same face, depth and slab, in index order.
 std::vector<SlabParticle> face_slab(const StressSample& sample, Face face, double depth, double slab);
+// face_slab's selection for several fields (StressFields): the sample's own stress is not
+// read (sigma is NaN), the caller takes each field's value by index.
+std::vector<SlabParticle> face_slab_positions(const StressSample& geometry, Face face, double depth, double slab);
+// Throws std::invalid_argument naming the problem unless the sample's box, positions, weights
+// and source are valid and every field holds one finite tensor per particle.
+void check_fields(const StressSample& geometry, StressFields fields);
 // The particles side_view bins for the same face, axis and slab, in index order, with
 // u = the horizontal coordinate and v = the depth s r_n.
 std::vector<SlabParticle> side_slab(const StressSample& sample, Face face, SideAxis horizontal, double slab);
@@ -133,6 +155,9 @@ StressMap side_view(const StressSample& sample, Face face, SideAxis horizontal, 
 StressMap side_view(const StressSample& sample, const MapGrid& grid);
 // The side views of the given faces (both horizontal axes of each) pooled with their signs.
 StressMap pooled_side_view(const StressSample& sample, std::span<const SignedFace> faces, const MapGrid& grid);
+// The same for several fields: result f is pooled_side_view of fields[f].
+std::vector<StressMap> pooled_side_views(const StressSample& geometry, StressFields fields,
+                                         std::span<const SignedFace> faces, const MapGrid& grid);
 
 
 }  // namespace gp

@@ -1,11 +1,14 @@
 #include "stages/response_stage.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <span>
 #include <sstream>
 #include <stdexcept>
 
+#include "kernels/core/parallel.hpp"
 #include "kernels/response/linear_response.hpp"
 
 namespace gp {
@@ -50,33 +53,80 @@ PlaneForces scaled(PlaneForces t, double s) {
   return t;
 }
 
-WidthProfiles true_profiles(const StressSample& sample, const ResponseSpec& spec, std::span<const SignedFace> faces,
-                            double h, double slab, double width, double force) {
+// The true-position profiles of every field at one coarse-graining width, rescaled with each
+// run's force.
+std::vector<WidthProfiles> true_profiles(const StressSample& geometry, StressFields fields,
+                                         const std::vector<ResponseRun>& runs, const ResponseSpec& spec,
+                                         std::span<const SignedFace> faces, double h, double slab, double width) {
   const ProfileSpec ps{h, slab, spec.strip, width};
-  WidthProfiles out{width, coarse_grained_cut(sample, ps, faces), coarse_grained_radial(sample, ps, faces)};
-  rescale(out.cut, h, force);
-  rescale(out.radial, h, force);
+  std::vector<Profile1D> cuts = coarse_grained_cuts(geometry, fields, ps, faces);
+  std::vector<Profile1D> radials = coarse_grained_radials(geometry, fields, ps, faces);
+  std::vector<WidthProfiles> out;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    out.push_back({width, std::move(cuts[r]), std::move(radials[r])});
+    rescale(out.back().cut, h, runs[r].force);
+    rescale(out.back().radial, h, runs[r].force);
+  }
   return out;
 }
 
-void map_run(ResponseRun& run, const Packing& p, const ResponseResult& result, const ResponseSpec& spec) {
-  const StressSample sample{p.box, p.positions, volume_weights(p.diameters), run.stress, result.origin};
-  const double slab = result.slab;
-  const MapGrid grid{spec.pixel, slab, spec.gaussian_width};
-  const std::vector<SignedFace> faces = map_faces(result.source_kind, result.axis);
-  for (double h : spec.depths) {
-    DepthMaps d;
-    d.depth = h;
-    for (std::size_t f = 0; f < 6; ++f) d.faces[f] = face_map(sample, all_faces[f], h, grid);
-    d.mean = pooled_face_map(sample, faces, h, grid);
-    WidthProfiles headline = true_profiles(sample, spec, faces, h, slab, spec.profile_width, run.force);
-    d.cut = std::move(headline.cut);
-    d.radial = std::move(headline.radial);
-    for (double w : spec.coarse_graining) d.widths.push_back(true_profiles(sample, spec, faces, h, slab, w, run.force));
-    d.background = slab_background(sample, h, slab, faces);
-    run.depths.push_back(std::move(d));
+// The maps, profiles and backgrounds of every run at depth h. The runs share the packing's
+// positions (the maps are drawn at the relaxed positions for both methods), so each map and
+// profile is made for all runs at once; a width listed twice (the headline profile_width is
+// usually one of coarse_graining) is computed once.
+void map_depth(std::vector<ResponseRun>& runs, std::size_t k, const StressSample& geometry, StressFields fields,
+               const ResponseSpec& spec, std::span<const SignedFace> faces, const MapGrid& grid, double h) {
+  for (ResponseRun& run : runs) run.depths[k].depth = h;
+  for (std::size_t f = 0; f < 6; ++f) {
+    std::vector<StressMap> maps = face_maps(geometry, fields, all_faces[f], h, grid);
+    for (std::size_t r = 0; r < runs.size(); ++r) runs[r].depths[k].faces[f] = std::move(maps[r]);
   }
-  run.side = pooled_side_view(sample, faces, grid);
+  std::vector<StressMap> pooled = pooled_face_maps(geometry, fields, faces, h, grid);
+  for (std::size_t r = 0; r < runs.size(); ++r) runs[r].depths[k].mean = std::move(pooled[r]);
+  std::vector<double> widths{spec.profile_width};
+  for (double w : spec.coarse_graining)
+    if (std::find(widths.begin(), widths.end(), w) == widths.end()) widths.push_back(w);
+  std::vector<std::vector<WidthProfiles>> at_width;  // [width][run]
+  for (double w : widths) at_width.push_back(true_profiles(geometry, fields, runs, spec, faces, h, grid.slab, w));
+  const auto width_index = [&](double w) {
+    return static_cast<std::size_t>(std::find(widths.begin(), widths.end(), w) - widths.begin());
+  };
+  const std::vector<double> backgrounds = slab_backgrounds(geometry, fields, h, grid.slab, faces);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    DepthMaps& d = runs[r].depths[k];
+    d.cut = at_width[0][r].cut;
+    d.radial = at_width[0][r].radial;
+    for (double w : spec.coarse_graining) d.widths.push_back(at_width[width_index(w)][r]);
+    d.background = backgrounds[r];
+  }
+}
+
+// Every run's maps, profiles, backgrounds and side view, the depths and the side view in
+// parallel: each writes only its own slots, so the bits do not depend on the thread count, and
+// a failure is rethrown in depth order, so the message does not either.
+void map_runs(std::vector<ResponseRun>& runs, const Packing& p, const ResponseResult& result, const ResponseSpec& spec) {
+  if (runs.empty()) return;
+  const StressSample geometry{p.box, p.positions, volume_weights(p.diameters), {}, result.origin};
+  std::vector<std::span<const SymTensor>> fields;
+  for (const ResponseRun& run : runs) fields.push_back(run.stress);
+  const MapGrid grid{spec.pixel, result.slab, spec.gaussian_width};
+  const std::vector<SignedFace> faces = map_faces(result.source_kind, result.axis);
+  for (ResponseRun& run : runs) run.depths.assign(spec.depths.size(), DepthMaps{});
+  std::vector<std::exception_ptr> failed(spec.depths.size() + 1);
+  for_each_block(failed.size(), [&](std::size_t k) {
+    try {
+      if (k < spec.depths.size()) {
+        map_depth(runs, k, geometry, fields, spec, faces, grid, spec.depths[k]);
+      } else {
+        std::vector<StressMap> side = pooled_side_views(geometry, fields, faces, grid);
+        for (std::size_t r = 0; r < runs.size(); ++r) runs[r].side = std::move(side[r]);
+      }
+    } catch (...) {
+      failed[k] = std::current_exception();
+    }
+  });
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
 }
 
 // sqrt(sum (a - b)^2 / sum b^2) over the points both profiles sample.
@@ -195,7 +245,7 @@ ResponseResult perturb_packing(const RelaxedPacking& rp, const ResponseSpec& spe
 }
 
 void map_response(ResponseResult& result, const RelaxedPacking& rp, const ResponseSpec& spec) {
-  for (ResponseRun& run : result.runs) map_run(run, rp.packing, result, spec);
+  map_runs(result.runs, rp.packing, result, spec);
   compare_methods(result);
 }
 

@@ -10,6 +10,7 @@ greenpack_add_test(test_kernels
   test_contacts.cpp
   test_stress_maps.cpp
   test_profiles.cpp
+  test_stress_fields.cpp
   test_plane_sum_rule.cpp
   test_response.cpp
   test_sources.cpp

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
+#include <cstring>
 #include <filesystem>
 #include <numbers>
 
@@ -94,6 +96,69 @@ TEST(ResponseStage, SharedStateGivesTheBitsOfSeparateCalls) {
     for (std::size_t i = 0; i < p.size(); ++i) ASSERT_EQ(nonlinear.stress[i], nl.stress_change[i]) << i;
     EXPECT_EQ(nonlinear.contacts_broken, nl.changes.broken);
     EXPECT_EQ(nonlinear.contacts_made, nl.changes.made);
+  }
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// The stress stage maps all runs of a packing in one pass (and the depths in parallel), with a
+// width listed twice computed once; every run's maps, profiles, backgrounds and side view must
+// have the bits of the single-field kernels on that run's stress alone, on any thread count.
+TEST(ResponseStage, MapsOfAllRunsAtOnceAreEachRunsOwn) {
+  ResponseSpec spec = small_spec();
+  spec.profile_width = 0.75;
+  spec.coarse_graining = {1.0, 0.75, 0.5};  // the headline width again, not first
+  const ResponseResult perturbed = perturb_packing(small_c(), spec, "test");
+  std::vector<ResponseResult> mapped;
+  for (int threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    mapped.push_back(perturbed);
+    map_response(mapped.back(), small_c(), spec);
+  }
+  const Packing& p = small_c().packing;
+  const MapGrid grid{spec.pixel, perturbed.slab, spec.gaussian_width};
+  const std::vector<SignedFace> faces = map_faces(perturbed.source_kind, perturbed.axis);
+  ASSERT_EQ(perturbed.runs.size(), 6u);
+  for (std::size_t r = 0; r < perturbed.runs.size(); ++r) {
+    const ResponseRun& run = mapped[0].runs[r];
+    const StressSample s{p.box, p.positions, volume_weights(p.diameters), run.stress, perturbed.origin};
+    const auto cut_at = [&](double h, double w) {
+      Profile1D c = coarse_grained_cut(s, {h, perturbed.slab, spec.strip, w}, faces);
+      rescale(c, h, run.force);
+      return c;
+    };
+    const auto radial_at = [&](double h, double w) {
+      Profile1D c = coarse_grained_radial(s, {h, perturbed.slab, spec.strip, w}, faces);
+      rescale(c, h, run.force);
+      return c;
+    };
+    ASSERT_EQ(run.depths.size(), spec.depths.size());
+    for (std::size_t k = 0; k < spec.depths.size(); ++k) {
+      const double h = spec.depths[k];
+      const DepthMaps& d = run.depths[k];
+      const std::string what = "run " + std::to_string(r) + " depth " + std::to_string(k);
+      EXPECT_EQ(d.depth, h);
+      for (std::size_t f = 0; f < 6; ++f)
+        EXPECT_TRUE(same_bits(d.faces[f].value, face_map(s, all_faces[f], h, grid).value)) << what << " face " << f;
+      EXPECT_TRUE(same_bits(d.mean.value, pooled_face_map(s, faces, h, grid).value)) << what << " mean";
+      EXPECT_TRUE(same_bits(d.cut.value, cut_at(h, spec.profile_width).value)) << what << " cut";
+      EXPECT_TRUE(same_bits(d.radial.value, radial_at(h, spec.profile_width).value)) << what << " radial";
+      ASSERT_EQ(d.widths.size(), spec.coarse_graining.size());
+      for (std::size_t w = 0; w < d.widths.size(); ++w) {
+        EXPECT_EQ(d.widths[w].width, spec.coarse_graining[w]);
+        EXPECT_TRUE(same_bits(d.widths[w].cut.value, cut_at(h, spec.coarse_graining[w]).value)) << what << " w " << w;
+        EXPECT_TRUE(same_bits(d.widths[w].radial.value, radial_at(h, spec.coarse_graining[w]).value)) << what << " w " << w;
+      }
+      EXPECT_EQ(d.background, slab_background(s, h, perturbed.slab, faces)) << what;
+      const DepthMaps& two = mapped[1].runs[r].depths[k];
+      EXPECT_TRUE(same_bits(d.mean.value, two.mean.value)) << what << ": 1 and 2 threads";
+      EXPECT_TRUE(same_bits(d.widths[2].radial.value, two.widths[2].radial.value)) << what << ": 1 and 2 threads";
+    }
+    EXPECT_TRUE(same_bits(run.side.value, pooled_side_view(s, faces, grid).value)) << "run " << r << " side";
+    EXPECT_TRUE(same_bits(run.side.value, mapped[1].runs[r].side.value)) << "run " << r << " side, 2 threads";
+    EXPECT_EQ(run.linear_difference, mapped[1].runs[r].linear_difference);
   }
 }
 
