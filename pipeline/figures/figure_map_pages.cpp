@@ -46,11 +46,10 @@ render::MapPanel face_panel(const FigureInput& in, const ConfigSummary& c, const
     p.y_min = p.pixels->y_min;
     p.y_max = p.pixels->y_max;
   } else {
-    const std::vector<ParticleSample>& s = in.particles.get(c, r.method, r.delta_d);
-    const double half = s.front().sample.box.L / 2;
-    p.cells = particle_cells(face_discs(s, d.depth, half).discs);
-    p.x_min = p.y_min = -half;
-    p.x_max = p.y_max = half;
+    const PanelCells& panel = in.particles.face_cells(c, r.method, r.delta_d, d.depth);
+    p.cells = panel.cells;
+    p.x_min = p.y_min = -panel.half;
+    p.x_max = p.y_max = panel.half;
   }
   return p;
 }
@@ -66,13 +65,12 @@ render::MapPanel side_panel(const FigureInput& in, const ConfigSummary& c, const
     p.y_min = 0.0;  // row 0 reaches half a pixel above the source: not a depth
     p.y_max = p.pixels->y_max;
   } else {
-    const std::vector<ParticleSample>& s = in.particles.get(c, r.method, r.delta_d);
-    const double half = s.front().sample.box.L / 2;
-    p.cells = particle_cells(side_discs(s, half, half).discs);
-    p.x_min = -half;
-    p.x_max = half;
+    const PanelCells& panel = in.particles.side_cells(c, r.method, r.delta_d);
+    p.cells = panel.cells;
+    p.x_min = -panel.half;
+    p.x_max = panel.half;
     p.y_min = 0.0;
-    p.y_max = half;
+    p.y_max = panel.half;
   }
   return p;
 }

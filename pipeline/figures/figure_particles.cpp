@@ -188,20 +188,30 @@ const std::vector<ParticleSample>& ParticleData::get(const ConfigSummary& c, con
     }
   if (c.response_files.empty() || c.packing_files.size() != c.response_files.size())
     throw NothingToDraw(c.name + ": the results list no response file for each packing (a per-particle map needs both)");
+  if (packings_of_ != c.name) {
+    packings_of_.clear();  // until every packing of c is read
+    packings_.clear();
+    for (const std::string& file : c.packing_files) {
+      packings_.push_back(io::read_packing_file(run_dir_ / file, {.require_equilibrium = false}).packing);
+      ++files_read_;
+    }
+    packings_of_ = c.name;
+  }
   std::vector<ParticleSample> samples;
   for (std::size_t k = 0; k < c.response_files.size(); ++k) {
-    const RelaxedPacking rp = io::read_packing_file(run_dir_ / c.packing_files[k], {.require_equilibrium = false});
+    const Packing& packing = packings_[k];
     const io::ResponseParticles rs = io::read_response_particles(run_dir_ / c.response_files[k], method, delta_d);
-    if (rs.stress.size() != rp.packing.size() || rs.source >= rp.packing.size())
+    ++files_read_;
+    if (rs.stress.size() != packing.size() || rs.source >= packing.size())
       throw io::FileError(c.response_files[k] + ": " + std::to_string(rs.stress.size()) + " particles, but " +
-                          c.packing_files[k] + " has " + std::to_string(rp.packing.size()));
+                          c.packing_files[k] + " has " + std::to_string(packing.size()));
     ParticleSample p;
-    p.sample.box = rp.packing.box;
-    p.sample.positions = rp.packing.positions;
-    p.sample.weights = volume_weights(rp.packing.diameters);
+    p.sample.box = packing.box;
+    p.sample.positions = packing.positions;
+    p.sample.weights = volume_weights(packing.diameters);
     p.sample.stress = rs.stress;
-    p.sample.source = load3(rp.packing.positions, rs.source);
-    p.diameters = rp.packing.diameters;
+    p.sample.source = load3(packing.positions, rs.source);
+    p.diameters = packing.diameters;
     p.slab = rs.slab;
     p.force = rs.force;
     samples.push_back(std::move(p));
@@ -209,6 +219,22 @@ const std::vector<ParticleSample>& ParticleData::get(const ConfigSummary& c, con
   recent_.emplace_front(key, std::move(samples));
   if (recent_.size() > kKept) recent_.pop_back();
   return recent_.front().second;
+}
+
+const PanelCells& ParticleData::face_cells(const ConfigSummary& c, const std::string& method, double delta_d, double h) {
+  const PanelKey key{c.name, method, delta_d, false, h};
+  if (const auto it = panels_.find(key); it != panels_.end()) return it->second;
+  const std::vector<ParticleSample>& s = get(c, method, delta_d);
+  const double half = s.front().sample.box.L / 2;
+  return panels_[key] = {particle_cells(face_discs(s, h, half).discs), half};
+}
+
+const PanelCells& ParticleData::side_cells(const ConfigSummary& c, const std::string& method, double delta_d) {
+  const PanelKey key{c.name, method, delta_d, true, 0.0};
+  if (const auto it = panels_.find(key); it != panels_.end()) return it->second;
+  const std::vector<ParticleSample>& s = get(c, method, delta_d);
+  const double half = s.front().sample.box.L / 2;
+  return panels_[key] = {particle_cells(side_discs(s, half, half).discs), half};
 }
 
 SlabDiscs face_discs(const std::vector<ParticleSample>& samples, double h, double half_width) {

@@ -17,11 +17,13 @@
 #include <cstddef>
 #include <filesystem>
 #include <list>
+#include <map>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "figures/figure_common.hpp"
+#include "kernels/core/packing.hpp"
 #include "kernels/stress/stress_maps.hpp"
 #include "render/map_plot.hpp"
 
@@ -34,18 +36,41 @@ struct ParticleSample {
   double force = 0;  // F of the run
 };
 
+// A per-particle panel's content: the cells of its slabs (particle_cells below) over the
+// window [-half, half] (face maps: both axes; side views: along, with depths [0, half]).
+struct PanelCells {
+  std::vector<render::Cell> cells;
+  double half = 0;  // L/2, d
+};
+
 class ParticleData {
  public:
   explicit ParticleData(std::filesystem::path run_dir) : run_dir_(std::move(run_dir)) {}
   // Every realisation of the configuration with its run (method, delta_d), in the results'
   // order. NothingToDraw when the results list no response file; io::FileError when a file is
-  // gone, does not hold the run or does not match its packing.
+  // gone, does not hold the run or does not match its packing. The packings of the last
+  // configuration read are kept for its other runs.
   const std::vector<ParticleSample>& get(const ConfigSummary& config, const std::string& method, double delta_d);
+
+  // The cells of the face slabs at depth h (particle_cells of face_discs, window L/2) and of
+  // the side slabs (side_discs), made once per render and kept: the per-configuration map
+  // pages, the pages across configurations, the side family and Figs. 2 and 6 show the same
+  // panels. Throws as get.
+  const PanelCells& face_cells(const ConfigSummary& config, const std::string& method, double delta_d, double h);
+  const PanelCells& side_cells(const ConfigSummary& config, const std::string& method, double delta_d);
+  // How many packing and response files this has read.
+  std::size_t files_read() const { return files_read_; }
 
  private:
   using Key = std::tuple<std::string, std::string, double>;
+  // (configuration, method, delta_d, side view?, depth; 0 for the side view)
+  using PanelKey = std::tuple<std::string, std::string, double, bool, double>;
   std::filesystem::path run_dir_;
   std::list<std::pair<Key, std::vector<ParticleSample>>> recent_;  // the last few, newest first
+  std::string packings_of_;                                         // the configuration of packings_
+  std::vector<Packing> packings_;                                   // its realisations' packings
+  std::map<PanelKey, PanelCells> panels_;
+  std::size_t files_read_ = 0;
 };
 
 struct SlabDiscs {

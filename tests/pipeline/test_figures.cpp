@@ -420,9 +420,10 @@ struct RealRun {
   ResponseResult response;
 };
 
-// A 4-cell FCC crystal with two vacancies, its linear response at delta_d = 1e-4 on disk, and
-// the synthetic results pointing at the files, with one depth of 2.0.
-RealRun real_run(const std::string& name) {
+// A 4-cell FCC crystal with two vacancies, its linear response at delta_d = 1e-4 (or the
+// given ones) on disk, and the synthetic results pointing at the files, one response per
+// delta_d with one depth of 2.0.
+RealRun real_run(const std::string& name, const std::vector<double>& delta_d = {1e-4}) {
   RealRun run;
   run.dir = out_dir(name);
   PackingSpec spec;
@@ -431,7 +432,7 @@ RealRun real_run(const std::string& name) {
   run.packing = make_relaxed_packing(spec, "test");
   ResponseSpec rs;
   rs.methods = {ResponseMethod::linear};
-  rs.delta_d = {1e-4};
+  rs.delta_d = delta_d;
   rs.depths = {2.0};
   run.response = compute_response(run.packing, rs, "test");
   io::write_packing_file(run.dir / "p0.h5", run.packing);
@@ -444,7 +445,47 @@ RealRun real_run(const std::string& name) {
   c.responses.resize(1);
   c.responses[0].depths.resize(1);
   c.responses[0].depths[0].depth = 2.0;
+  for (std::size_t k = 1; k < delta_d.size(); ++k) {
+    c.responses.push_back(c.responses[0]);
+    c.responses.back().delta_d = delta_d[k];
+    c.responses.back().force = delta_d[k] / 2;
+  }
+  c.responses[0].delta_d = delta_d[0];
   return run;
+}
+
+bool same_cells(const std::vector<render::Cell>& a, const std::vector<render::Cell>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].value != b[i].value) return false;
+  return true;
+}
+
+// A render makes each per-particle panel once (the per-configuration map pages, the pages
+// across configurations, the side family and Figs. 2 and 6 show the same panels) and reads a
+// configuration's packings once for all its runs; the kept panel is the one made afresh.
+TEST(Figures, ParticlePanelsAreMadeOnceAndPackingsReadOncePerConfiguration) {
+  const RealRun run = real_run("panels", {1e-4, 1e-3});
+  figures::FigureOptions o;
+  figures::detail::ParticleData particles(run.dir);
+  figures::detail::FeatureErrorCache errors(run.dir);
+  const FigureInput in{run.results, run.dir, o, particles, errors};
+  const ConfigSummary& c = run.results.configs[0];
+  const auto face = [&](std::size_t r) {
+    return figures::detail::face_panel(in, c, c.responses[r], c.responses[r].depths[0], figures::MapStyle::particles, "");
+  };
+  const render::MapPanel first = face(0);
+  EXPECT_EQ(particles.files_read(), 2u);  // p0.h5, r0.h5
+  EXPECT_TRUE(same_cells(face(0).cells, first.cells));
+  figures::detail::side_panel(in, c, c.responses[0], figures::MapStyle::particles, "");
+  EXPECT_EQ(particles.files_read(), 2u);
+  face(1);
+  EXPECT_EQ(particles.files_read(), 3u);  // r0.h5 again for delta_d = 1e-3, not p0.h5
+  // Made afresh from the files, as before the panels were kept.
+  figures::detail::ParticleData fresh(run.dir);
+  const auto& samples = fresh.get(c, "linear", 1e-4);
+  const double half = samples[0].sample.box.L / 2;
+  EXPECT_TRUE(same_cells(first.cells, figures::detail::particle_cells(figures::detail::face_discs(samples, 2.0, half).discs)));
 }
 
 TEST(Figures, ParticleMapsPoolTheFacesOfALatticeSiteBySite) {
