@@ -56,7 +56,7 @@ echo "# load after: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 # The objects of two HDF5 files that differ, but for timings and the runs' own cache paths.
 h5same() {
-  h5diff -r "$1" "$2" | awk '/^(attribute|dataset):/ {name = $0} /differences found/ && $1 != "0" &&
+  { h5diff -r "$1" "$2" || true; } | awk '/^(attribute|dataset):/ {name = $0} /differences found/ && $1 != "0" &&
     name !~ /seconds|cache_dir|packing_file|response_file/ {print "  " name; bad = 1} END {exit bad}'
 }
 same=yes
