@@ -18,6 +18,23 @@ constexpr double kBarHeight = 2.6;     // mm, the colour bar
 constexpr double kKeyWidth = 2.6;      // mm, the no-data square
 constexpr double kNoteLine = 1.25;     // a panel note's line, in text heights at the tick size
 
+// A panel note's lines ('\n' separates them; none for an empty note).
+std::vector<std::string> note_lines(const std::string& note) {
+  std::vector<std::string> lines;
+  for (std::size_t start = 0; start < note.size();) {
+    const std::size_t end = std::min(note.find('\n', start), note.size());
+    lines.push_back(note.substr(start, end - start));
+    start = end + 1;
+  }
+  return lines;
+}
+
+std::size_t note_lines_of_row(const std::vector<MapPanel>& row) {
+  std::size_t most = 0;
+  for (const MapPanel& p : row) most = std::max(most, note_lines(p.note).size());
+  return most;
+}
+
 void validate(const MapPanel& p) {
   (void)p.x.text();
   (void)p.y.text();
@@ -163,10 +180,10 @@ MapFigureLayout layout_map_figure(const MapFigure& fig, double page_width_mm, co
     y += label_h + 1.0;
   }
   for (const auto& row : fig.rows) {
-    bool titled = false, noted = false;
-    for (const MapPanel& p : row) titled |= !p.title.empty(), noted |= !p.note.empty();
+    bool titled = false;
+    for (const MapPanel& p : row) titled |= !p.title.empty();
     y += titled ? label_h + 1.2 : 0.6 * tick_h;
-    if (noted) y += kNoteLine * tick_h;
+    y += static_cast<double>(note_lines_of_row(row)) * kNoteLine * tick_h;
     const double w = (usable - kPanelGap * static_cast<double>(row.size() - 1)) / static_cast<double>(row.size());
     std::vector<Frame> frames;
     std::vector<Ticks> xt, yt;
@@ -222,11 +239,14 @@ void draw_map_figure(const Page& page, const MapFigure& fig, const MapFigureLayo
       draw_content(p, fig.scale);
       for (const auto& [mx, my] : p.marks) draw_marker(f, Marker::plus, false, kBlack, mx, my, 1.6);
       draw_frame(page, f, L.x_ticks[r][k], L.y_ticks[r][k], true, k == 0, L.fonts.tick_pt);
-      // The row's titles share one line, above the notes when the row has any.
-      bool noted = false;
-      for (const MapPanel& q : fig.rows[r]) noted |= !q.note.empty();
-      const double note_h = noted ? kNoteLine * text_height_mm(L.fonts.tick_pt) : 0.0;
-      if (!p.note.empty()) draw_top_title(p.note, 0.5 * text_height_mm(L.fonts.tick_pt) + 0.5, L.fonts.tick_pt);
+      // The row's titles share one line, above the notes (as many lines as the row's longest).
+      const double note_line_h = kNoteLine * text_height_mm(L.fonts.tick_pt);
+      const double note_h = static_cast<double>(note_lines_of_row(fig.rows[r])) * note_line_h;
+      const std::vector<std::string> lines = note_lines(p.note);
+      for (std::size_t i = 0; i < lines.size(); ++i)  // the last line nearest the panel
+        draw_top_title(lines[i], static_cast<double>(lines.size() - 1 - i) * note_line_h +
+                                     0.5 * text_height_mm(L.fonts.tick_pt) + 0.5,
+                       L.fonts.tick_pt);
       if (!p.title.empty())
         draw_top_title(p.title, note_h + 0.5 * text_height_mm(L.fonts.label_pt) + 0.6, L.fonts.label_pt);
       if (k == 0) draw_y_title(p.y.text(), L.y_title_left_mm, L.fonts.label_pt);

@@ -41,7 +41,7 @@ struct Cell {
 
 struct MapPanel {
   std::string title;  // above the panel (PLplot text)
-  std::string note;   // a second, smaller line between the title and the panel; may be empty
+  std::string note;   // smaller lines between the title and the panel, '\n' between lines; may be empty
   AxisLabel x, y;
   bool y_down = false;  // y_min at the top (a side view with depth downwards)
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // the window, d

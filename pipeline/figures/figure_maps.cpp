@@ -18,17 +18,18 @@ std::string response_text(const ConfigSummary& c, const ResponseSummary& r) {
 }
 
 // Under a panel: how many realisations its mean map holds when not all of them (those outside
-// the linear regime at this delta_d are left out of the means; when all are, the mean is over
-// every one and the verdicts are void). Empty when every realisation entered.
+// the linear regime at this delta_d are left out of the means: "5 of 20 linear"; when all are,
+// the mean is over every one and the verdicts are void: "all 20 nonlinear"). Empty when every
+// realisation entered. Short, to fit under a third of the page.
 std::string realisations_note(const ConfigSummary& c, const ResponseSummary& r) {
   const std::string all = std::to_string(c.realisations_ok);
-  if (r.nonlinear_regime) return "all " + all + " realisations nonlinear";
+  if (r.nonlinear_regime) return "all " + all + " nonlinear";
   if (r.realisations >= c.realisations_ok) return "";
-  return "mean of " + std::to_string(r.realisations) + " of " + all + " (" + std::to_string(r.realisations_nonlinear) +
-         " nonlinear)";
+  return std::to_string(r.realisations) + " of " + all + " linear";
 }
 
-std::string joined_note(const std::string& a, const std::string& b) { return a.empty() || b.empty() ? a + b : a + "; " + b; }
+// Notes on lines of their own (render/map_plot.hpp).
+std::string joined_note(const std::string& a, const std::string& b) { return a.empty() || b.empty() ? a + b : a + "\n" + b; }
 
 std::string style_text(MapStyle style) {
   return style == MapStyle::pixels ? "rendering=pixels (ensemble-mean six-face map)"

@@ -231,8 +231,7 @@ TEST(FiguresPaper, Fig6SaysHowManyRealisationsEachMeanHolds) {
   std::vector<std::string> notes;
   for (const auto& row : page.map->rows)
     for (const render::MapPanel& p : row) notes.push_back(p.note);
-  EXPECT_EQ(notes, (std::vector<std::string>{"", "in C11's place; mean of 1 of 20 (19 nonlinear)",
-                                             "all 20 realisations nonlinear"}));
+  EXPECT_EQ(notes, (std::vector<std::string>{"", "in C11's place\n1 of 20 linear", "all 20 nonlinear"}));
 }
 
 // A 4-cell crystal with two vacancies and its linear response at two delta_d, written twice as
