@@ -3,20 +3,24 @@
 #include <cstdio>
 
 #include "io/fnv1a_hash.hpp"
+#include "workflow/packing_protocol.hpp"
 #include "workflow/parameters.hpp"
 
 namespace gp {
 namespace {
 
 // "tag name=value name=value ...": every parameter of the stage in the parameter table's
-// order, so that a parameter keys its stage by being declared for it.
+// order, so that a parameter keys its stage by being declared for it; a packing's only those
+// its protocol reads (an FCC packing is not keyed by packing.particles, which it ignores).
 std::string key_text(const std::string& tag, Stage stage, const Workflow& w) {
   std::string text = tag;
-  for (const auto& [name, value] : stage_record(stage, w)) {
+  for (const ParameterSpec& p : parameters()) {
+    if (p.stage != stage) continue;
+    if (stage == Stage::packing && !key_applies_to_protocol(w.packing, p.name)) continue;
     text += ' ';
-    text += name;
+    text += p.attribute;
     text += '=';
-    text += canonical_text(value);
+    text += canonical_text(p.get(w));
   }
   return text;
 }

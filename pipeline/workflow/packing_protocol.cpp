@@ -15,6 +15,11 @@ constexpr std::string_view random_keys[] = {"packing.particles", "packing.disper
 
 }  // namespace
 
+bool key_applies_to_protocol(const PackingSpec& spec, std::string_view key) {
+  const auto& others = spec.random() ? fcc_keys : random_keys;
+  return std::find(std::begin(others), std::end(others), key) == std::end(others);
+}
+
 double protocol_box_side(const PackingSpec& spec, std::size_t removed) {
   if (spec.random()) return box_side_for(dispersity_diameters(spec.particles, parse_dispersity(spec.dispersity)), spec.phi);
   return box_side_for(spec.sites() - std::min(removed, spec.sites() - 1), spec.phi);

@@ -19,6 +19,11 @@ double protocol_box_side(const PackingSpec& spec, std::size_t removed);
 // The largest diameter of the packing before any inflation, d.
 double protocol_max_diameter(const PackingSpec& spec);
 
+// Whether the protocol of `spec` reads `key` (the parameter table's name): false for the keys
+// of the other protocol (packing.cells and packing.remove, or packing.particles and
+// packing.dispersity), which then do not key its packing either (run/stage_keys.hpp).
+bool key_applies_to_protocol(const PackingSpec& spec, std::string_view key);
+
 struct ProtocolProblem {
   std::string_view key;  // the parameter table's name, e.g. "packing.particles"
   std::string problem;   // e.g. "= 9 is odd: a bidisperse packing has equal numbers of both sizes"

@@ -17,6 +17,7 @@
 #include "run/stage_keys.hpp"
 #include "workflow/derived_sizes.hpp"
 #include "workflow/names.hpp"
+#include "workflow/packing_protocol.hpp"
 #include "workflow/parameters.hpp"
 #include "workflow/workflow.hpp"
 
@@ -144,9 +145,22 @@ TEST(Parameters, EveryWorkflowKeyIsReadIntoItsField) {
 }
 
 TEST(Parameters, EveryStageParameterKeysItsCacheAndIsRecorded) {
-  const Workflow plain = parse_workflow_text(base, "w.toml");
+  const Workflow fcc = parse_workflow_text(base, "w.toml");
+  const Workflow random = parse_workflow_text(random_base(), "w.toml");
   std::size_t keyed = 0;
   for (const ParameterSpec& p : parameters()) {
+    // A protocol's own keys key its packing; the other protocol's keys key nothing (an FCC
+    // packing ignores packing.particles).
+    const bool random_only = !key_applies_to_protocol(fcc.packing, p.name);
+    for (const Workflow* plain_of_other : {&fcc, &random}) {
+      if (key_applies_to_protocol(plain_of_other->packing, p.name)) continue;
+      Workflow w = *plain_of_other;
+      const auto other = other_values().find(std::string(p.name));
+      p.set(w, other != other_values().end() ? other->second.value : changed(p.get(w)));
+      EXPECT_EQ(key_of(Stage::packing, w).hash, key_of(Stage::packing, *plain_of_other).hash)
+          << p.name << " keys a packing of the protocol that ignores it";
+    }
+    const Workflow& plain = random_only ? random : fcc;
     Workflow w = plain;
     const auto other = other_values().find(std::string(p.name));
     p.set(w, other != other_values().end() ? other->second.value : changed(p.get(w)));
