@@ -8,6 +8,7 @@
 #include <string>
 
 #include "kernels/core/format.hpp"
+#include "kernels/stress/own_field.hpp"
 
 namespace gp {
 namespace {
@@ -79,9 +80,6 @@ class Smoother {
 void field_values(StressFields fields, const SlabParticle& q, Face face, double sign, std::vector<double>& values) {
   for (std::size_t f = 0; f < fields.size(); ++f) values[f] = sign * fields[f][q.index][face_axis(face)];
 }
-
-// The sample's own stress as the one field of a single-field call.
-std::array<std::span<const SymTensor>, 1> own_field(const StressSample& s) { return {std::span<const SymTensor>(s.stress)}; }
 
 std::array<double, 3> mean_normal(std::span<const SymTensor> stress) {
   if (stress.empty()) throw std::invalid_argument("mean_normal_stress: the sample holds no particle");

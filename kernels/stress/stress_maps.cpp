@@ -9,6 +9,7 @@
 #include <string>
 
 #include "kernels/core/format.hpp"
+#include "kernels/stress/own_field.hpp"
 
 namespace gp {
 namespace {
@@ -257,9 +258,6 @@ void add_side(const StressSample& s, StressFields fields, Face face, SideAxis ho
   });
 }
 
-// The sample's own stress as the one field of a single-field call.
-std::array<std::span<const SymTensor>, 1> own_field(const StressSample& s) { return {std::span<const SymTensor>(s.stress)}; }
-
 }  // namespace
 
 std::vector<double> volume_weights(const std::vector<double>& diameters) {
@@ -290,13 +288,9 @@ std::vector<StressMap> face_maps(const StressSample& geometry, StressFields fiel
 
 std::vector<SlabParticle> face_slab(const StressSample& sample, Face face, double depth, double slab) {
   require_sample(sample, own_field(sample));
-  require_depth(depth, sample.box.L);
-  require_slab(slab, sample.box.L);
-  std::vector<SlabParticle> out;
+  std::vector<SlabParticle> out = face_slab_positions(sample, face, depth, slab);
   const std::size_t n = face_axis(face);
-  for_face_slab(sample, face, depth, slab, [&](std::size_t i, const FramePoint& q, double offset) {
-    out.push_back({i, q.u, q.v, offset, q.weight, sample.stress[i][n]});
-  });
+  for (SlabParticle& q : out) q.sigma = sample.stress[q.index][n];
   return out;
 }
 
