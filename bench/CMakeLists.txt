@@ -56,6 +56,7 @@ target_link_libraries(accuracy_study PRIVATE greenpack_pipeline greenpack_render
 
 # jamming_study: workflows/jamming.toml over phi into one cache: z_nr, Delta z and pressure per
 # phi, phi_J and the scaling exponents with bootstrap intervals, and the response length scale
-# l* beside the paper run's C-series (docs/jamming.md).
-add_executable(jamming_study jamming_study.cpp)
+# l* beside the paper run's C-series, and l* against each realisation's own continuum field
+# (docs/jamming.md).
+add_executable(jamming_study jamming_study.cpp jamming_continuum.cpp)
 target_link_libraries(jamming_study PRIVATE greenpack_pipeline greenpack_render)

@@ -20,8 +20,14 @@
 // t test against -1, a bootstrap over realisation paths); the C-series' l* (--paper); and a PNG
 // of l* against Delta z with the C-series on it (--plot FILE).
 //
+// The response length against each realisation's own continuum field (jamming_continuum.hpp):
+// the source's force dipole, the moduli fitted to the pooled responses, E(r), l* and E at a fixed
+// distance under the definition's variants, the power law per variant, and a PNG
+// (--continuum-plot FILE).
+//
 //   jamming_study WORKFLOW --phi 0.66,0.67,... --out DIR --cache DIR [--points 3] [--depth 3]
 //                 [--set KEY=VALUE ...] [--paper DIR] [--threads N] [--resamples 1000] [--plot FILE]
+//                 [--continuum-plot FILE]
 #include <tbb/global_control.h>
 
 #include <H5Cpp.h>
@@ -44,6 +50,8 @@
 #include "analysis/fits.hpp"
 #include "analysis/jamming_scaling.hpp"
 #include "analysis/realisation_scatter.hpp"
+#include "jamming_common.hpp"
+#include "jamming_continuum.hpp"
 #include "io/file_errors.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/packing_file.hpp"
@@ -67,16 +75,9 @@ std::vector<double> split_numbers(const std::string& s) {
   return out;
 }
 
-std::string num(double v, const char* format = "%.4g") {
-  if (!std::isfinite(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
-std::string interval(const Interval& iv, const char* format = "%.4g") {
-  return std::isfinite(iv.lo) ? "[" + num(iv.lo, format) + ", " + num(iv.hi, format) + "]" : "-";
-}
+using gp::bench::interval;
+using gp::bench::LengthFit;
+using gp::bench::num;
 
 // Per realisation: the rescaled azimuthal profile at each depth, r <= h, at the width `width`
 // (-1: profile_width, else an index into the coarse_graining widths).
@@ -355,40 +356,6 @@ std::string growth_text(const gp::analysis::RadialFluctuation& f) {
   return s;
 }
 
-// The power law l* = A Delta z^e through the points with a defined l* and interval, weighted by
-// the interval's half-width over 1.96 (its standard error for a normal sampling distribution).
-struct LengthFit {
-  gp::analysis::PowerLawFit fit;
-  gp::analysis::ExponentTest against_minus_one;
-  std::vector<std::size_t> used;  // indices of the points fitted
-  bool defined = false;
-};
-
-LengthFit fit_length(const std::vector<double>& delta_z, const std::vector<double>& l_star,
-                     const std::vector<Interval>& iv) {
-  LengthFit out;
-  std::vector<std::size_t> order;
-  for (std::size_t i = 0; i < delta_z.size(); ++i)
-    if (std::isfinite(delta_z[i]) && delta_z[i] > 0 && std::isfinite(l_star[i]) && std::isfinite(iv[i].lo) && iv[i].hi > iv[i].lo)
-      order.push_back(i);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return delta_z[a] < delta_z[b]; });
-  if (order.size() < 3) return out;
-  gp::analysis::Profile p;
-  for (std::size_t i : order) {
-    p.x.push_back(delta_z[i]);
-    p.value.push_back(l_star[i]);
-    p.error.push_back((iv[i].hi - iv[i].lo) / (2 * 1.959964));
-  }
-  try {
-    out.fit = gp::analysis::fit_power_law(p);
-    out.against_minus_one = gp::analysis::test_exponent(out.fit, -1.0);
-    out.used = order;
-    out.defined = true;
-  } catch (const gp::analysis::AnalysisError&) {
-  }
-  return out;
-}
-
 // The plot on log axes against Delta z: l* when the headline fit exists (with the fit and a
 // 1 / Delta z guide through its geometric centre), else Q at 2.25 d beyond the source; the random packings'
 // and the C-series' 95 % intervals as vertical bars.
@@ -426,23 +393,7 @@ void write_length_plot(const std::filesystem::path& path, const std::vector<doub
   add_points(dz, random, "random packings (95 % bootstrap)", {0, 0, 0}, gp::render::Marker::circle);
   add_points(paper_dz, paper, "C-series (paper run)", {200, 0, 0}, gp::render::Marker::square);
   if (lengths) {
-    const double lo = dz[fit.used.front()], hi = dz[fit.used.back()];
-    gp::render::Series law, guide;
-    law.label = "fit l* ~ #gDz#u" + num(fit.fit.exponent, "%.2f") + "#d";
-    law.style = {{0, 0, 200}, gp::render::Marker::none, false, gp::render::LineStyle::dashed};
-    guide.label = "1 / #gDz (guide)";
-    guide.style = {{0, 140, 0}, gp::render::Marker::none, false, gp::render::LineStyle::dotted};
-    law.data = guide.data = false;
-    const double centre = std::sqrt(lo * hi), l_centre = fit.fit.prefactor * std::pow(centre, fit.fit.exponent);
-    for (int k = 0; k <= 20; ++k) {
-      const double x = lo * std::pow(hi / lo, k / 20.0);
-      law.x.push_back(x);
-      law.y.push_back(fit.fit.prefactor * std::pow(x, fit.fit.exponent));
-      guide.x.push_back(x);
-      guide.y.push_back(l_centre * centre / x);
-    }
-    plot.series.push_back(law);
-    plot.series.push_back(guide);
+    gp::bench::add_length_law(plot, dz, fit);
   }
   bool any = false;
   for (const auto& s : plot.series) any = any || (s.data && !s.label.empty());
@@ -457,7 +408,7 @@ void write_length_plot(const std::filesystem::path& path, const std::vector<doub
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string workflow, out, cache, paper, plot_path;
+  std::string workflow, out, cache, paper, plot_path, continuum_plot;
   std::vector<double> phis;
   std::vector<std::string> sets;
   std::size_t points = 3, resamples = 1000;
@@ -479,6 +430,7 @@ int main(int argc, char** argv) {
     else if (a == "--resamples") resamples = std::stoul(next());
     else if (a == "--depth") reference_depth = std::stod(next());
     else if (a == "--plot") plot_path = next();
+    else if (a == "--continuum-plot") continuum_plot = next();
     else if (workflow.empty() && a.rfind("--", 0) != 0) workflow = a;
     else {
       std::cerr << "jamming_study: unknown argument " << a << '\n';
@@ -487,7 +439,7 @@ int main(int argc, char** argv) {
   }
   if (workflow.empty() || phis.empty() || out.empty() || cache.empty()) {
     std::cerr << "usage: jamming_study WORKFLOW --phi P1,P2,... --out DIR --cache DIR [--points 3] [--set K=V]...\n"
-                 "                     [--paper DIR] [--threads 2] [--resamples 1000] [--plot FILE]\n";
+                 "                     [--paper DIR] [--threads 2] [--resamples 1000] [--plot FILE] [--continuum-plot FILE]\n";
     return 2;
   }
   std::sort(phis.begin(), phis.end());
@@ -498,6 +450,7 @@ int main(int argc, char** argv) {
     std::vector<std::pair<double, Interval>> widths_star;
     std::vector<FieldSet> fields;  // per phi
     SetLengthsList lengths;        // per phi
+    std::vector<gp::bench::ContinuumSet> continuum_sets;  // per phi
     std::cout << "| phi | jammed | z_nr | Delta z | pressure (k/d) | relax s (mean) | R(h) at h = depth:ratio | l* (d) | l* 95 % "
                  "| R(w) at h_ref, w = width:ratio | w* (d) | w* 95 % |\n"
                  "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -519,6 +472,7 @@ int main(int argc, char** argv) {
       std::vector<DepthProfiles> profiles;
       std::vector<std::vector<DepthProfiles>> by_width;  // [realisation][width]
       FieldSet field;
+      gp::bench::ContinuumSet continuum;
       std::vector<double> z_nr, seconds;
       const gp::ConfigSummary& c = report.results.configs.at(0);
       for (std::size_t k = 0; k < c.packing_files.size(); ++k) {
@@ -533,7 +487,9 @@ int main(int argc, char** argv) {
         seconds.push_back(rp.relax.seconds);
         if (w.respond) {
           const gp::ResponseResult rr = gp::io::read_response_summary(dir / c.response_files[k]);
-          add_realisation(field, r, rp, rr, read_displacement(dir / c.response_files[k]));
+          const std::vector<double> u = read_displacement(dir / c.response_files[k]);
+          add_realisation(field, r, rp, rr, u);
+          gp::bench::add_continuum_realisation(continuum, r, rp, rr, u);
           profiles.push_back(depth_profiles(rr));
           by_width.emplace_back();
           for (std::size_t j = 0; j < w.response.coarse_graining.size(); ++j)
@@ -543,6 +499,7 @@ int main(int argc, char** argv) {
       samples.push_back(s);
       lengths.push_back(set_lengths(field, resamples, w.seed));
       fields.push_back(std::move(field));
+      continuum_sets.push_back(std::move(continuum));
       LengthScale l;
       if (w.respond) l = length_scale(w.response.depths, profiles, resamples, w.seed);
       scales.push_back(l);
@@ -631,52 +588,19 @@ int main(int argc, char** argv) {
         l.push_back(sl.l_star.empty() ? NAN : sl.l_star[v]);
         iv.push_back(sl.l_star.empty() ? Interval{} : sl.interval[v]);
       }
-      fits.push_back(fit_length(dz_mean, l, iv));
+      fits.push_back(gp::bench::fit_length(dz_mean, l, iv));
     }
-    const std::size_t n_paths = first.realisations;
-    std::vector<Interval> exponent_iv(variants.size());
-    if (resamples > 0)
-      exponent_iv = gp::analysis::bootstrap_intervals(n_paths, resamples, first.seed, variants.size(), [&](const auto& pick) {
-        std::vector<double> out(variants.size(), NAN);
-        std::vector<std::vector<std::size_t>> picks(fields.size());
-        std::vector<double> dz(fields.size(), NAN);
-        for (std::size_t i = 0; i < fields.size(); ++i) {
-          double sum = 0;
-          for (std::size_t r : pick)
-            for (std::size_t k = 0; k < fields[i].realisation.size(); ++k)
-              if (fields[i].realisation[k] == r) {
-                picks[i].push_back(k);
-                sum += samples[i].delta_z[r];
-              }
-          if (!picks[i].empty()) dz[i] = sum / static_cast<double>(picks[i].size());
-        }
-        for (std::size_t v = 0; v < variants.size(); ++v) {
-          if (!fits[v].defined) continue;
-          gp::analysis::Profile p;
-          bool ok = true;
-          for (std::size_t i : fits[v].used) {
-            const double l = picks[i].size() >= 2 ? l_star_variant(fields[i], variants[v], picks[i]) : NAN;
-            ok = ok && std::isfinite(l) && dz[i] > 0;
-            p.x.push_back(dz[i]);
-            p.value.push_back(l);
-          }
-          if (!ok) continue;
-          std::vector<std::size_t> order(p.x.size());
-          for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-          std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.x[a] < p.x[b]; });
-          gp::analysis::Profile q;
-          for (std::size_t k : order) {
-            q.x.push_back(p.x[k]);
-            q.value.push_back(p.value[k]);
-            q.error.push_back((lengths[fits[v].used[k]].interval[v].hi - lengths[fits[v].used[k]].interval[v].lo) / (2 * 1.959964));
-          }
-          try {
-            out[v] = gp::analysis::fit_power_law(q).exponent;
-          } catch (const gp::analysis::AnalysisError&) {
-          }
-        }
-        return out;
-      });
+    std::vector<std::vector<std::size_t>> sample_realisation;
+    std::vector<std::vector<double>> path_delta_z;
+    std::vector<std::vector<Interval>> length_intervals;
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      sample_realisation.push_back(fields[i].realisation);
+      path_delta_z.push_back(samples[i].delta_z);
+      length_intervals.push_back(lengths[i].interval);
+    }
+    const std::vector<Interval> exponent_iv = gp::bench::path_exponent_intervals(
+        first.realisations, resamples, first.seed, sample_realisation, path_delta_z, fits, length_intervals,
+        [&](std::size_t i, std::size_t v, const std::vector<std::size_t>& pick) { return l_star_variant(fields[i], variants[v], pick); });
     std::cout << "\nl* (d) per phi under each variant of the definition, and l* = A Delta z^e (weighted by the intervals)\n\n| variant |";
     for (const auto& s : samples) std::cout << ' ' << num(s.phi, "%.3f") << " |";
     std::cout << " points | e +- se (dof) | 95 % bootstrap | t against -1 | p-value | verdict |\n|---|";
@@ -786,6 +710,18 @@ int main(int argc, char** argv) {
       }
     }
     if (!plot_path.empty()) write_length_plot(plot_path, dz_mean, lengths, fits.front(), paper_dz, paper_lengths);
+    // The response length against each realisation's own continuum field (random packings
+    // only: a cubic crystal's continuum is not isotropic).
+    std::vector<double> q_ref;
+    std::vector<Interval> q_ref_interval;
+    for (const SetLengths& sl : lengths) {
+      q_ref.push_back(sl.q_ref);
+      q_ref_interval.push_back(sl.q_ref_interval);
+    }
+    std::vector<std::vector<double>> delta_z_each;
+    for (const auto& s : samples) delta_z_each.push_back(s.delta_z);
+    gp::bench::print_continuum_study(std::cout, phis, dz_mean, delta_z_each, continuum_sets, first.realisations, resamples,
+                                     first.seed, q_ref, q_ref_interval, continuum_plot);
   } catch (const std::exception& e) {
     std::cerr << "jamming_study: " << e.what() << '\n';
     return 1;

@@ -1,5 +1,6 @@
 # The analysis library: peak shapes, scaling fits with their significance, convection-wave,
-# Boussinesq and centre-of-dilatation comparisons, ensemble statistics and the bootstrap, and the
+# Boussinesq and centre-of-dilatation comparisons, the continuum field of a source's force dipole
+# and a response's deviation from it, ensemble statistics and the bootstrap, and the
 # coordination table. Pure computation on sampled profiles, no I/O.
 add_library(greenpack_analysis STATIC
   profile.cpp
@@ -18,6 +19,8 @@ add_library(greenpack_analysis STATIC
   realisation_scatter.cpp
   displacement_fluctuation.cpp
   displacement_coarse_graining.cpp
+  dipole_continuum.cpp
+  continuum_deviation.cpp
   jamming_scaling.cpp)
 # Users include "analysis/<name>.hpp", so the include root is pipeline/. The bootstrap draws
 # with the kernels' seeded generator and runs through their deterministic parallel loops.

@@ -92,19 +92,21 @@ RadialFluctuation radial_fluctuation(const std::vector<DisplacementSample>& all,
   return radial_fluctuation(all, every, shells);
 }
 
-double fluctuation_length(const RadialFluctuation& f, double threshold) {
-  if (f.r.empty() || f.r.size() != f.ratio.size())
-    throw AnalysisError("fluctuation length: no shells, or radii and ratios differ in size");
-  if (!(threshold > 0)) throw AnalysisError("fluctuation length: the threshold must be > 0");
-  const std::size_t n = f.r.size();
-  if (!(f.ratio[n - 1] < threshold)) return NAN;  // still above it at r_max: l* beyond the range
+double fluctuation_length(const RadialFluctuation& f, double threshold) { return last_crossing(f.r, f.ratio, threshold); }
+
+double last_crossing(const std::vector<double>& r, const std::vector<double>& ratio, double threshold) {
+  if (r.empty() || r.size() != ratio.size())
+    throw AnalysisError("response length: no shells, or radii and ratios differ in size");
+  if (!(threshold > 0)) throw AnalysisError("response length: the threshold must be > 0");
+  const std::size_t n = r.size();
+  if (!(ratio[n - 1] < threshold)) return NAN;  // still above it at r_max: l* beyond the range
   std::size_t k = n - 1;
-  while (k > 0 && f.ratio[k - 1] < threshold) --k;
+  while (k > 0 && ratio[k - 1] < threshold) --k;
   if (k == 0) return NAN;  // below it everywhere: l* below the first shell
   // ratio[k - 1] >= threshold > ratio[k]; the first may be +inf (no signal): the crossing is at r[k].
-  if (!std::isfinite(f.ratio[k - 1])) return f.r[k];
-  const double t = (f.ratio[k - 1] - threshold) / (f.ratio[k - 1] - f.ratio[k]);
-  return f.r[k - 1] + t * (f.r[k] - f.r[k - 1]);
+  if (!std::isfinite(ratio[k - 1])) return r[k];
+  const double t = (ratio[k - 1] - threshold) / (ratio[k - 1] - ratio[k]);
+  return r[k - 1] + t * (r[k] - r[k - 1]);
 }
 
 }  // namespace gp::analysis

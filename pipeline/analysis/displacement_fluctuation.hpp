@@ -73,4 +73,10 @@ RadialFluctuation radial_fluctuation(const std::vector<DisplacementSample>& all,
 // mismatched sizes, no shells or threshold <= 0.
 double fluctuation_length(const RadialFluctuation& f, double threshold = 1.0);
 
+// The crossing rule of fluctuation_length on any ratio per shell (r ascending): the distance
+// beyond which ratio stays below threshold, NaN when the crossing is outside the range. Shared
+// with continuum_deviation.hpp's deviation_length. Throws AnalysisError for no shells,
+// mismatched sizes or threshold <= 0.
+double last_crossing(const std::vector<double>& r, const std::vector<double>& ratio, double threshold);
+
 }  // namespace gp::analysis

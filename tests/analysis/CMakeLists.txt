@@ -11,5 +11,7 @@ greenpack_add_test(test_analysis
   test_coordination_table.cpp
   test_realisation_scatter.cpp
   test_displacement_fluctuation.cpp
+  test_dipole_continuum.cpp
+  test_continuum_deviation.cpp
   test_jamming_scaling.cpp
   LIBS greenpack_analysis)
