@@ -128,25 +128,25 @@ void write_plot(const std::filesystem::path& path, const std::vector<double>& dz
                 const LengthFit& fit, const std::vector<double>& q_ref, const std::vector<Interval>& q_iv, std::ostream& out) {
   const bool lengths = fit.defined;
   render::LinePlot plot;
-  plot.title = lengths ? "Response length against the source's continuum field"
-                       : "Deviation from the source's continuum field, 2.25 d beyond the source";
+  plot.title = lengths ? "l* against the source's continuum field" : "2.25 d beyond the source";
   plot.x = {"#gDz", "", true};
-  plot.y = lengths ? render::AxisLabel{"l*", "d"} : render::AxisLabel{"E or Q at 2.25 d beyond the source", "", true};
+  plot.y = lengths ? render::AxisLabel{"l*", "d"} : render::AxisLabel{"E or Q", "", true};
   plot.log_x = plot.log_y = true;
+  // shift: a factor on Delta z that sets the second series' bars beside the first's.
   auto add = [&](const std::vector<double>& y, const std::vector<Interval>& iv, const char* label, render::Rgb colour,
-                 render::Marker marker) {
+                 render::Marker marker, double shift) {
     render::Series s;
     s.label = label;
     s.style.colour = colour;
     s.style.marker = marker;
     for (std::size_t i = 0; i < dz.size(); ++i) {
       if (!(dz[i] > 0) || !std::isfinite(y[i]) || !(y[i] > 0)) continue;
-      s.x.push_back(dz[i]);
+      s.x.push_back(dz[i] * shift);
       s.y.push_back(y[i]);
       if (std::isfinite(iv[i].lo) && iv[i].lo > 0 && std::isfinite(iv[i].hi)) {
         render::Series bar;
         bar.style = {colour, render::Marker::none, false, render::LineStyle::solid};
-        bar.x = {dz[i], dz[i]};
+        bar.x = {dz[i] * shift, dz[i] * shift};
         bar.y = {iv[i].lo, iv[i].hi};
         plot.series.push_back(bar);
       }
@@ -159,13 +159,12 @@ void write_plot(const std::filesystem::path& path, const std::vector<double>& dz
     y.push_back(c.failure.empty() ? (lengths ? c.l_star[0] : c.e_ref[0]) : NAN);
     iv.push_back(c.failure.empty() ? (lengths ? c.l_star_interval[0] : c.e_ref_interval[0]) : Interval{});
   }
-  add(y, iv, lengths ? "l* (95 % bootstrap)" : "E, own continuum field (95 % bootstrap)", {0, 0, 0}, render::Marker::circle);
+  add(y, iv, lengths ? "l* (95 % bootstrap)" : "E, the source's own continuum field", {0, 0, 0}, render::Marker::circle, 1.0);
   if (!lengths) {
-    add(q_ref, q_iv, "Q, disorder-averaged radial field", {200, 0, 0}, render::Marker::square);
+    add(q_ref, q_iv, "Q, disorder-averaged radial field", {200, 0, 0}, render::Marker::square, 1.04);
     render::Series one;
     one.style = {{0, 140, 0}, render::Marker::none, false, render::LineStyle::dotted};
-    one.label = "E = 1";
-    one.data = false;
+    one.label = "E = 1";  // data: the axis reaches down to it
     double lo = INFINITY, hi = 0;
     for (double x : dz)
       if (x > 0) lo = std::min(lo, x), hi = std::max(hi, x);
@@ -267,8 +266,10 @@ ContinuumLengths continuum_lengths(const ContinuumSet& set, std::size_t resample
     out.failure = "fewer than 2 responses";
     return out;
   }
-  try {
-    for (const Variant& v : variants) {
+  // The headline must be measurable; a variant that is not (a fit window empty in a small
+  // box beyond a large source, say) is reported as such, beside the others.
+  for (const Variant& v : variants) {
+    try {
       const VariantResult r = measure(set, v, every);
       if (&v == &variants.front()) {
         out.headline = r.e;
@@ -278,11 +279,16 @@ ContinuumLengths continuum_lengths(const ContinuumSet& set, std::size_t resample
       out.l_star.push_back(r.l_star);
       out.e_ref.push_back(r.e_ref);
       out.note.push_back(std::isfinite(r.l_star) ? "" : r.e.ratio.back() >= v.threshold ? "> r_max" : "< first shell");
+    } catch (const analysis::AnalysisError& e) {
+      if (&v == &variants.front()) {
+        out = ContinuumLengths{};
+        out.failure = e.what();
+        return out;
+      }
+      out.l_star.push_back(NAN);
+      out.e_ref.push_back(NAN);
+      out.note.push_back("not measured");
     }
-  } catch (const analysis::AnalysisError& e) {
-    out = ContinuumLengths{};
-    out.failure = e.what();
-    return out;
   }
   const auto [lo, hi] = reference_shell(set);
   for (const ContinuumSample& s : set.by_width[0]) out.e_ref_each.push_back(analysis::sample_deviation(s, lo, hi, out.compliances));
