@@ -3,6 +3,8 @@
 // N = 4 n^3 for n = 8, 16, 32, 64 (2048 to 2^20 sites), on 1 and 2 threads; and the memory
 // per particle of the packing, the neighbour list, the force scratch and the Hessian at 2^20
 // sites, from the process RSS (/proc/self/status) before and after building each.
+// The Hessian rows run on both storages (argument `free`: 0 stored bonds, 1 matrix-free, the
+// bonds recomputed from the positions in each product; the same bits).
 //
 // The state: the FCC lattice at phi = 0.742 with every coordinate displaced by up to
 // +-1e-4 d (seeded). The jitter is 100x smaller than bench_forces' so that every
@@ -48,18 +50,22 @@ struct State {
   int cells = 0;
   gp::Packing p;
   std::unique_ptr<gp::NeighbourList> nlist;
-  std::unique_ptr<gp::HessianOperator> hessian;
+  std::unique_ptr<gp::HessianOperator> hessian[2];  // stored, matrix-free
 };
+gp::HessianStorage storage_of(std::int64_t free) {
+  return free ? gp::HessianStorage::matrix_free : gp::HessianStorage::stored;
+}
 State& state_for(int cells) {
   static State s;
   if (s.cells != cells) {
-    s.hessian.reset();
+    for (auto& h : s.hessian) h.reset();
     s.nlist.reset();
     s.p = jittered_fcc(cells);
     s.nlist = std::make_unique<gp::NeighbourList>(0.3);
     s.nlist->build(s.p);
-    s.hessian = std::make_unique<gp::HessianOperator>(s.p, *s.nlist, gp::HookeanContact{1.0},
-                                                      std::vector<bool>(s.p.size(), true));
+    for (int free : {0, 1})
+      s.hessian[free] = std::make_unique<gp::HessianOperator>(
+          s.p, *s.nlist, gp::HookeanContact{1.0}, std::vector<bool>(s.p.size(), true), storage_of(free));
     s.cells = cells;
   }
   return s;
@@ -72,7 +78,7 @@ struct C2State {
   gp::Packing p;
   gp::NeighbourList nlist{0.01};
   std::vector<bool> active;
-  std::unique_ptr<gp::HessianOperator> hessian;
+  std::unique_ptr<gp::HessianOperator> hessian[2];  // stored, matrix-free
 };
 const C2State& c2_state() {
   static const C2State s = [] {
@@ -81,7 +87,9 @@ const C2State& c2_state() {
     gp::minimise_fire(c.p, gp::HookeanContact{1.0}, gp::FireParams{});
     c.nlist.build(c.p);
     c.active = gp::contact_network(c.p, c.nlist, gp::HookeanContact{1.0}).non_rattlers();
-    c.hessian = std::make_unique<gp::HessianOperator>(c.p, c.nlist, gp::HookeanContact{1.0}, c.active);
+    for (int free : {0, 1})
+      c.hessian[free] = std::make_unique<gp::HessianOperator>(c.p, c.nlist, gp::HookeanContact{1.0}, c.active,
+                                                              storage_of(free));
     return c;
   }();
   return s;
@@ -151,10 +159,10 @@ double time_products(benchmark::State& state, const gp::HessianOperator& h, bool
 // Constructions of the Hessian (contacts, blocks, diagonal: once per linear solve) until the
 // state stops; returns the process CPU seconds.
 double time_builds(benchmark::State& state, const gp::Packing& p, const gp::NeighbourList& nlist,
-                   const std::vector<bool>& active) {
+                   const std::vector<bool>& active, gp::HessianStorage storage) {
   const double c0 = process_cpu_seconds();
   for (auto _ : state) {
-    gp::HessianOperator h(p, nlist, gp::HookeanContact{1.0}, active);
+    gp::HessianOperator h(p, nlist, gp::HookeanContact{1.0}, active, storage);
     benchmark::DoNotOptimize(h);
   }
   return process_cpu_seconds() - c0;
@@ -163,52 +171,65 @@ double time_builds(benchmark::State& state, const gp::Packing& p, const gp::Neig
 // Row entries = 2 x bonds.
 double row_entries(const gp::HessianOperator& h) { return 2.0 * static_cast<double>(h.bonds()); }
 
-// Arguments (cells, threads); the lattice state of that size.
+// Arguments (cells, threads, free); the lattice state of that size.
 void BM_HessianApply(benchmark::State& state) {
   tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
   State& s = state_for(static_cast<int>(state.range(0)));
-  common_counters(state, s.p.size(), row_entries(*s.hessian), time_products(state, *s.hessian, false));
+  const gp::HessianOperator& h = *s.hessian[state.range(2)];
+  common_counters(state, s.p.size(), row_entries(h), time_products(state, h, false));
 }
 void BM_HessianApplyAndDot(benchmark::State& state) {
   tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
   State& s = state_for(static_cast<int>(state.range(0)));
-  common_counters(state, s.p.size(), row_entries(*s.hessian), time_products(state, *s.hessian, true));
+  const gp::HessianOperator& h = *s.hessian[state.range(2)];
+  common_counters(state, s.p.size(), row_entries(h), time_products(state, h, true));
 }
 void BM_HessianBuild(benchmark::State& state) {
   tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
   State& s = state_for(static_cast<int>(state.range(0)));
-  const double cpu = time_builds(state, s.p, *s.nlist, std::vector<bool>(s.p.size(), true));
-  common_counters(state, s.p.size(), row_entries(*s.hessian), cpu);
+  const double cpu =
+      time_builds(state, s.p, *s.nlist, std::vector<bool>(s.p.size(), true), storage_of(state.range(2)));
+  common_counters(state, s.p.size(), row_entries(*s.hessian[0]), cpu);
 }
 
-// The same on the C2 state; arguments (16, threads).
+// The same on the C2 state; arguments (16, threads, free).
 void BM_HessianApplyAndDotC2(benchmark::State& state) {
   tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
   const C2State& s = c2_state();
-  common_counters(state, s.p.size(), row_entries(*s.hessian), time_products(state, *s.hessian, true));
-  state.counters["stored_per_entry"] = static_cast<double>(s.hessian->stored_entries()) / row_entries(*s.hessian);
+  const gp::HessianOperator& h = *s.hessian[state.range(2)];
+  common_counters(state, s.p.size(), row_entries(h), time_products(state, h, true));
+  state.counters["stored_per_entry"] = static_cast<double>(h.stored_entries()) / row_entries(h);
 }
 void BM_HessianBuildC2(benchmark::State& state) {
   tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
   const C2State& s = c2_state();
-  common_counters(state, s.p.size(), row_entries(*s.hessian), time_builds(state, s.p, s.nlist, s.active));
+  common_counters(state, s.p.size(), row_entries(*s.hessian[0]),
+                  time_builds(state, s.p, s.nlist, s.active, storage_of(state.range(2))));
 }
 
-// Arguments: cells outer (so the cached state is built once per size), threads inner.
-void scaling_args(benchmark::internal::Benchmark* b) {
+// Arguments: cells outer (so the cached state is built once per size), threads inner; the
+// Hessian rows also on both storages (free, innermost).
+void force_args(benchmark::internal::Benchmark* b) {
   for (int cells : {8, 16, 32, 64})
     for (int threads : {1, 2}) b->Args({cells, threads});
   b->ArgNames({"cells", "threads"});
 }
+void hessian_args(benchmark::internal::Benchmark* b) {
+  for (int cells : {8, 16, 32, 64})
+    for (int threads : {1, 2})
+      for (int free : {0, 1}) b->Args({cells, threads, free});
+  b->ArgNames({"cells", "threads", "free"});
+}
 void c2_args(benchmark::internal::Benchmark* b) {
-  for (int threads : {1, 2}) b->Args({16, threads});
-  b->ArgNames({"cells", "threads"});
+  for (int threads : {1, 2})
+    for (int free : {0, 1}) b->Args({16, threads, free});
+  b->ArgNames({"cells", "threads", "free"});
 }
 
-BENCHMARK(BM_ForcesOnly)->Apply(scaling_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_HessianApply)->Apply(scaling_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_HessianApplyAndDot)->Apply(scaling_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_HessianBuild)->Apply(scaling_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_ForcesOnly)->Apply(force_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_HessianApply)->Apply(hessian_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_HessianApplyAndDot)->Apply(hessian_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_HessianBuild)->Apply(hessian_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_HessianApplyAndDotC2)->Apply(c2_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_HessianBuildC2)->Apply(c2_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
@@ -233,7 +254,8 @@ void memory_report(int cells) {
   std::vector<double> f(p.positions.size());
   gp::compute_forces_only(p, nlist, gp::HookeanContact{1.0}, f);
   const long rss25 = status_kb("VmRSS:");
-  gp::HessianOperator h(p, nlist, gp::HookeanContact{1.0}, std::vector<bool>(p.size(), true));
+  gp::HessianOperator h(p, nlist, gp::HookeanContact{1.0}, std::vector<bool>(p.size(), true),
+                        gp::HessianStorage::stored);
   const long rss3 = status_kb("VmRSS:");
   const long hwm = status_kb("VmHWM:");
   const double n = static_cast<double>(p.size());

@@ -24,10 +24,14 @@
 // mask, so every lane does exactly the scalar row loop's operations in its order,
 //   acc = 0; for each contact j of i in list order: v = u_i - u_j, acc += (m_ij . v) m_ij - b_ij v,
 // and the result has the bits of that loop for any lane count, thread count and input.
+// The matrix-free product runs the same loop in the same lanes, each lane walking its row of
+// the list in row order and evaluating the bond of each entry, adding nothing (a mask) for a
+// non-contact, an inactive partner or the end of the row.
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -60,10 +64,25 @@ struct UninitialisedAllocator : std::allocator<T> {
   }
 };
 
+enum class HessianStorage { stored, matrix_free, automatic };
+// automatic: matrix-free when the stored bonds (36 B a row entry with the SELL padding, about
+// 430 B a particle for a C2-like packing) would take more than this.
+inline constexpr std::size_t automatic_stored_bytes = std::size_t{1} << 28;  // 256 MiB, ~600k particles
+
+// The storage a HessianOperator built with `automatic` uses, for the whole process, as the
+// thread count (the CLI's --hessian); the results never depend on it. Initially automatic.
+void set_default_hessian_storage(HessianStorage storage);
+HessianStorage default_hessian_storage();
+// "stored", "matrix-free", "auto"; parse_hessian_storage throws std::invalid_argument naming
+// the known names for any other.
+std::string_view hessian_storage_name(HessianStorage storage);
+HessianStorage parse_hessian_storage(std::string_view name);
+
 class HessianOperator {
  public:
+  // p and nlist must outlive the operator, unchanged (see Lifetime above).
   HessianOperator(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
-                  const std::vector<bool>& active);
+                  const std::vector<bool>& active, HessianStorage storage = HessianStorage::automatic);
 
   // out = H u (both 3N). Deterministic for any thread count.
   void apply(std::span<const double> u, std::span<double> out) const;
@@ -74,18 +93,31 @@ class HessianOperator {
   const Block3& diagonal_block(std::size_t i) const { return diagonal_[i]; }
   std::size_t dimension() const { return 3 * n_; }
   std::size_t bonds() const { return entries_ / 2; }
-  // Row entries as stored, with the slices' padding (>= 2 bonds(); for memory accounting).
+  // Row entries as stored, with the slices' padding (>= 2 bonds(); 0 when matrix-free; for
+  // memory accounting).
   std::size_t stored_entries() const { return partner_.size(); }
   const std::vector<bool>& active() const { return active_; }
+  // The storage in use: stored or matrix_free (automatic resolved at construction).
+  HessianStorage storage() const { return matrix_free_ ? HessianStorage::matrix_free : HessianStorage::stored; }
 
  private:
-  // The bonds and diagonal blocks for one law (hessian.cpp).
+  // The diagonal blocks, and the bonds unless the storage (resolved here) is matrix-free,
+  // for one law (hessian.cpp).
   template <ContactEvaluator Law>
-  void assemble(const Packing& p, const NeighbourList& nlist, const Law& law);
+  void assemble(const Packing& p, const NeighbourList& nlist, const Law& law, HessianStorage storage);
   // Rows [C s, C s + C) of H u, written to hu[3 k + a] for row C s + k, component a (rows
   // past the last particle: zero).
   void slice_product(const double* u, std::size_t s, double* hu) const;
+  // The same rows, the bonds evaluated from the positions (hessian.cpp).
+  template <ContactEvaluator Law>
+  void free_slice_product(const Law& law, const double* u, std::size_t s, double* hu) const;
+  // slice_product or free_slice_product, by the storage.
+  void rows_product(const double* u, std::size_t s, double* hu) const;
 
+  const Packing& packing_;
+  const NeighbourList& nlist_;
+  ContactLaw law_;
+  bool matrix_free_ = false;
   std::size_t n_ = 0, entries_ = 0;
   std::vector<bool> active_;
   std::vector<std::uint32_t> length_;  // entries of each row, padded to whole slices

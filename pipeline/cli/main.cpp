@@ -17,6 +17,7 @@
 #include "cli/run_command.hpp"
 #include "greenpack/version.hpp"
 #include "io/hdf5_file.hpp"
+#include "kernels/interaction/hessian.hpp"
 #include "kernels/core/heap_reuse.hpp"
 #include "run/interrupt.hpp"
 #include "run/ranks.hpp"
@@ -38,8 +39,10 @@ static int run_cli(int argc, char** argv) {
   app.set_version_flag("--version", std::string("greenpack ") + gp::version_string);
   app.require_subcommand(1);
   int threads = 0;
+  std::string hessian = "auto";
   std::unique_ptr<tbb::global_control> thread_cap;
   app.parse_complete_callback([&] {
+    gp::set_default_hessian_storage(gp::parse_hessian_storage(hessian));
     if (threads > 0) {
       thread_cap = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                          static_cast<std::size_t>(threads));
@@ -53,7 +56,7 @@ static int run_cli(int argc, char** argv) {
   gp::cli::add_inspect_command(app);
   gp::cli::add_render_command(app);
   gp::cli::add_export_command(app);
-  gp::cli::add_global_options(app, threads);
+  gp::cli::add_global_options(app, threads, hessian);
 
   using namespace gp::cli;
   try {

@@ -15,6 +15,7 @@ greenpack_add_test(test_kernels
   test_response.cpp
   test_sources.cpp
   test_hessian.cpp
+  test_hessian_storage.cpp
   test_generation.cpp
   test_random_packing.cpp
   LIBS greenpack_kernels)

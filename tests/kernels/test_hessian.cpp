@@ -1,7 +1,8 @@
 // The Hessian product's layout (SELL-C slices in SIMD lanes) against the plain scalar row
 // loop, bit for bit: rows of varying length, empty rows (rattlers and other inactive
 // particles), a particle count that is no multiple of the lane count, and reduce chunks that
-// split slices.
+// split slices. Every test runs on both storages (stored bonds, and the matrix-free product
+// that recomputes them from the positions).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "kernels/interaction/hessian.hpp"
 #include "kernels/core/lanes.hpp"
 #include "kernels/core/parallel.hpp"
+#include "hessian_test_vectors.hpp"
 #include "test_support.hpp"
 
 namespace gp {
@@ -113,17 +115,10 @@ double tree_dot(const std::vector<double>& u, const std::vector<double>& hu) {
       [](double& s, double t) { s += t; });
 }
 
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+constexpr HessianStorage storages[] = {HessianStorage::stored, HessianStorage::matrix_free};
 
-std::vector<double> random_vector(std::size_t size, std::uint64_t seed) {
-  Rng rng(seed);
-  std::vector<double> u(size);
-  for (double& x : u) x = uniform_unit(rng) - 0.5;
-  return u;
-}
+using test::random_vector;
+using test::same_bits;
 
 }  // namespace
 
@@ -145,15 +140,17 @@ TYPED_TEST(HessianLayout, ProductHasTheBitsOfTheScalarRowLoop) {
   const Defected& d = defected<TypeParam>();
   const std::vector<double> u = random_vector(d.p.positions.size(), 31);
   const Reference ref = reference_product<TypeParam>(d, u);
-  for (std::size_t threads : {1, 2}) {
-    const std::vector<double> hu = test::with_threads(threads, [&] {
-      const HessianOperator h(d.p, d.nlist, TypeParam{stiffness}, d.active);
-      std::vector<double> out(u.size(), -1.0);
-      h.apply(u, out);
-      return out;
-    });
-    EXPECT_TRUE(same_bits(hu, ref.hu)) << threads << " threads";
-  }
+  for (HessianStorage storage : storages)
+    for (std::size_t threads : {1, 2}) {
+      const std::vector<double> hu = test::with_threads(threads, [&] {
+        const HessianOperator h(d.p, d.nlist, TypeParam{stiffness}, d.active, storage);
+        EXPECT_EQ(h.storage(), storage);
+        std::vector<double> out(u.size(), -1.0);
+        h.apply(u, out);
+        return out;
+      });
+      EXPECT_TRUE(same_bits(hu, ref.hu)) << hessian_storage_name(storage) << ", " << threads << " threads";
+    }
 }
 
 TYPED_TEST(HessianLayout, FusedCurvatureHasTheBitsOfTheRowLoopAndTheTreeDot) {
@@ -161,26 +158,33 @@ TYPED_TEST(HessianLayout, FusedCurvatureHasTheBitsOfTheRowLoopAndTheTreeDot) {
   const std::vector<double> u = random_vector(d.p.positions.size(), 32);
   const Reference ref = reference_product<TypeParam>(d, u);
   const double expected = tree_dot(u, ref.hu);
-  for (std::size_t threads : {1, 2}) {
-    std::vector<double> hu(u.size(), -1.0);
-    const double curvature = test::with_threads(threads, [&] {
-      const HessianOperator h(d.p, d.nlist, TypeParam{stiffness}, d.active);
-      return h.apply_and_dot(u, hu);
-    });
-    EXPECT_TRUE(same_bits(hu, ref.hu)) << threads << " threads";
-    EXPECT_TRUE(same_bits(curvature, expected)) << threads << " threads: " << curvature << " vs " << expected;
-  }
+  for (HessianStorage storage : storages)
+    for (std::size_t threads : {1, 2}) {
+      std::vector<double> hu(u.size(), -1.0);
+      const double curvature = test::with_threads(threads, [&] {
+        const HessianOperator h(d.p, d.nlist, TypeParam{stiffness}, d.active, storage);
+        return h.apply_and_dot(u, hu);
+      });
+      const std::string_view name = hessian_storage_name(storage);
+      EXPECT_TRUE(same_bits(hu, ref.hu)) << name << ", " << threads << " threads";
+      EXPECT_TRUE(same_bits(curvature, expected))
+          << name << ", " << threads << " threads: " << curvature << " vs " << expected;
+    }
 }
 
 TYPED_TEST(HessianLayout, DiagonalBlocksAndBondCountMatchTheAssembly) {
   const Defected& d = defected<TypeParam>();
   const Reference ref = reference_product<TypeParam>(d, std::vector<double>(d.p.positions.size(), 0.0));
-  const HessianOperator h(d.p, d.nlist, TypeParam{stiffness}, d.active);
-  EXPECT_EQ(2 * h.bonds(), ref.entries);
-  EXPECT_GE(h.stored_entries(), ref.entries);
-  EXPECT_EQ(h.dimension(), d.p.positions.size());
-  for (std::size_t i = 0; i < d.p.size(); ++i)
-    EXPECT_EQ(std::memcmp(h.diagonal_block(i).data(), ref.diagonal[i].data(), sizeof(Block3)), 0) << i;
+  for (HessianStorage storage : storages) {
+    const HessianOperator h(d.p, d.nlist, TypeParam{stiffness}, d.active, storage);
+    EXPECT_EQ(2 * h.bonds(), ref.entries);
+    if (storage == HessianStorage::stored) EXPECT_GE(h.stored_entries(), ref.entries);
+    else EXPECT_EQ(h.stored_entries(), 0u);  // nothing but the diagonal blocks
+    EXPECT_EQ(h.dimension(), d.p.positions.size());
+    for (std::size_t i = 0; i < d.p.size(); ++i)
+      EXPECT_EQ(std::memcmp(h.diagonal_block(i).data(), ref.diagonal[i].data(), sizeof(Block3)), 0)
+          << hessian_storage_name(storage) << " " << i;
+  }
 }
 
 // Padding lanes add nothing, so an empty row stays +0 even where u_i is not finite (the
@@ -195,11 +199,13 @@ TYPED_TEST(HessianLayout, EmptyRowsIgnoreNonFiniteInput) {
       u[3 * i + 2] = -std::numeric_limits<double>::infinity();
     }
   const Reference ref = reference_product<TypeParam>(d, u);
-  const HessianOperator h(d.p, d.nlist, TypeParam{stiffness}, d.active);
-  std::vector<double> hu(u.size(), -1.0);
-  h.apply(u, hu);
-  EXPECT_TRUE(same_bits(hu, ref.hu));
-  for (double x : hu) ASSERT_TRUE(std::isfinite(x));
+  for (HessianStorage storage : storages) {
+    const HessianOperator h(d.p, d.nlist, TypeParam{stiffness}, d.active, storage);
+    std::vector<double> hu(u.size(), -1.0);
+    h.apply(u, hu);
+    EXPECT_TRUE(same_bits(hu, ref.hu)) << hessian_storage_name(storage);
+    for (double x : hu) ASSERT_TRUE(std::isfinite(x)) << hessian_storage_name(storage);
+  }
 }
 
 }  // namespace gp
