@@ -1,32 +1,32 @@
 #pragma once
-// Matrix-free Hessian of the contact energy at a given state, for any contact law
-// (contact_law.hpp).
-//
+// Hessian of the contact energy at a given state, for any contact law (contact_law.hpp),
 //   (H u)_i = sum_j K_ij (u_i - u_j),   K_ij = k_n n n^T - (f/r) (I - n n^T)
-//
-// over the contacts (r < d_ij) among `active` particles, n the unit vector between the
-// centres, f = f(delta) >= 0 and k_n = df/d(delta) > 0 at the contact's overlap
-// delta = d_ij - r (Hookean: f = k delta, k_n = k). Rattlers are excluded by passing them as inactive: their
-// rows are zero and their bonds are dropped (they carry no load at equilibrium). The bonds
-// are computed once at construction, so apply() is one pass over the contacts.
-//
-// A bond is stored as 4 numbers, m = sqrt(k_n + f/r) n and b = f/r, since K_ij = m m^T - b I
-// (k_n + f/r > 0), and applied as K v = (m . v) m - b v: 32 bytes an entry instead of the 48 of
-// a symmetric block, in a product bound by memory traffic (docs/response-benchmarks.md).
-// m is odd in r_ij, so rows i and j hold the same K_ij to the bit (H is exactly symmetric).
-// Units: H in k (force per length); u in d; H u in k d.
-//
-// Layout: SELL-C (sliced ELLPACK), C = lane_count (kernels/core/lanes.hpp). The rows of C
+// over the contacts (r < d_ij) among `active` particles, n the unit vector between the centres,
+// f = f(delta) >= 0 and k_n = df/d(delta) > 0 at the overlap delta = d_ij - r (Hookean: f = k delta,
+// k_n = k). Rattlers are excluded by passing them as inactive: their rows are zero and their bonds
+// are dropped (they carry no load at equilibrium). Units: H in k (force per length); u in d; H u in k d.
+// A bond is 4 numbers, m = sqrt(k_n + f/r) n and b = f/r, since K_ij = m m^T - b I (k_n + f/r > 0),
+// applied as K v = (m . v) m - b v. m is odd in r_ij, so rows i and j use the same K_ij to the bit.
+// Storage (HessianStorage, chosen at construction), the same bits either way (HessianStorageOf.*):
+// - stored: the bonds are computed once at construction, 36 B a row entry (partner + bond), so
+//   apply() is one pass over them, bound by memory traffic (docs/response-benchmarks.md).
+// - matrix_free: apply() recomputes each bond from the positions, diameters and neighbour list
+//   by the same expressions, for the same contacts in the same order; only the diagonal blocks
+//   (48 B a particle, for the preconditioner) are kept. Slower per product (two square roots and
+//   two divisions an entry), ~430 B a particle less (docs/performance.md, "Large N").
+// - automatic: matrix-free if the stored bonds would exceed automatic_stored_bytes, else stored.
+// Lifetime: the operator keeps references to the packing and the neighbour list it is built
+// from, read by every matrix-free product: both must outlive it, unchanged (positions, diameters,
+// list) while it is used. The law and the active mask are copied.
+// Layout (stored): SELL-C (sliced ELLPACK), C = lane_count (kernels/core/lanes.hpp). The rows of C
 // consecutive particles form a slice, padded to its longest row; a slice's entries are stored
-// column by column, each column as C partner indices and the 4 bond components as C-wide
-// runs (padding: zero bond, partner = the row's own particle). The product does a slice's C
-// rows in the C SIMD lanes, column after column, and skips the padding of each lane with a
-// mask, so every lane does exactly the scalar row loop's operations in its order,
+// column by column, as C partner indices and the 4 bond components as C-wide runs (padding: zero
+// bond, partner = the row's own particle). The product does a slice's C rows in the C SIMD lanes,
+// column after column, skipping each lane's padding with a mask, so every lane does exactly
 //   acc = 0; for each contact j of i in list order: v = u_i - u_j, acc += (m_ij . v) m_ij - b_ij v,
-// and the result has the bits of that loop for any lane count, thread count and input.
-// The matrix-free product runs the same loop in the same lanes, each lane walking its row of
-// the list in row order and evaluating the bond of each entry, adding nothing (a mask) for a
-// non-contact, an inactive partner or the end of the row.
+// and the result has that scalar loop's bits for any lane count, thread count and input. The
+// matrix-free product runs the same loop in the same lanes, each lane walking its list row in
+// order and adding nothing (a mask) for a non-contact, an inactive partner or the row's end.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -80,7 +80,7 @@ HessianStorage parse_hessian_storage(std::string_view name);
 
 class HessianOperator {
  public:
-  // p and nlist must outlive the operator, unchanged (see Lifetime above).
+  // p and nlist must outlive the operator, unchanged (Lifetime, above).
   HessianOperator(const Packing& p, const NeighbourList& nlist, const ContactLaw& law,
                   const std::vector<bool>& active, HessianStorage storage = HessianStorage::automatic);
 

@@ -44,7 +44,8 @@ TEST(Cli, PackingPrintsTheRequiredJsonKeys) {
 TEST(Cli, BadValuesExitTwoWithAMessage) {
   for (const char* args : {"packing --phi 1.5", "packing --phi 0", "packing --cells 2 --remove 32",
                            "packing --f-tol -1", "packing --f-tol nan", "packing --cells x", "packing --bogus",
-                           "packing --seed -1", "packing --out ''", "--threads -1 packing", "nonsense"}) {
+                           "packing --seed -1", "packing --out ''", "--threads -1 packing", "--hessian free packing",
+                           "packing --hessian", "nonsense"}) {
     const CommandResult r = run(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
     EXPECT_FALSE(r.output.empty()) << args;
@@ -102,7 +103,7 @@ TEST(Cli, RespondTakesTheAccuracyPresetOfRunAndExplicitFlagsWin) {
 }
 
 TEST(Cli, GlobalOptionsWorkAfterTheSubcommand) {
-  const CommandResult r = run("packing --cells 3 --remove 5 --json --threads 2");
+  const CommandResult r = run("packing --cells 3 --remove 5 --json --threads 2 --hessian matrix-free");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(run("packing --cells 3 --remove 5 --threads -1").status, 2);
   const CommandResult wf = run("run " + std::string(GREENPACK_SOURCE_DIR) + "/workflows/quick.toml --threads 2 --set " +
