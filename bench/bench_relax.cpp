@@ -1,7 +1,9 @@
 // Relaxation benchmarks: wall time of the protocol's relax stage, FIRE 2.0 from the
 // unrelaxed start (generate_lattice + add_defects) to max_i |F_i| < 1e-13 k d, for C2 (remove
 // 1000 of the n = 16 FCC, N' = 15384) and C12 (remove 6000, N' = 10384), seed 1, on 1 and 2
-// threads. Counters: FIRE steps, force evaluations, neighbour builds, the final residual and z.
+// threads, with FIRE alone (the default, lbfgs 0) or L-BFGS from the start (lbfgs 1,
+// FireParams::lbfgs_below = inf). Counters: FIRE and L-BFGS steps, force evaluations,
+// neighbour builds, the final residual and z.
 // A relax takes seconds, so each case runs once per repetition (Iterations(1)); run with
 // --benchmark_repetitions=3 for medians. Also the force kernels alone (forces only, as the
 // minimiser's inner loop calls it, and with energy and virial) on the same start states.
@@ -9,6 +11,7 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -28,8 +31,9 @@ gp::PackingSpec spec_for(std::size_t remove) {
 }
 
 void BM_Relax(benchmark::State& state) {
-  const gp::PackingSpec spec = spec_for(static_cast<std::size_t>(state.range(0)));
+  gp::PackingSpec spec = spec_for(static_cast<std::size_t>(state.range(0)));
   const auto threads = static_cast<std::size_t>(state.range(1));
+  if (state.range(2)) spec.fire.lbfgs_below = std::numeric_limits<double>::infinity();
   tbb::global_control cap(tbb::global_control::max_allowed_parallelism, threads);
   const gp::Packing start = gp::add_defects(gp::generate_lattice(spec), spec);
   const gp::HookeanContact contact{spec.k};
@@ -60,13 +64,14 @@ void BM_Relax(benchmark::State& state) {
   state.counters["relaxed_view_slots_per_particle"] = static_cast<double>(stored) / n;
   state.counters["N"] = n;
   state.counters["iterations"] = static_cast<double>(result.iterations);
+  state.counters["lbfgs_steps"] = static_cast<double>(result.lbfgs.steps);
   state.counters["force_evals"] = static_cast<double>(result.force_evals);
   state.counters["nlist_builds"] = static_cast<double>(result.neighbour_builds);
   state.counters["max_force"] = result.final.max_force;
   state.counters["z"] = stats.z;
   state.counters["z_nr"] = stats.z_nr;
-  // Cost of one FIRE step per particle (force evaluation, neighbour-list check and rebuilds,
-  // the power reductions and the update): the number to compare across codes and N.
+  // Cost of one step per particle (force evaluation, neighbour-list check and rebuilds, the
+  // reductions and the update; L-BFGS's two vector passes): the number to compare across codes and N.
   state.counters["ns_per_particle_step"] = benchmark::Counter(
       n * static_cast<double>(result.force_evals) * 1e-9,
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
@@ -110,8 +115,8 @@ void BM_StartForcesFull(benchmark::State& state) { BM_StartForces<false>(state);
 
 // remove = 1000 is C2, remove = 6000 is C12.
 BENCHMARK(BM_Relax)
-    ->ArgsProduct({{1000, 6000}, {1, 2}})
-    ->ArgNames({"remove", "threads"})
+    ->ArgsProduct({{1000, 6000}, {1, 2}, {0, 1}})
+    ->ArgNames({"remove", "threads", "lbfgs"})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

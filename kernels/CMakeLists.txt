@@ -10,7 +10,7 @@
 #   neighbours  the Verlet list
 #   interaction the contact law, forces, contact network, Hessian
 #   stress      per-particle stress, face maps, profiles
-#   minimise    FIRE 2.0, conjugate gradients, the Newton finish
+#   minimise    FIRE 2.0, L-BFGS, conjugate gradients, the Newton finish
 #   generation  lattices, defects, the packing protocols
 #   response    the source, the linear and nonlinear response
 #
@@ -59,7 +59,7 @@ greenpack_kernel_layer(stress
   SOURCES stress/stress.cpp stress/stress_maps.cpp stress/profiles.cpp stress/plane_sum_rule.cpp
   LINKS greenpack_interaction)
 greenpack_kernel_layer(minimise
-  SOURCES minimise/conjugate_gradient.cpp minimise/newton_polish.cpp minimise/fire.cpp
+  SOURCES minimise/conjugate_gradient.cpp minimise/newton_polish.cpp minimise/lbfgs.cpp minimise/fire.cpp
   LINKS greenpack_interaction)
 greenpack_kernel_layer(generation
   SOURCES generation/lattice.cpp generation/generation.cpp generation/random_packing.cpp

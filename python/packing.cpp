@@ -29,6 +29,7 @@ py::dict stats_dict(const RelaxedPacking& rp) {
   d["max_force"] = rp.relax.final.max_force;
   d["energy"] = rp.relax.final.energy;
   d["iterations"] = rp.relax.iterations;
+  d["lbfgs_steps"] = rp.relax.lbfgs.steps;
   return d;
 }
 
@@ -41,7 +42,7 @@ PackingPtr make_packing(std::optional<int> threads, const py::kwargs& kwargs) {
 }
 
 // Relaxes any packing in a periodic cube with the settings of `packing` (k, f_tol, max_steps,
-// skin, newton_below); one that is not from the FCC protocol gets slab 1 d in its maps.
+// skin, newton_below, lbfgs_below); one that is not from the FCC protocol gets slab 1 d in its maps.
 PackingPtr relax_any(Packing p, std::optional<int> threads, const py::kwargs& kwargs, const char* function) {
   for (const char* key : {"cells", "remove", "seed", "phi", "protocol", "particles", "dispersity"})
     if (kwargs.contains(key))
@@ -135,7 +136,7 @@ void bind_packing(py::module_& m) {
   m.def("relax", &relax, py::arg("positions"), py::arg("diameters"), py::arg("L"), py::kw_only(),
         py::arg("threads") = py::none(),
         "Relax any packing (positions (N, 3) in [0, L), diameters (N,), box side L) with FIRE 2.0;\n"
-        "keywords: k, f_tol, max_steps, skin, newton_below as in `greenpack packing`.");
+        "keywords: k, f_tol, max_steps, skin, newton_below, lbfgs_below as in `greenpack packing`.");
 }
 
 }  // namespace gp::python

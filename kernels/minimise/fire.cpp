@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "kernels/core/parallel.hpp"
+#include "kernels/minimise/fold.hpp"
 
 namespace gp {
 
@@ -23,6 +24,8 @@ void FireParams::validate() const {
   positive(dt_max, "dt_max");
   positive(dt_min, "dt_min");
   positive(skin, "skin");
+  if (!(lbfgs_below >= 0)) throw std::invalid_argument("FIRE lbfgs_below (the L-BFGS hand-over) must be non-negative");
+  lbfgs.validate();
   newton.validate();
   if (max_steps == 0) throw std::invalid_argument("FIRE max_steps must be at least 1");
   if (!(dt_min <= dt_start && dt_start <= dt_max))
@@ -39,12 +42,14 @@ std::string FireResult::describe(const FireParams& params) const {
     case FireStatus::converged:
       s << "converged: max|F| = " << final.max_force << " < f_tol = " << params.f_tol << " in "
         << iterations << " steps";
+      if (lbfgs.steps) s << ", " << lbfgs.steps << " L-BFGS steps";
       if (newton.steps) s << " and " << newton.steps << " Newton steps";
       break;
     case FireStatus::max_steps:
       // iterations counts MD steps; each hand-over to Newton took one of the max_steps too.
       s << "did not converge: max|F| = " << final.max_force << " > f_tol = " << params.f_tol
         << " within max_steps = " << params.max_steps << " (" << iterations << " FIRE steps";
+      if (lbfgs.steps) s << ", " << lbfgs.steps << " L-BFGS steps";
       if (newton.handovers) s << ", " << newton.handovers << (newton.handovers == 1 ? " Newton hand-over" : " Newton hand-overs");
       s << ")";
       break;
@@ -73,11 +78,6 @@ void require_converged(const FireResult& result, const FireParams& params, const
 }
 
 namespace {
-
-// x folded into [0, L); a coordinate already inside is returned as it is, without wrap's floor.
-double fold_into_box(const PeriodicBox& box, double x) {
-  return (x < 0 || x >= box.L) ? box.wrap(x) : x;
-}
 
 // FIRE's velocity and position update over all particles: v <- keep (v + dt F) + mix F, then
 // x <- x + dt v, folded back into [0, L). Returns max_i |v_i|^2 of the new velocities.
@@ -162,6 +162,7 @@ FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& pa
   std::size_t window_start = 0;
   int n_positive = 0, n_negative = 0;
   double newton_below = params.newton.start_below;
+  double lbfgs_below = params.lbfgs_below;
   // An upper bound on every particle's displacement since the list's build, in d: the sum
   // over steps of the step's largest drift |dt v_i|, plus a rounding allowance for x + dt v
   // (ulps of coordinates < L, far below this). The exact check, a pass over the positions
@@ -200,7 +201,7 @@ FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& pa
       if (nr.cancelled) return finish(FireStatus::cancelled);
       newton_below = 0.1 * nr.max_force;
       check_list();
-      if (nr.steps) {  // FIRE starts afresh from the Newton iterate
+      if (nr.steps) {  // the descent starts afresh from the Newton iterate
         std::fill(v.begin(), v.end(), 0.0);
         dt = params.dt_start * time_unit;
         alpha = params.alpha_start;
@@ -210,7 +211,43 @@ FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& pa
         continue;
       }
     }
-    if (step == params.max_steps) return finish(FireStatus::max_steps);
+    if (pw.max_force < lbfgs_below) {
+      // L-BFGS down to the Newton hand-over (or f_tol), on the steps left of max_steps.
+      LbfgsStop stop;
+      stop.target = std::max(params.f_tol, newton_below);
+      stop.max_steps = params.max_steps - std::min(params.max_steps, step + result.lbfgs.steps);
+      stop.stagnation_window = params.stagnation_window;
+      stop.cancel = params.cancel;
+      const LbfgsResult lr = descend_lbfgs(p, nlist, law, f, stop, params.lbfgs, external);
+      LbfgsTotals& t = result.lbfgs;
+      ++t.handovers;
+      t.steps += lr.iterations;
+      t.backtracks += lr.backtracks;
+      t.force_evals += lr.force_evals;
+      result.force_evals += lr.force_evals;
+      result.lowest_max_force = std::min(result.lowest_max_force, lr.max_force);
+      // The residual for the tests above; FIRE's sums are taken afresh if it goes on (a stall).
+      pw = ForcePowers{lr.max_force, 0, 0, 0};
+      check_list();  // the drift bound, exact again after L-BFGS's moves
+      switch (lr.status) {
+        case LbfgsStatus::non_finite: return finish(FireStatus::non_finite);
+        case LbfgsStatus::max_steps: return finish(FireStatus::max_steps);
+        case LbfgsStatus::cancelled: return finish(FireStatus::cancelled);
+        case LbfgsStatus::reached: continue;  // converged, or the Newton finish
+        case LbfgsStatus::stalled: break;
+      }
+      // Stalled: FIRE goes on from here, afresh, and hands over again a decade lower.
+      ++t.stalls;
+      lbfgs_below = 0.1 * lr.max_force;
+      std::fill(v.begin(), v.end(), 0.0);
+      dt = params.dt_start * time_unit;
+      alpha = params.alpha_start;
+      n_positive = 0;
+      evaluate();
+      continue;
+    }
+    // The L-BFGS steps count against max_steps as FIRE's do.
+    if (step + result.lbfgs.steps >= params.max_steps) return finish(FireStatus::max_steps);
 
     // alpha of the mixing: the value at the start of the step, before it adapts below (as in
     // the FIRE 2.0 authors' LAMMPS implementation, min_fire.cpp).

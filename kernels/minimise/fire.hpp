@@ -22,6 +22,7 @@
 
 #include "kernels/interaction/forces.hpp"
 #include "kernels/minimise/cancellation.hpp"
+#include "kernels/minimise/lbfgs.hpp"
 #include "kernels/minimise/newton_polish.hpp"
 
 namespace gp {
@@ -48,8 +49,14 @@ struct FireParams {
   bool initial_delay = true;       // no dt shrink during the first n_delay steps
   bool half_step_back = true;      // x -= dt v / 2 on an uphill step
   double skin = 0.3;               // neighbour-list skin, d
+  // L-BFGS (lbfgs.hpp) instead of FIRE once max|F| < lbfgs_below, k d: 0, the default, FIRE
+  // throughout; inf from the start. Opt-in: it takes fewer force evaluations but reaches
+  // other minima than FIRE (docs/benchmarks.md, "L-BFGS"). Where L-BFGS stalls, FIRE goes on
+  // from there and hands back a decade lower; the Newton finish follows either.
+  double lbfgs_below = 0;
+  LbfgsParams lbfgs;
   // The finish: Newton steps once max|F| < newton.start_below (newton_polish.hpp). A step
-  // that does not pay is undone and FIRE goes on; it tries again a decade lower.
+  // that does not pay is undone and the descent goes on; it tries again a decade lower.
   NewtonParams newton;
   // Read every step; once set, FIRE returns with status cancelled (cancellation.hpp). Not a
   // parameter of the result, so not part of any cache key.
@@ -69,12 +76,23 @@ struct NewtonTotals {
   std::size_t force_evals = 0;     // force-kernel calls of the hand-overs, FIRE's restart included
 };
 
+struct LbfgsTotals {
+  std::size_t handovers = 0;       // times FIRE handed over to L-BFGS
+  std::size_t steps = 0;           // L-BFGS steps
+  std::size_t backtracks = 0;      // trial steps cut back
+  std::size_t force_evals = 0;     // force-kernel calls of L-BFGS
+  std::size_t stalls = 0;          // hand-overs that ended with FIRE taking over again
+};
+
 struct FireResult {
   FireStatus status = FireStatus::max_steps;
   std::size_t iterations = 0;      // MD steps taken
-  std::size_t force_evals = 0;     // force-kernel calls: 1 + iterations + uphill_steps + newton.force_evals
+  // force-kernel calls: 1 + iterations + uphill_steps + lbfgs.force_evals + newton.force_evals
+  // (+ 1 for each FIRE restart after a stalled L-BFGS)
+  std::size_t force_evals = 0;
   std::size_t uphill_steps = 0;    // steps with P = F.v <= 0 (each re-evaluates the forces)
   std::size_t neighbour_builds = 0;
+  LbfgsTotals lbfgs;               // the L-BFGS descent's share of the work
   NewtonTotals newton;             // the finish's share of the work
   ForceSummary final;              // energy, virial, residual max|F| at the returned state
   double lowest_max_force = 0;     // the lowest max|F| of any evaluated state (the floor reached)

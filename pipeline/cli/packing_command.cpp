@@ -48,6 +48,7 @@ nlohmann::json packing_json(const RelaxedPacking& rp, const std::string& out) {
           {"max_force", rp.relax.final.max_force},
           {"energy", rp.relax.final.energy},
           {"iterations", rp.relax.iterations},
+          {"lbfgs_steps", rp.relax.lbfgs.steps},
           {"force_evals", rp.relax.force_evals},
           {"newton_steps", rp.relax.newton.steps},
           {"cg_iterations", rp.relax.newton.cg_iterations},

@@ -44,6 +44,7 @@ void write_packing_file(const std::filesystem::path& path, const RelaxedPacking&
     set_attr(g, "energy", rp.relax.final.energy, "k d^2");
     set_attr(g, "iterations", static_cast<i64>(rp.relax.iterations), "1");
     set_attr(g, "force_evals", static_cast<i64>(rp.relax.force_evals), "1");
+    set_attr(g, "lbfgs_steps", static_cast<i64>(rp.relax.lbfgs.steps), "1");
     set_attr(g, "newton_steps", static_cast<i64>(rp.relax.newton.steps), "1");
     set_attr(g, "cg_iterations", static_cast<i64>(rp.relax.newton.cg_iterations), "1");
     set_attr(g, "relax_seconds", rp.relax.seconds, "s");
@@ -99,6 +100,8 @@ RelaxedPacking read_packing_file(const std::filesystem::path& path, const Packin
     rp.relax.final.energy = get_double(g, "energy");
     rp.relax.iterations = static_cast<std::size_t>(get_int(g, "iterations"));
     rp.relax.force_evals = static_cast<std::size_t>(get_int(g, "force_evals"));
+    // Files written before the L-BFGS descent: FIRE alone, no L-BFGS steps.
+    if (has_attr(g, "lbfgs_steps")) rp.relax.lbfgs.steps = static_cast<std::size_t>(get_int(g, "lbfgs_steps"));
     if (has_attr(g, "newton_steps")) {
       rp.relax.newton.steps = static_cast<std::size_t>(get_int(g, "newton_steps"));
       rp.relax.newton.cg_iterations = static_cast<std::size_t>(get_int(g, "cg_iterations"));

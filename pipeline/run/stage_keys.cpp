@@ -11,12 +11,14 @@ namespace {
 
 // "tag name=value name=value ...": every parameter of the stage in the parameter table's
 // order, so that a parameter keys its stage by being declared for it; a packing's only those
-// its protocol reads (an FCC packing is not keyed by packing.particles, which it ignores).
+// its protocol reads (an FCC packing is not keyed by packing.particles, which it ignores), and
+// a parameter with a keys_when rule only where the rule holds (ParameterSpec::keys_when).
 std::string key_text(const std::string& tag, Stage stage, const Workflow& w) {
   std::string text = tag;
   for (const ParameterSpec& p : parameters()) {
     if (p.stage != stage) continue;
     if (stage == Stage::packing && !key_applies_to_protocol(w.packing, p.name)) continue;
+    if (p.keys_when && !p.keys_when(w)) continue;
     text += ' ';
     text += p.attribute;
     text += '=';

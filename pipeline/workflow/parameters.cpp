@@ -104,11 +104,15 @@ Bound at_most(double v) { return {v, false, Scale::none}; }
 Bound of_box(double fraction, bool open = false) { return {fraction, open, Scale::box_side}; }
 Bound below_sites() { return {1, true, Scale::sites}; }
 
+// The relaxation uses L-BFGS (FireParams::lbfgs_below): its settings key the packing only then.
+bool lbfgs_runs(const Workflow& w) { return w.packing.fire.lbfgs_below != 0; }
+
 // ---- the table -----------------------------------------------------------------------------
 
 // A built-in setting (no key, no flag) of the field at Path, its type that of the field.
 template <auto... Path>
-void add_built_in(std::vector<ParameterSpec>& t, std::string_view name, Stage stage, std::string_view unit = {}) {
+void add_built_in(std::vector<ParameterSpec>& t, std::string_view name, Stage stage, std::string_view unit = {},
+                  bool (*keys_when)(const Workflow&) = nullptr) {
   using Field = std::remove_cvref_t<decltype(follow<Path...>(std::declval<Workflow&>()))>;
   ParameterSpec p;
   p.name = name;
@@ -118,6 +122,7 @@ void add_built_in(std::vector<ParameterSpec>& t, std::string_view name, Stage st
   p.workflow_key = false;
   p.unit = unit;
   p.attribute = name.substr(name.find('.') + 1);
+  p.keys_when = keys_when;
   p.get = get_field<Path...>;
   p.set = set_field<Path...>;
   t.push_back(p);
@@ -125,8 +130,9 @@ void add_built_in(std::vector<ParameterSpec>& t, std::string_view name, Stage st
 
 // The relaxation's FIRE setting at Path (within FireParams), which the re-relaxation shares.
 template <auto... Path>
-void add_fire_setting(std::vector<ParameterSpec>& t, std::string_view name, std::string_view unit = {}) {
-  add_built_in<&Workflow::packing, &PackingSpec::fire, Path...>(t, name, Stage::packing, unit);
+void add_fire_setting(std::vector<ParameterSpec>& t, std::string_view name, std::string_view unit = {},
+                      bool (*keys_when)(const Workflow&) = nullptr) {
+  add_built_in<&Workflow::packing, &PackingSpec::fire, Path...>(t, name, Stage::packing, unit, keys_when);
 }
 
 std::vector<ParameterSpec> make_table() {
@@ -219,6 +225,12 @@ std::vector<ParameterSpec> make_table() {
        .stage = Stage::packing, .flag = "--newton-below", .commands = packing_command,
        .attribute = "newton_below",
        GP_FIELD(&Workflow::packing, &PackingSpec::fire, &FireParams::newton, &NewtonParams::start_below)},
+      {.name = "relax.lbfgs_below", .type = T::number, .range = {at_least(0), {}}, .unit = "k d",
+       .doc = "L-BFGS instead of FIRE once max_i |F_i| falls below this (0: FIRE alone; inf: from the start); "
+              "fewer force evaluations, other minima (docs/benchmarks.md); relax and re-relaxation",
+       .stage = Stage::packing, .flag = "--lbfgs-below", .commands = packing_command,
+       .attribute = "lbfgs_below", .keys_when = lbfgs_runs,
+       GP_FIELD(&Workflow::packing, &PackingSpec::fire, &FireParams::lbfgs_below)},
 
       {.name = "perturb.source", .type = T::choice, .choices = {"inflation", "point", "dipole"},
        .doc = "what perturbs the packing: an inflation, a balanced point force or a force dipole (docs/response.md)",
@@ -319,6 +331,9 @@ std::vector<ParameterSpec> make_table() {
   add_fire_setting<&F::newton, &N::min_cg_tol>(t, "relax.newton_min_cg_tol");
   add_fire_setting<&F::newton, &N::min_decrease>(t, "relax.newton_min_decrease");
   add_fire_setting<&F::newton, &N::max_steps>(t, "relax.newton_max_steps");
+  add_fire_setting<&F::lbfgs, &LbfgsParams::memory>(t, "relax.lbfgs_memory", {}, lbfgs_runs);
+  add_fire_setting<&F::lbfgs, &LbfgsParams::max_move>(t, "relax.lbfgs_max_move", "d", lbfgs_runs);
+  add_fire_setting<&F::lbfgs, &LbfgsParams::max_backtracks>(t, "relax.lbfgs_max_backtracks", {}, lbfgs_runs);
   add_built_in<&Workflow::response, &ResponseSpec::cg, &CgParams::max_iterations>(t, "perturb.cg_max_iterations",
                                                                                   Stage::response);
   return t;

@@ -84,6 +84,11 @@ struct ParameterSpec {
   std::string_view flag{};        // "--phi", or "" for none
   unsigned commands = no_command;
   std::string_view attribute{};   // its name in the stage's files (stage != none)
+  // Null: the parameter keys its stage's cache. Otherwise only where this returns true: a
+  // solver setting that most runs do not use keys only the runs that use it, so results made
+  // without it keep their keys (relax.lbfgs_below at 0, the L-BFGS settings without L-BFGS).
+  // The stage's files record it either way.
+  bool (*keys_when)(const Workflow&) = nullptr;
   ParameterValue (*get)(const Workflow&) = nullptr;
   void (*set)(Workflow&, const ParameterValue&) = nullptr;
 

@@ -4,6 +4,7 @@ greenpack_add_test(test_kernels
   test_neighbour_list.cpp
   test_forces.cpp
   test_fire.cpp
+  test_lbfgs.cpp
   test_solver_stops.cpp
   test_newton_polish.cpp
   test_contact_law.cpp

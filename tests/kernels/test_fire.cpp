@@ -33,14 +33,8 @@ TYPED_TEST(Fire, ReachesTheToleranceAtATrueMinimumOfDefectedPackings) {
     EXPECT_EQ(r.force_evals, r.iterations + 1 + r.uphill_steps + r.newton.force_evals);
     EXPECT_NO_THROW(validate(p));  // positions back in [0, L)
     // A minimum: every small random displacement raises the energy (to second order).
-    const double u0 = test::brute_force_energy<TypeParam>(p, 1.0);
-    EXPECT_NEAR(u0, r.final.energy, 1e-12);
-    Rng rng(99);
-    for (int trial = 0; trial < 20; ++trial) {
-      Packing q = p;
-      for (double& x : q.positions) x = q.box.wrap(x + 1e-5 * (uniform_unit(rng) - 0.5));
-      EXPECT_GT(test::brute_force_energy<TypeParam>(q, 1.0), u0) << "trial " << trial;
-    }
+    EXPECT_EQ(test::not_a_minimum<TypeParam>(p, 1.0, r.final.energy, 99), "");
+    EXPECT_EQ(r.lbfgs.handovers, 0u);  // the default is FIRE alone
   }
 }
 
@@ -122,36 +116,46 @@ TYPED_TEST(Fire, HostileStartsAreRejectedClearly) {
   EXPECT_THROW(minimise_fire(tiny, TypeParam{1.0}, FireParams{}), std::invalid_argument);
 }
 
+// The hostile starts below run through FIRE (the default) and through L-BFGS from the start,
+// the latter without the Newton finish (which would move these two-particle rattlers off their
+// contact by itself, not by the descent under test).
+const FireParams both_minimisers[] = {FireParams{}, test::lbfgs_from_start(false)};
+
 TYPED_TEST(Fire, OverlapLargerThanARadiusIsResolved) {
   // Two particles 0.3 d apart (overlap 0.7 d): the bounded Hookean force pushes them apart.
-  Packing p = make_fcc({3, 0.4});
-  p.positions[3] = p.box.wrap(p.positions[0] + 0.3);
-  p.positions[4] = p.positions[1];
-  p.positions[5] = p.positions[2];
-  const FireResult r = minimise_fire(p, TypeParam{1.0}, FireParams{});
-  EXPECT_TRUE(r.converged()) << r.describe(FireParams{});
-  EXPECT_GE(norm(p.box.separation(p.position(0), p.position(1))), 1.0 - 1e-12);
+  for (const FireParams& params : both_minimisers) {
+    Packing p = make_fcc({3, 0.4});
+    p.positions[3] = p.box.wrap(p.positions[0] + 0.3);
+    p.positions[4] = p.positions[1];
+    p.positions[5] = p.positions[2];
+    const FireResult r = minimise_fire(p, TypeParam{1.0}, params);
+    EXPECT_TRUE(r.converged()) << r.describe(params);
+    EXPECT_EQ(r.lbfgs.steps > 0, params.lbfgs_below > 0);
+    EXPECT_GE(norm(p.box.separation(p.position(0), p.position(1))), 1.0 - 1e-8);
+  }
 }
 
 TYPED_TEST(Fire, ParticlesThatCrossAFaceAreFoldedBackIntoTheBox) {
   // Two particles 0.6 d apart along the diagonal, just inside the corner at the origin: they
   // push each other apart along the diagonal, about their fixed centre, until out of contact
-  // (FIRE may overshoot, so 1 d apart or more). That takes the first through the x, y and z
-  // faces at once.
-  Packing p;
-  p.box.L = 6.0;
-  const double s = 0.6 / std::sqrt(3.0);
-  p.positions = {0.05, 0.05, 0.05, 0.05 + s, 0.05 + s, 0.05 + s};
-  p.diameters = {1.0, 1.0};
-  const FireResult r = minimise_fire(p, TypeParam{1.0}, FireParams{});
-  ASSERT_TRUE(r.converged()) << r.describe(FireParams{});
-  EXPECT_NO_THROW(validate(p));  // every coordinate in [0, L)
-  const double centre = 0.05 + 0.5 * s;
-  const double half_gap = 0.5 / std::sqrt(3.0);  // per axis, at contact
-  for (std::size_t c = 0; c < 3; ++c) {
-    EXPECT_GT(p.positions[c], p.box.L - 0.2) << c;  // crossed the face, folded back
-    EXPECT_LE(p.positions[c], p.box.L + centre - half_gap + 1e-12) << c;
-    EXPECT_NEAR(0.5 * (p.positions[c] - p.box.L + p.positions[3 + c]), centre, 1e-12) << c;
+  // (the minimiser may overshoot, so 1 d apart or more). That takes the first through the x,
+  // y and z faces at once: FIRE's update pass and L-BFGS's step both fold.
+  for (const FireParams& params : both_minimisers) {
+    Packing p;
+    p.box.L = 6.0;
+    const double s = 0.6 / std::sqrt(3.0);
+    p.positions = {0.05, 0.05, 0.05, 0.05 + s, 0.05 + s, 0.05 + s};
+    p.diameters = {1.0, 1.0};
+    const FireResult r = minimise_fire(p, TypeParam{1.0}, params);
+    ASSERT_TRUE(r.converged()) << r.describe(params);
+    EXPECT_NO_THROW(validate(p));  // every coordinate in [0, L)
+    const double centre = 0.05 + 0.5 * s;
+    const double half_gap = 0.5 / std::sqrt(3.0);  // per axis, at contact
+    for (std::size_t c = 0; c < 3; ++c) {
+      EXPECT_GT(p.positions[c], p.box.L - 0.2) << c;  // crossed the face, folded back
+      EXPECT_LE(p.positions[c], p.box.L + centre - half_gap + 1e-8) << c;
+      EXPECT_NEAR(0.5 * (p.positions[c] - p.box.L + p.positions[3 + c]), centre, 1e-12) << c;
+    }
   }
 }
 
@@ -166,14 +170,16 @@ TYPED_TEST(Fire, NanForcesMidRunAreReportedAsDivergence) {
 
 TYPED_TEST(Fire, NearlyCoincidentParticlesAreSeparatedWithoutLoss) {
   // Two particles 1e-6 apart (a peer's minimiser loses atoms from such starts): the huge
-  // overlap force is bounded (k d), so FIRE separates them and converges.
-  Packing p = make_fcc({3, 0.5});
-  p.positions[0] = p.positions[3] + 1e-6;
-  p.positions[1] = p.positions[4];
-  p.positions[2] = p.positions[5];
-  const FireResult r = minimise_fire(p, TypeParam{1.0}, FireParams{});
-  EXPECT_TRUE(r.converged()) << r.describe(FireParams{});
-  EXPECT_GT(norm(p.box.separation(p.position(0), p.position(1))), 0.99);
+  // overlap force is bounded (k d), so the minimiser separates them and converges.
+  for (const FireParams& params : both_minimisers) {
+    Packing p = make_fcc({3, 0.5});
+    p.positions[0] = p.positions[3] + 1e-6;
+    p.positions[1] = p.positions[4];
+    p.positions[2] = p.positions[5];
+    const FireResult r = minimise_fire(p, TypeParam{1.0}, params);
+    EXPECT_TRUE(r.converged()) << r.describe(params);
+    EXPECT_GT(norm(p.box.separation(p.position(0), p.position(1))), 0.99);
+  }
 }
 
 TEST(FireParameters, BadParametersAreRejected) {

@@ -137,18 +137,23 @@ TYPED_TEST(Sources, LinearAgreesWithTheNonlinearRelaxationToOrderF) {
     const Source s = source_of<TypeParam>(p, kind);
     const LinearResponse lr = linear_response(p, s, TypeParam{1.0}, CgParams{});
     ASSERT_TRUE(lr.solve.converged());
-    std::vector<double> errors;
-    for (double force : {1e-4, 1e-5}) {
-      const NonlinearResponse nl = nonlinear_response(p, s, force, TypeParam{1.0}, FireParams{});
-      ASSERT_TRUE(nl.relax.converged()) << nl.relax.describe(FireParams{});
-      EXPECT_EQ(nl.changes.broken + nl.changes.made, 0u);
-      std::vector<double> linear = test::flatten(lr.stress_rate);
-      for (double& x : linear) x *= force;
-      errors.push_back(test::rel_l2(test::flatten(nl.stress_change), linear));
+    // The re-relaxation by FIRE (the default) and by L-BFGS from the start, which must carry
+    // the source's constant forces through its line search as FIRE does.
+    for (const FireParams& relax : {FireParams{}, test::lbfgs_from_start()}) {
+      std::vector<double> errors;
+      for (double force : {1e-4, 1e-5}) {
+        const NonlinearResponse nl = nonlinear_response(p, s, force, TypeParam{1.0}, relax);
+        ASSERT_TRUE(nl.relax.converged()) << nl.relax.describe(relax);
+        EXPECT_EQ(nl.relax.lbfgs.handovers > 0, relax.lbfgs_below > 0);
+        EXPECT_EQ(nl.changes.broken + nl.changes.made, 0u);
+        std::vector<double> linear = test::flatten(lr.stress_rate);
+        for (double& x : linear) x *= force;
+        errors.push_back(test::rel_l2(test::flatten(nl.stress_change), linear));
+      }
+      // Second order: the difference is O(F) relative and falls with F.
+      EXPECT_LT(errors[0], 100 * 1e-4) << to_string(kind);
+      EXPECT_LT(errors[1], errors[0] / 3) << to_string(kind) << ": " << errors[0] << " -> " << errors[1];
     }
-    // Second order: the difference is O(F) relative and falls with F.
-    EXPECT_LT(errors[0], 100 * 1e-4) << to_string(kind);
-    EXPECT_LT(errors[1], errors[0] / 3) << to_string(kind) << ": " << errors[0] << " -> " << errors[1];
   }
 }
 

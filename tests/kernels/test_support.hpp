@@ -4,7 +4,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
-
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -78,6 +78,32 @@ double brute_force_energy(const Packing& p, double k) {
       if (r < dij) u += Truth<Law>::energy(k, dij - r);
     }
   return u;
+}
+
+// Empty if p is a minimum of the law's energy with prefactor k: the brute-force energy is
+// `energy` (to 1e-12) and each of 20 random displacements of up to 5e-6 d per coordinate
+// raises it (to second order). Otherwise what failed.
+template <class Law>
+std::string not_a_minimum(const Packing& p, double k, double energy, std::uint64_t seed) {
+  const double u0 = brute_force_energy<Law>(p, k);
+  if (!(std::abs(u0 - energy) <= 1e-12))
+    return "brute-force energy " + std::to_string(u0) + " != " + std::to_string(energy);
+  Rng rng(seed);
+  for (int trial = 0; trial < 20; ++trial) {
+    Packing q = p;
+    for (double& x : q.positions) x = q.box.wrap(x + 1e-5 * (uniform_unit(rng) - 0.5));
+    if (!(brute_force_energy<Law>(q, k) > u0)) return "displacement " + std::to_string(trial) + " lowers the energy";
+  }
+  return "";
+}
+
+// The relaxation by L-BFGS from the start (FireParams::lbfgs_below = inf; FIRE only where it
+// stalls), with or without the Newton finish.
+inline FireParams lbfgs_from_start(bool newton = true) {
+  FireParams p;
+  p.lbfgs_below = std::numeric_limits<double>::infinity();
+  if (!newton) p.newton.start_below = 0;
+  return p;
 }
 
 // Runs f() with the process limited to `threads` TBB workers.

@@ -51,6 +51,22 @@ TEST(Cli, BadValuesExitTwoWithAMessage) {
   }
 }
 
+TEST(Cli, TheLbfgsHandOverIsAFlagWithItsRange) {
+  const CommandResult r = run("--threads 2 packing --cells 3 --remove 5 --seed 7 --lbfgs-below inf --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["iterations"], 0) << "FIRE ran although L-BFGS was asked for from the start";
+  EXPECT_GT(j["lbfgs_steps"].get<int>(), 0);
+  EXPECT_LT(j["max_force"].get<double>(), 1e-13);
+  const auto fire = nlohmann::json::parse(run("--threads 2 packing --cells 3 --remove 5 --seed 7 --json").output);
+  EXPECT_EQ(fire["lbfgs_steps"], 0);  // the default is FIRE alone
+  for (const char* value : {"-1", "nan", "x"}) {
+    const CommandResult bad = run(std::string("packing --cells 3 --lbfgs-below ") + value);
+    EXPECT_EQ(bad.status, 2) << value << "\n" << bad.output;
+    EXPECT_NE(bad.output.find("--lbfgs-below"), std::string::npos) << bad.output;
+  }
+}
+
 TEST(Cli, NonConvergenceExitsOneNamingTheStage) {
   const CommandResult r = run("packing --cells 3 --remove 5 --max-steps 3");
   EXPECT_EQ(r.status, 1) << r.output;

@@ -52,6 +52,32 @@ TEST(PackingFile, RoundTripKeepsEveryBitAndParameter) {
   std::filesystem::remove(path);
 }
 
+TEST(PackingFile, TheLbfgsHandOverAndItsStepsAreRecorded) {
+  PackingSpec spec;
+  spec.cells = 3;
+  spec.remove = 10;
+  spec.fire.lbfgs_below = std::numeric_limits<double>::infinity();
+  const RelaxedPacking rp = make_relaxed_packing(spec, "test");
+  ASSERT_GT(rp.relax.lbfgs.steps, 0u);
+  const auto path = temp_path("lbfgs.h5");
+  io::write_packing_file(path, rp);
+  const RelaxedPacking back = io::read_packing_file(path);
+  EXPECT_EQ(back.spec.fire.lbfgs_below, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(back.relax.lbfgs.steps, rp.relax.lbfgs.steps);
+  EXPECT_EQ(back.packing.positions, rp.packing.positions);
+  // A file without the attributes (written before L-BFGS existed) was relaxed by FIRE alone.
+  {
+    H5::H5File f(path.string(), H5F_ACC_RDWR);
+    H5::Group g = f.openGroup("packing");
+    g.removeAttr("lbfgs_below");
+    g.removeAttr("lbfgs_steps");
+  }
+  const RelaxedPacking old = io::read_packing_file(path);
+  EXPECT_EQ(old.spec.fire.lbfgs_below, 0.0);
+  EXPECT_EQ(old.relax.lbfgs.steps, 0u);
+  std::filesystem::remove(path);
+}
+
 TEST(PackingFile, TheContactLawIsStoredAndOlderFilesAreHookean) {
   PackingSpec spec;
   spec.cells = 3;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -68,6 +69,7 @@ const std::map<std::string, Other>& other_values() {
       {"relax.max_steps", {"5000", std::int64_t{5000}}},
       {"relax.skin", {"0.4", 0.4}},
       {"relax.newton_below", {"1e-7", 1e-7}},
+      {"relax.lbfgs_below", {"1e-2", 1e-2}},
       {"perturb.delta_d", {"[2e-4, 3e-3]", std::vector<double>{2e-4, 3e-3}}},
       {"packing.file", {"\"p.xyz\"", std::string("p.xyz")}},  // its path keys nothing (its content does)
       {"perturb.source", {"\"point\"", std::string("point")}},
@@ -160,11 +162,20 @@ TEST(Parameters, EveryStageParameterKeysItsCacheAndIsRecorded) {
       EXPECT_EQ(key_of(Stage::packing, w).hash, key_of(Stage::packing, *plain_of_other).hash)
           << p.name << " keys a packing of the protocol that ignores it";
     }
-    const Workflow& plain = random_only ? random : fcc;
+    Workflow plain = random_only ? random : fcc;
     Workflow w = plain;
     const auto other = other_values().find(std::string(p.name));
     p.set(w, other != other_values().end() ? other->second.value : changed(p.get(w)));
     ASSERT_NE(p.get(w), p.get(plain)) << p.name;
+    if (p.keys_when && !p.keys_when(w)) {
+      // A setting of L-BFGS keys nothing while the relaxation does not use L-BFGS; it keys
+      // its stage once L-BFGS runs.
+      EXPECT_EQ(key_of(Stage::packing, w).hash, key_of(Stage::packing, plain).hash)
+          << p.name << " keys a packing whose relaxation does not read it";
+      const ParameterSpec& lbfgs_below = *find_parameter("relax.lbfgs_below");
+      for (Workflow* x : {&plain, &w}) lbfgs_below.set(*x, std::numeric_limits<double>::infinity());
+      ASSERT_TRUE(p.keys_when(w)) << p.name;
+    }
     for (Stage stage : {Stage::packing, Stage::response}) {
       const bool determines = p.stage == stage || (p.stage == Stage::packing && stage == Stage::response);
       if (determines)
@@ -179,6 +190,22 @@ TEST(Parameters, EveryStageParameterKeysItsCacheAndIsRecorded) {
     EXPECT_TRUE(recorded) << p.name;
   }
   EXPECT_GE(keyed, 30u);  // the solver's built-in settings are among them
+}
+
+TEST(Parameters, TheLbfgsSettingsKeyOnlyARelaxationThatUsesThem) {
+  // FIRE alone, the default, keeps the key it had before L-BFGS existed: no L-BFGS term.
+  PackingSpec s;
+  EXPECT_EQ(packing_key(s).text.find("lbfgs"), std::string::npos) << packing_key(s).text;
+  s.fire.lbfgs_below = std::numeric_limits<double>::infinity();
+  const std::string text = packing_key(s).text;
+  for (const char* term : {" lbfgs_below=inf", " lbfgs_memory=5", " lbfgs_max_move=", " lbfgs_max_backtracks=30"})
+    EXPECT_NE(text.find(term), std::string::npos) << term << " in " << text;
+  // The key, its range and the re-relaxation, which follows the relaxation.
+  EXPECT_EQ(error_of({"relax.lbfgs_below=inf"}), "no error");
+  EXPECT_EQ(parse_workflow_text(base, "w.toml", {"relax.lbfgs_below=inf"}).response.fire.lbfgs_below,
+            std::numeric_limits<double>::infinity());
+  for (const char* bad : {"relax.lbfgs_below=-1e-3", "relax.lbfgs_below=nan"})
+    EXPECT_NE(error_of({bad}).find("relax.lbfgs_below: = "), std::string::npos) << error_of({bad});
 }
 
 TEST(Parameters, StageRecordsRoundTripThroughAFile) {
