@@ -5,7 +5,10 @@
 # command again resumes from the cache and gives the one-process run's results to the bit.
 source "$(dirname "$0")/lib/mpi.sh" "$@"
 OUTCOMES=any  # the resumed run reads what the interrupted one stored
-reference_run 's/cells = 3/cells = 8/; s/realisations = 2/realisations = 8/'
+# 16 realisations: SIGINT follows the second stored packing, so 14 are still to come and the
+# signal reaches the ranks mid-run (with 8, a fast machine could finish the work first, and
+# a job whose work is done rightly writes its outputs).
+reference_run 's/cells = 3/cells = 8/; s/realisations = 2/realisations = 16/'
 
 mpirun -np 2 --allow-run-as-root --oversubscribe "$GP" --threads 1 run w.toml --out out --cache cache \
   > interrupted.out 2> interrupted.err &
