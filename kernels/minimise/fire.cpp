@@ -163,6 +163,14 @@ FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& pa
   int n_positive = 0, n_negative = 0;
   double newton_below = params.newton.start_below;
   double lbfgs_below = params.lbfgs_below;
+  // FIRE from rest at the current positions, after another method moved them (Newton, L-BFGS).
+  auto start_afresh = [&] {
+    std::fill(v.begin(), v.end(), 0.0);
+    dt = params.dt_start * time_unit;
+    alpha = params.alpha_start;
+    n_positive = 0;
+    evaluate();
+  };
   // An upper bound on every particle's displacement since the list's build, in d: the sum
   // over steps of the step's largest drift |dt v_i|, plus a rounding allowance for x + dt v
   // (ulps of coordinates < L, far below this). The exact check, a pass over the positions
@@ -202,11 +210,7 @@ FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& pa
       newton_below = 0.1 * nr.max_force;
       check_list();
       if (nr.steps) {  // the descent starts afresh from the Newton iterate
-        std::fill(v.begin(), v.end(), 0.0);
-        dt = params.dt_start * time_unit;
-        alpha = params.alpha_start;
-        n_positive = 0;
-        evaluate();
+        start_afresh();
         ++t.force_evals;
         continue;
       }
@@ -239,11 +243,7 @@ FireResult minimise_fire(Packing& p, const ContactLaw& law, const FireParams& pa
       // Stalled: FIRE goes on from here, afresh, and hands over again a decade lower.
       ++t.stalls;
       lbfgs_below = 0.1 * lr.max_force;
-      std::fill(v.begin(), v.end(), 0.0);
-      dt = params.dt_start * time_unit;
-      alpha = params.alpha_start;
-      n_positive = 0;
-      evaluate();
+      start_afresh();
       continue;
     }
     // The L-BFGS steps count against max_steps as FIRE's do.
